@@ -1,0 +1,88 @@
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+cmake_minimum_required(VERSION 3.16)
+# C is needed: ParaView's CMake package runs a C check for HDF5.
+project(RBFKNN VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+include(CTest)
+
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Build type" FORCE)
+endif ()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(BUILD_SHARED_LIBS ON)
+
+# ParaView (Debian 12: paraview-dev 5.11 with its VTK 9.2) is the tested path. A plain
+# VTK >= 9.1 also builds the module and its Python wrapping, without the plugin.
+# Only the components used here are requested, so that ParaView's CMake package looks
+# for the third-party packages of those alone.
+set(RBFKNN_VTK_COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  FiltersCore FiltersGeneral FiltersPoints FiltersSources
+  IOCore IOLegacy IOPLY IOXML
+  ImagingCore
+  InteractionStyle RenderingCore RenderingOpenGL2
+  TestingCore TestingRendering)
+find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager)
+if (ParaView_FOUND)
+  find_package(VTK REQUIRED COMPONENTS ${RBFKNN_VTK_COMPONENTS}
+    OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  message(STATUS "RBFKNN: building against ParaView ${ParaView_VERSION}")
+  set(RBFKNN_VTK_PREFIX "ParaView")
+else ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+    OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  message(STATUS "RBFKNN: building against VTK ${VTK_VERSION} (untested path)")
+  set(RBFKNN_VTK_PREFIX "VTK")
+endif ()
+
+option(RBFKNN_WRAP_PYTHON "Build the rbfknn Python package" ON)
+
+vtk_module_scan(
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES   RBFKNN::Filters
+  PROVIDES_MODULES  rbfknn_modules
+  ENABLE_TESTS      OFF)
+
+vtk_module_build(
+  MODULES           ${rbfknn_modules}
+  INSTALL_EXPORT    RBFKNN
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/rbfknn"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rbfknn"
+  VERSION           "${PROJECT_VERSION}"
+  SOVERSION         "${PROJECT_VERSION_MAJOR}")
+
+if (RBFKNN_WRAP_PYTHON)
+  # The Python package `rbfknn` lands next to the build tree's lib/ so that adding
+  # <build>/lib/python3/dist-packages to PYTHONPATH is all a user needs.
+  vtk_module_python_default_destination(RBFKNN_PYTHON_DESTINATION)
+  vtk_module_wrap_python(
+    MODULES             ${rbfknn_modules}
+    TARGET              RBFKNN::Python
+    PYTHON_PACKAGE      rbfknn
+    MODULE_DESTINATION  "${RBFKNN_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/rbfknn"
+    INSTALL_HEADERS     OFF
+    BUILD_STATIC        OFF
+    INSTALL_EXPORT      RBFKNNPython)
+  # The package's __init__ re-exports the classes so that
+  # `from rbfknn import vtkRBFKNNSmoothFilter` works.
+  set(rbfknn_init "${CMAKE_BINARY_DIR}/${RBFKNN_PYTHON_DESTINATION}/rbfknn/__init__.py")
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/rbfknn_init.py" "${rbfknn_init}" COPYONLY)
+  install(FILES "${rbfknn_init}" DESTINATION "${RBFKNN_PYTHON_DESTINATION}/rbfknn" COMPONENT python)
+endif ()
+
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

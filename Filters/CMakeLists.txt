@@ -1,0 +1,18 @@
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+set(classes
+  vtkRBFKNNSmoothFilter)
+
+set(sources
+  rbfknnPointCloud.cxx)
+
+set(private_headers
+  rbfknnNeighborhood.h
+  rbfknnPointCloud.h
+  rbfknnSMPScope.h
+  rbfknnSpiralKernel.h)
+
+vtk_module_add_module(RBFKNN::Filters
+  CLASSES         ${classes}
+  SOURCES         ${sources}
+  PRIVATE_HEADERS ${private_headers})

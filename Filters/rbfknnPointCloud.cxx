@@ -1,0 +1,283 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rbfknnPointCloud.h"
+
+#include "vtkAbstractPointLocator.h"
+#include "vtkAlgorithm.h"
+#include "vtkArrayDispatch.h"
+#include "vtkCellArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkKdTreePointLocator.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+namespace
+{
+struct GatherWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, PointBuffer& buffer) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange<3>(array);
+    const vtkIdType n = tuples.size();
+    buffer.XYZ.clear();
+    buffer.Ids.clear();
+    buffer.XYZ.reserve(3 * n);
+    buffer.Ids.reserve(n);
+    vtkIdType id = 0;
+    for (const auto tuple : tuples)
+    {
+      const double x = static_cast<double>(tuple[0]);
+      const double y = static_cast<double>(tuple[1]);
+      const double z = static_cast<double>(tuple[2]);
+      if (std::isfinite(x) && std::isfinite(y) && std::isfinite(z))
+      {
+        buffer.XYZ.push_back(x);
+        buffer.XYZ.push_back(y);
+        buffer.XYZ.push_back(z);
+        buffer.Ids.push_back(id);
+      }
+      ++id;
+    }
+    buffer.NumberOfNonFinite = n - static_cast<vtkIdType>(buffer.Ids.size());
+  }
+};
+} // namespace
+
+void GatherFinitePoints(vtkPoints* points, PointBuffer& buffer)
+{
+  buffer = PointBuffer();
+  if (!points || points->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  vtkDataArray* data = points->GetData();
+  GatherWorker worker;
+  using Dispatcher = vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>;
+  if (!Dispatcher::Execute(data, worker, buffer))
+  {
+    worker(data, buffer); // any other array type, through the vtkDataArray API
+  }
+}
+
+Frame ComputeFrame(const std::vector<double>& xyz)
+{
+  Frame frame;
+  const size_t n = xyz.size() / 3;
+  if (n == 0)
+  {
+    return frame;
+  }
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      sum[c] += xyz[3 * i + c];
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    frame.Center[c] = sum[c] / static_cast<double>(n);
+  }
+  // Second pass on the centred values: no cancellation far from the origin.
+  double var = 0.0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = xyz[3 * i + c] - frame.Center[c];
+      var += d * d;
+    }
+  }
+  frame.Scale = std::sqrt(var / (3.0 * static_cast<double>(n)));
+  return frame;
+}
+
+void ToFrame(const Frame& frame, std::vector<double>& xyz)
+{
+  const double inv = 1.0 / frame.Scale;
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  double* q = xyz.data();
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        q[3 * i + c] = (q[3 * i + c] - frame.Center[c]) * inv;
+      }
+    }
+  });
+}
+
+double MaxAbsCoordinate(const std::vector<double>& xyz)
+{
+  double m = 0.0;
+  for (double v : xyz)
+  {
+    m = std::max(m, std::abs(v));
+  }
+  return m;
+}
+
+double EstimateDensityRadius(
+  const std::vector<double>& xyz, const double center[3], int k, double r0, double step)
+{
+  const size_t n = xyz.size() / 3;
+  if (n == 0)
+  {
+    return r0;
+  }
+  auto dist2 = [&](size_t i, const double x[3]) {
+    const double dx = xyz[3 * i] - x[0];
+    const double dy = xyz[3 * i + 1] - x[1];
+    const double dz = xyz[3 * i + 2] - x[2];
+    return dx * dx + dy * dy + dz * dz;
+  };
+  size_t seed = 0;
+  double best = dist2(0, center);
+  for (size_t i = 1; i < n; ++i)
+  {
+    const double d2 = dist2(i, center);
+    if (d2 < best)
+    {
+      best = d2;
+      seed = i;
+    }
+  }
+  std::vector<double> d2s(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    d2s[i] = dist2(i, &xyz[3 * seed]);
+  }
+  // The seed is its own first neighbour, so the k-th nearest is index k-1.
+  const size_t kth = std::min(static_cast<size_t>(std::max(k, 1)), n) - 1;
+  std::nth_element(d2s.begin(), d2s.begin() + kth, d2s.end());
+  const double dk = std::sqrt(d2s[kth]);
+  if (dk <= r0)
+  {
+    return r0;
+  }
+  return r0 + step * std::ceil((dk - r0) / step);
+}
+
+vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, std::vector<double>& xyz)
+{
+  vtkNew<vtkDoubleArray> data;
+  data->SetNumberOfComponents(3);
+  // save = 1: the array references the buffer and never frees it.
+  data->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
+  vtkNew<vtkPoints> points;
+  points->SetData(data);
+  auto dataSet = vtkSmartPointer<vtkPolyData>::New();
+  dataSet->SetPoints(points);
+  if (locator)
+  {
+    locator->SetDataSet(dataSet);
+    locator->BuildLocator();
+  }
+  return dataSet;
+}
+
+vtkSmartPointer<vtkAbstractPointLocator> NewLocatorLike(vtkAbstractPointLocator* prototype)
+{
+  if (!prototype)
+  {
+    return vtkSmartPointer<vtkKdTreePointLocator>::New();
+  }
+  vtkSmartPointer<vtkAbstractPointLocator> locator;
+  locator.TakeReference(prototype->NewInstance());
+  locator->SetAutomatic(prototype->GetAutomatic());
+  locator->SetTolerance(prototype->GetTolerance());
+  locator->SetMaxLevel(prototype->GetMaxLevel());
+  return locator;
+}
+
+vtkSmartPointer<vtkCellArray> MakeVertexCells(vtkIdType n)
+{
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  vtkIdType* o = offsets->GetPointer(0);
+  vtkIdType* c = connectivity->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    o[i] = i;
+    c[i] = i;
+  }
+  o[n] = n;
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, connectivity);
+  return verts;
+}
+
+int OutputPointsType(int precision, vtkPoints* inputPoints)
+{
+  switch (precision)
+  {
+    case vtkAlgorithm::SINGLE_PRECISION:
+      return VTK_FLOAT;
+    case vtkAlgorithm::DOUBLE_PRECISION:
+      return VTK_DOUBLE;
+    default:
+      return (inputPoints && inputPoints->GetDataType() == VTK_FLOAT) ? VTK_FLOAT : VTK_DOUBLE;
+  }
+}
+
+void CopyKeptCells(vtkPolyData* input, const std::vector<vtkIdType>& inputToOutput,
+  vtkIdType numberOfRemoved, vtkPolyData* output)
+{
+  vtkCellArray* inCells[3] = { input->GetLines(), input->GetPolys(), input->GetStrips() };
+  vtkSmartPointer<vtkCellArray> outCells[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    vtkCellArray* cells = inCells[a];
+    if (!cells || cells->GetNumberOfCells() == 0)
+    {
+      continue;
+    }
+    outCells[a] = vtkSmartPointer<vtkCellArray>::New();
+    if (numberOfRemoved == 0)
+    {
+      outCells[a]->ShallowCopy(cells);
+      continue;
+    }
+    outCells[a]->AllocateEstimate(cells->GetNumberOfCells(), 3);
+    std::vector<vtkIdType> mapped;
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      mapped.resize(npts);
+      bool kept = true;
+      for (vtkIdType j = 0; j < npts && kept; ++j)
+      {
+        mapped[j] = inputToOutput[pts[j]];
+        kept = mapped[j] >= 0;
+      }
+      if (kept)
+      {
+        outCells[a]->InsertNextCell(npts, mapped.data());
+      }
+    }
+  }
+  output->SetLines(outCells[0]);
+  output->SetPolys(outCells[1]);
+  output->SetStrips(outCells[2]);
+}
+
+} // namespace detail
+} // namespace rbfknn

@@ -1,0 +1,96 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnPointCloud.h
+ * @brief What both filters do to a cloud before their threaded pass: gather its
+ * finite points in double, normalize them (ALGORITHM.md step 1), estimate the
+ * density radius (step 2), build a locator on them, and assemble vtkPolyData output.
+ */
+#ifndef rbfknnPointCloud_h
+#define rbfknnPointCloud_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <vector>
+
+class vtkAbstractPointLocator;
+class vtkCellArray;
+class vtkDataArray;
+class vtkPoints;
+class vtkPolyData;
+
+namespace rbfknn
+{
+namespace detail
+{
+
+/// A cloud's points in double, with the input ids they came from.
+struct PointBuffer
+{
+  std::vector<double> XYZ;       ///< 3 values a point
+  std::vector<vtkIdType> Ids;    ///< input point id of each point
+  vtkIdType NumberOfNonFinite = 0; ///< input points skipped for a NaN or Inf coordinate
+
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Ids.size()); }
+};
+
+/// Copy the points of `points` whose three coordinates are finite into `buffer`.
+void GatherFinitePoints(vtkPoints* points, PointBuffer& buffer);
+
+/**
+ * ALGORITHM.md step 1: mean and isotropic scale s = sqrt((sd_x^2 + sd_y^2 + sd_z^2)/3)
+ * (population standard deviations), both accumulated in double in a fixed order.
+ */
+struct Frame
+{
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  double Scale = 0.0;
+};
+Frame ComputeFrame(const std::vector<double>& xyz);
+
+/// xyz <- (xyz - Center) / Scale (Scale > 0).
+void ToFrame(const Frame& frame, std::vector<double>& xyz);
+
+/// Largest |coordinate| of xyz, 0 when empty.
+double MaxAbsCoordinate(const std::vector<double>& xyz);
+
+/**
+ * ALGORITHM.md step 2 in the units of `xyz`: seed = the point nearest to `center`
+ * (ties to the smallest index); d_k = distance from the seed to its k-th nearest
+ * point, the seed counted first (the farthest point when there are fewer than k);
+ * returns r0 when d_k <= r0, else r0 + step * ceil((d_k - r0) / step).
+ * Exact and O(n): one pass and one std::nth_element, no locator.
+ */
+double EstimateDensityRadius(
+  const std::vector<double>& xyz, const double center[3], int k, double r0, double step);
+
+/**
+ * Build `locator` (or, when it is null, nothing) on the points `xyz` through a
+ * vtkPolyData that references the buffer without copying; the returned data set
+ * must outlive the queries.
+ */
+vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, std::vector<double>& xyz);
+
+/// A locator of the same class as `prototype` (VTK's vtkKdTreePointLocator when null),
+/// carrying its vtkLocator settings, so the user's own locator is never reconfigured.
+vtkSmartPointer<vtkAbstractPointLocator> NewLocatorLike(vtkAbstractPointLocator* prototype);
+
+/// One vertex cell per point, 0..n-1.
+vtkSmartPointer<vtkCellArray> MakeVertexCells(vtkIdType n);
+
+/// Output points of VTK_FLOAT or VTK_DOUBLE for the OutputPointsPrecision `precision`
+/// (vtkAlgorithm::DEFAULT_PRECISION: double unless the input points are float).
+int OutputPointsType(int precision, vtkPoints* inputPoints);
+
+/**
+ * Copy the lines, polys and strips of `input` to `output`, with point ids mapped by
+ * `inputToOutput` (-1: removed); a cell using a removed point is dropped.
+ */
+void CopyKeptCells(vtkPolyData* input, const std::vector<vtkIdType>& inputToOutput,
+  vtkIdType numberOfRemoved, vtkPolyData* output);
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif

@@ -1,0 +1,382 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRBFKNNSmoothFilter.h"
+
+#include "rbfknnNeighborhood.h"
+#include "rbfknnPointCloud.h"
+#include "rbfknnSMPScope.h"
+#include "rbfknnSpiralKernel.h"
+
+#include "vtkAbstractPointLocator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkKdTreePointLocator.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkRBFKNNSmoothFilter);
+vtkCxxSetObjectMacro(vtkRBFKNNSmoothFilter, Locator, vtkAbstractPointLocator);
+
+namespace
+{
+using rbfknn::detail::NeighborScratch;
+using rbfknn::detail::NeighborSearch;
+using rbfknn::detail::SpiralKernel;
+
+/// One smoothing pass (ALGORITHM.md steps 3-5) over n points, threaded.
+class SmoothPass
+{
+public:
+  const double* Q = nullptr;      // current normalized points, 3 a point
+  double* QNext = nullptr;        // their smoothed positions
+  int* Counts = nullptr;          // k'_i
+  unsigned char* Outlier = nullptr;
+  const NeighborSearch* Search = nullptr;
+  const SpiralKernel* Kernel = nullptr;
+  int OutlierThreshold = 0;
+  bool Move = true;
+  rbfknn::detail::PassProgress* Progress = nullptr;
+
+  struct Scratch
+  {
+    NeighborScratch Neighbors;
+    rbfknn::detail::RankWeights Weights;
+  };
+
+  void Run(vtkIdType begin, vtkIdType end)
+  {
+    if (!this->Progress->Continue())
+    {
+      return;
+    }
+    Scratch& scratch = this->Local.Local();
+    const int window = this->Kernel->GetNumberOfCells();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double* x = this->Q + 3 * i;
+      double* y = this->QNext + 3 * i;
+      this->Search->Find(x, scratch.Neighbors);
+      const auto& neighbors = scratch.Neighbors.Neighbors;
+      const int kPrime = static_cast<int>(neighbors.size());
+      this->Counts[i] = kPrime;
+      const bool outlier = kPrime < this->OutlierThreshold;
+      this->Outlier[i] = outlier ? 1 : 0;
+      if (outlier || !this->Move)
+      {
+        y[0] = x[0];
+        y[1] = x[1];
+        y[2] = x[2];
+        continue;
+      }
+      const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, scratch.Weights);
+      const int ranked = std::min(kPrime, window);
+      double acc[3] = { 0.0, 0.0, 0.0 };
+      for (int j = 0; j < ranked; ++j)
+      {
+        const double* p = this->Q + 3 * neighbors[j].Id;
+        const double wj = w.Rank[j];
+        acc[0] += wj * p[0];
+        acc[1] += wj * p[1];
+        acc[2] += wj * p[2];
+      }
+      if (w.Padding > 0.0)
+      {
+        double mean[3] = { 0.0, 0.0, 0.0 };
+        for (const auto& nb : neighbors)
+        {
+          const double* p = this->Q + 3 * nb.Id;
+          mean[0] += p[0];
+          mean[1] += p[1];
+          mean[2] += p[2];
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          acc[c] += w.Padding * (mean[c] / kPrime);
+        }
+      }
+      y[0] = acc[0];
+      y[1] = acc[1];
+      y[2] = acc[2];
+    }
+    this->Progress->Finished(end - begin);
+  }
+
+private:
+  vtkSMPThreadLocal<Scratch> Local;
+};
+
+/// Chunks of about 1/64 of the points, for a live progress bar and even load.
+vtkIdType GrainFor(vtkIdType n)
+{
+  return std::max<vtkIdType>(256, n / 64);
+}
+
+/// Drop the points whose flag is set from the arrays that follow the points.
+void Compact(const std::vector<unsigned char>& drop, std::vector<double>& q,
+  std::vector<vtkIdType>& ids, std::vector<int>& counts)
+{
+  size_t kept = 0;
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    if (drop[i])
+    {
+      continue;
+    }
+    ids[kept] = ids[i];
+    counts[kept] = counts[i];
+    std::copy_n(&q[3 * i], 3, &q[3 * kept]);
+    ++kept;
+  }
+  ids.resize(kept);
+  counts.resize(kept);
+  q.resize(3 * kept);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRBFKNNSmoothFilter::vtkRBFKNNSmoothFilter()
+{
+  vtkNew<vtkKdTreePointLocator> locator;
+  this->SetLocator(locator);
+}
+
+//------------------------------------------------------------------------------
+vtkRBFKNNSmoothFilter::~vtkRBFKNNSmoothFilter()
+{
+  this->SetLocator(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNSmoothFilter::GetMappingMatrixSide(int numberOfNeighbors)
+{
+  return SpiralKernel::MatrixSide(numberOfNeighbors);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkRBFKNNSmoothFilter::GetMTime()
+{
+  vtkMTimeType mtime = this->Superclass::GetMTime();
+  if (this->Locator)
+  {
+    mtime = std::max(mtime, this->Locator->GetMTime());
+  }
+  return mtime;
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNSmoothFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNSmoothFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->ComputedRadius = 0.0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("The input must be a vtkPointSet.");
+    return 0;
+  }
+
+  rbfknn::detail::PointBuffer cloud;
+  rbfknn::detail::GatherFinitePoints(input->GetPoints(), cloud);
+  if (cloud.NumberOfNonFinite > 0)
+  {
+    vtkWarningMacro("Skipping " << cloud.NumberOfNonFinite
+                                << " point(s) with a NaN or infinite coordinate.");
+  }
+  const vtkIdType n = cloud.Size();
+  const int k = this->NumberOfNeighbors;
+  const rbfknn::detail::Frame frame = rbfknn::detail::ComputeFrame(cloud.XYZ);
+  if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
+    !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
+  {
+    vtkErrorMacro("The coordinates are too large to normalize (their variance overflows).");
+    return 0;
+  }
+
+  const int side = SpiralKernel::MatrixSide(k);
+  int kernelSize = std::min(this->KernelSize, side);
+  if (kernelSize % 2 == 0)
+  {
+    --kernelSize;
+  }
+  if (kernelSize != this->KernelSize)
+  {
+    vtkWarningMacro("KernelSize " << this->KernelSize << " must be odd and at most the mapping "
+                                  << "matrix side " << side << " (k = " << k << "); using "
+                                  << kernelSize << ".");
+  }
+
+  std::vector<int> counts(n, static_cast<int>(std::min<vtkIdType>(k, n)));
+  bool aborted = false;
+  if (n > 0 && frame.Scale > 0.0)
+  {
+    rbfknn::detail::RunOnParallelBackend([&]() {
+      std::vector<double>& q = cloud.XYZ;
+      rbfknn::detail::ToFrame(frame, q);
+      const double origin[3] = { 0.0, 0.0, 0.0 };
+      const double radius = this->Radius > 0.0
+        ? this->Radius / frame.Scale
+        : rbfknn::detail::EstimateDensityRadius(
+            q, origin, k, this->InitialRadius, this->RadiusStep);
+      this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
+
+      const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
+      const int passes = std::max(this->NumberOfIterations, 1);
+      std::vector<double> qNext;
+      std::vector<unsigned char> outlier;
+      for (int pass = 0; pass < passes && !aborted; ++pass)
+      {
+        const vtkIdType count = cloud.Size();
+        if (count == 0)
+        {
+          break;
+        }
+        auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
+        auto dataSet = rbfknn::detail::BuildLocator(locator, q);
+        const NeighborSearch search(
+          locator, q.data(), radius, k, rbfknn::detail::MaxAbsCoordinate(q));
+        qNext.resize(q.size());
+        outlier.assign(count, 0);
+
+        SmoothPass work;
+        work.Q = q.data();
+        work.QNext = qNext.data();
+        work.Counts = counts.data();
+        work.Outlier = outlier.data();
+        work.Search = &search;
+        work.Kernel = &kernel;
+        work.OutlierThreshold = this->OutlierThreshold;
+        work.Move = this->NumberOfIterations > 0;
+        rbfknn::detail::PassProgress progress(
+          this, count, static_cast<double>(pass) / passes, 1.0 / passes);
+        work.Progress = &progress;
+        vtkSMPTools::For(
+          0, count, GrainFor(count), [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+        if (this->GetAbortOutput())
+        {
+          aborted = true;
+          break;
+        }
+        q.swap(qNext);
+        if (work.Move && this->RemoveOutliers)
+        {
+          Compact(outlier, q, cloud.Ids, counts);
+        }
+      }
+      // Back to data units.
+      const vtkIdType kept = cloud.Size();
+      vtkSMPTools::For(0, kept, [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            q[3 * i + c] = frame.Center[c] + frame.Scale * q[3 * i + c];
+          }
+        }
+      });
+    });
+  }
+  else if (n > 0)
+  {
+    // All points equal: nothing to smooth, the points pass through.
+    this->ComputedRadius = this->Radius;
+  }
+  if (aborted)
+  {
+    output->Initialize();
+    return 1;
+  }
+
+  // Assemble the output: kept points in input order, vertex cells, kept cells.
+  const vtkIdType kept = cloud.Size();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
+  points->SetNumberOfPoints(kept);
+  vtkDataArray* pointData = points->GetData();
+  vtkSMPTools::For(0, kept, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      pointData->SetTuple(i, &cloud.XYZ[3 * i]);
+    }
+  });
+  output->SetPoints(points);
+  output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
+
+  const vtkIdType numberOfInputPoints = input->GetNumberOfPoints();
+  const vtkIdType removed = numberOfInputPoints - kept;
+  if (vtkPolyData* polyInput = vtkPolyData::SafeDownCast(input))
+  {
+    std::vector<vtkIdType> inputToOutput(numberOfInputPoints, -1);
+    for (vtkIdType i = 0; i < kept; ++i)
+    {
+      inputToOutput[cloud.Ids[i]] = i;
+    }
+    rbfknn::detail::CopyKeptCells(polyInput, inputToOutput, removed, output);
+  }
+
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  if (removed == 0)
+  {
+    outPD->PassData(inPD);
+  }
+  else
+  {
+    vtkNew<vtkIdList> sourceIds;
+    sourceIds->SetNumberOfIds(kept);
+    std::copy(cloud.Ids.begin(), cloud.Ids.end(), sourceIds->GetPointer(0));
+    outPD->CopyAllocate(inPD, kept);
+    outPD->CopyData(inPD, sourceIds, static_cast<vtkIdType>(0));
+  }
+  vtkNew<vtkIntArray> countArray;
+  countArray->SetName("RBFKNNNeighborCount");
+  countArray->SetNumberOfValues(kept);
+  std::copy(counts.begin(), counts.begin() + kept, countArray->GetPointer(0));
+  outPD->AddArray(countArray);
+
+  output->GetFieldData()->PassData(input->GetFieldData());
+  vtkNew<vtkDoubleArray> radiusArray;
+  radiusArray->SetName("RBFKNNRadius");
+  radiusArray->InsertNextValue(this->ComputedRadius);
+  output->GetFieldData()->AddArray(radiusArray);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "KernelSize: " << this->KernelSize << "\n";
+  os << indent << "SigmaScale: " << this->SigmaScale << "\n";
+  os << indent << "InitialRadius: " << this->InitialRadius << "\n";
+  os << indent << "RadiusStep: " << this->RadiusStep << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";
+  os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "Locator: " << this->Locator << "\n";
+  os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
+}

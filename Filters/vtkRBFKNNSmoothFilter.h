@@ -1,0 +1,254 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkRBFKNNSmoothFilter
+ * @brief   denoise a point cloud with the distance RBF k-nearest-neighbour kernel
+ *
+ * vtkRBFKNNSmoothFilter implements the denoising of R. Morales, Y. Wang, Z. Zhang,
+ * "Unstructured Point Cloud Surface Denoising and Decimation Using Distance RBF
+ * K-Nearest Neighbor Kernel" (sections 3.1-3.3), as fixed by the project's
+ * ALGORITHM.md. For each point p_i the filter gathers N_i = NNSearch(p_i, k, r), the
+ * up-to-k points within distance r of p_i (p_i included), nearest first; lays them
+ * into an m x m "mapping matrix" (m the smallest odd integer with m*m >= k) along a
+ * square spiral, nearest in the centre; and replaces p_i with the centre of the
+ * matrix convolved with a normalized g x g Gaussian (g = KernelSize).
+ *
+ * The steps, with the paper's ambiguities resolved (*interpretation* marks a reading
+ * the paper does not force):
+ * 1. Normalization. mu = mean of the points, s = sqrt((sd_x^2 + sd_y^2 + sd_z^2) / 3)
+ *    with population standard deviations; the filter works on q = (p - mu) / s.
+ *    *Interpretation*: one isotropic scale, not one per axis, so the filter commutes
+ *    with translations, rotations and uniform scaling. When s == 0 (all points
+ *    equal) the points are passed through.
+ * 2. Radius, once, on the input of the first iteration. seed = the input point
+ *    nearest to mu (*interpretation* of the paper's NNSearch(p_mean, k, r0): the mean
+ *    snapped onto the cloud, so the radius measures the sampling density on the
+ *    surface); d_k = distance from the seed to its k-th nearest point, the seed
+ *    counted first (the farthest point when N < k); r_min = InitialRadius when
+ *    d_k <= InitialRadius, else the first radius of the arithmetic search
+ *    InitialRadius + j * RadiusStep that reaches d_k. The radius is r = r_min * s in
+ *    data units, or Radius when Radius > 0; GetComputedRadius() and the field data
+ *    array "RBFKNNRadius" report it.
+ * 3. Neighbourhood. N_i = NNSearch(p_i, k, r): distances <= r (inclusive), ties
+ *    broken by increasing point id; k'_i = |N_i|. A point with
+ *    k'_i < OutlierThreshold is an outlier: removed when RemoveOutliers is on,
+ *    otherwise passed through unmoved.
+ * 4. Mapping. N_i fills the m x m matrix (one plane per coordinate) in square-spiral
+ *    order: the centre cell, then ring 1, ring 2, ...; ring j holds 8j cells visited
+ *    clockwise from the cell straight above the centre (row -j, column 0): right
+ *    along the top edge, down the right edge, left along the bottom, up the left
+ *    edge, then right along the top edge back to (row -j, column -1); ring 1 is
+ *    N, NE, E, SE, S, SW, W, NW. *Interpretation* of Remark 1: cells left over when
+ *    k'_i < m*m hold the mean of N_i.
+ * 5. Kernel. G(a, b) = exp(-(a^2 + b^2) / (2 sigma^2)) for a, b in
+ *    [-(g-1)/2, (g-1)/2], sigma = SigmaScale * k'_i / k matrix cells, normalized to
+ *    sum 1 (*interpretation* of Eq. 5's 1/MN: a constant matrix convolves to
+ *    itself). Only the centre of the convolution is needed: p'_i = sum of
+ *    G(a, b) M(centre + a, centre + b). The g x g window covers exactly the first
+ *    g*g spiral cells, so the filter precomputes one weight per distance rank (and
+ *    one for the mean padding) for each k' and never builds the matrix; the tests
+ *    check this against the literal matrix-and-convolution form to 1e-12.
+ *    KernelSize must be odd and at most m: an even value is lowered to the odd one
+ *    below it, a larger one to m (with a warning).
+ * 6. Iterations. Steps 3-5 repeat NumberOfIterations times, each on the previous
+ *    iteration's points, with the locator rebuilt and r kept from step 2. Outliers
+ *    removed in one iteration are gone from the next. NumberOfIterations = 0 moves
+ *    and removes nothing, but still counts the neighbourhoods.
+ *
+ * Input: any vtkPointSet. Points with a NaN or infinite coordinate are skipped with
+ * a warning: they take no part in any step and are left out of the output, like
+ * removed outliers. An input that is not a vtkPointSet is refused by the pipeline
+ * with an error.
+ *
+ * Output (vtkPolyData): the smoothed points in input order, removed points left
+ * out, one vertex cell per point. When the input is a vtkPolyData with lines, polys
+ * or strips, those cells are kept with remapped point ids, and a cell that uses a
+ * removed point is dropped; the input's own vertex cells and all cell data are
+ * replaced by the vertex cells. Point data of the kept points is copied unchanged
+ * (normals are not recomputed). Added arrays: point data "RBFKNNNeighborCount"
+ * (vtkIntArray, k'_i of the last iteration), field data "RBFKNNRadius" (r in data
+ * units). Points are float or double as OutputPointsPrecision says
+ * (DEFAULT_PRECISION: float for float input, double otherwise); all arithmetic is
+ * in double, on the normalized coordinates, so clouds far from the origin keep
+ * their precision.
+ *
+ * Neighbour search goes through the locator (SetLocator, a vtkKdTreePointLocator
+ * by default). The filter builds a locator of the same class on its own
+ * normalized copy of the points, so the one you set is only a prototype and is
+ * never reconfigured; it must answer FindPointsWithinRadius concurrently once
+ * built, as vtkKdTreePointLocator and vtkStaticPointLocator do. The query itself
+ * recomputes every distance in double, so the result does not depend on the
+ * locator's precision.
+ *
+ * @warning
+ * This class is threaded with vtkSMPTools over the points. When VTK's active
+ * backend is the default Sequential one and VTK_SMP_BACKEND_IN_USE is unset (as on
+ * Debian's ParaView), the filter runs on a parallel backend that VTK was built with
+ * (STDThread there), on all cores or VTK_SMP_MAX_THREADS of them; a backend chosen
+ * through the environment or vtkSMPTools::SetBackend() is used as is. Every output
+ * value depends only on its own point's neighbourhood, so the output is
+ * bit-identical for any thread count and backend.
+ *
+ * @sa
+ * vtkGridDecimatePoints vtkPointSmoothingFilter vtkStatisticalOutlierRemoval
+ * vtkKdTreePointLocator
+ */
+#ifndef vtkRBFKNNSmoothFilter_h
+#define vtkRBFKNNSmoothFilter_h
+
+#include "RBFKNNFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkAbstractPointLocator;
+
+class RBFKNNFILTERS_EXPORT vtkRBFKNNSmoothFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRBFKNNSmoothFilter* New();
+  vtkTypeMacro(vtkRBFKNNSmoothFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * k, the size of each neighbourhood, the point itself included. It also sets the
+   * mapping matrix side m (the smallest odd m with m*m >= k). Default 25, at least 1.
+   * A larger k averages over more points and smooths more.
+   */
+  vtkSetClampMacro(NumberOfNeighbors, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  ///@{
+  /**
+   * g, the side of the Gaussian mask in matrix cells: odd, from 1 to m (see the
+   * class documentation for other values). Default 5, range 1 to 99. A larger
+   * mask reaches farther neighbours.
+   */
+  vtkSetClampMacro(KernelSize, int, 1, 99);
+  vtkGetMacro(KernelSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * sigma = SigmaScale * k'/k, in matrix cells. Default 1, range 1e-6 to 1e6. A
+   * larger sigma spreads the weight over farther neighbours and smooths more.
+   */
+  vtkSetClampMacro(SigmaScale, double, 1e-6, 1e6);
+  vtkGetMacro(SigmaScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * r0, the first radius of the radius estimation, in normalized units (data units
+   * divided by the cloud's standard deviation). Default 1e-6, at least 0.
+   */
+  vtkSetClampMacro(InitialRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InitialRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * The step of the arithmetic radius search, in normalized units. Default 0.1,
+   * range 1e-9 and up. A larger step rounds the radius up more coarsely.
+   */
+  vtkSetClampMacro(RadiusStep, double, 1e-9, VTK_DOUBLE_MAX);
+  vtkGetMacro(RadiusStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * A fixed search radius in data units; when > 0 it replaces the estimation.
+   * Default 0 (estimate), at least 0.
+   */
+  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * A point with fewer than this many neighbours within the radius (itself
+   * included) is an outlier. Default 3, at least 0 (0 and 1 flag nothing).
+   */
+  vtkSetClampMacro(OutlierThreshold, int, 0, VTK_INT_MAX);
+  vtkGetMacro(OutlierThreshold, int);
+  ///@}
+
+  ///@{
+  /**
+   * Drop outliers from the output (on, the default) or pass them through unmoved.
+   */
+  vtkSetMacro(RemoveOutliers, bool);
+  vtkGetMacro(RemoveOutliers, bool);
+  vtkBooleanMacro(RemoveOutliers, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How many times steps 3-5 run, each on the previous result. Default 1 (the
+   * paper's figures use 4), range 0 to 1000.
+   */
+  vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * The output points' precision: vtkAlgorithm::SINGLE_PRECISION,
+   * DOUBLE_PRECISION or DEFAULT_PRECISION (the default: float for float input,
+   * double otherwise).
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * The locator whose class answers the neighbour queries. Default a
+   * vtkKdTreePointLocator. The filter builds its own instance of this class on
+   * its normalized points and leaves the one given here untouched.
+   */
+  void SetLocator(vtkAbstractPointLocator* locator);
+  vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
+  ///@}
+
+  /**
+   * The search radius of the last execution, in data units (also in the output's
+   * field data "RBFKNNRadius"). 0 before the first execution.
+   */
+  double GetComputedRadius() const { return this->ComputedRadius; }
+
+  /**
+   * The side m of the mapping matrix for k neighbours: the smallest odd m with
+   * m*m >= k.
+   */
+  static int GetMappingMatrixSide(int numberOfNeighbors);
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkRBFKNNSmoothFilter();
+  ~vtkRBFKNNSmoothFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkRBFKNNSmoothFilter(const vtkRBFKNNSmoothFilter&) = delete;
+  void operator=(const vtkRBFKNNSmoothFilter&) = delete;
+
+  int NumberOfNeighbors = 25;
+  int KernelSize = 5;
+  double SigmaScale = 1.0;
+  double InitialRadius = 1e-6;
+  double RadiusStep = 0.1;
+  double Radius = 0.0;
+  int OutlierThreshold = 3;
+  bool RemoveOutliers = true;
+  int NumberOfIterations = 1;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+  vtkAbstractPointLocator* Locator = nullptr;
+
+  double ComputedRadius = 0.0;
+};
+
+#endif

@@ -1,0 +1,6 @@
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+add_subdirectory(Cxx)
+if (RBFKNN_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()

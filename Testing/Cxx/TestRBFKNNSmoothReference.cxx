@@ -1,0 +1,391 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The filter against a literal, test-only implementation of ALGORITHM.md: brute-force
+// NNSearch, the m x m x 3 mapping matrix filled by walking the spiral, and the
+// normalized g x g Gaussian mask applied to it. Agreement to 1e-12 relative.
+#include "vtkRBFKNNSmoothFilter.h"
+
+#include "rbfknnTestHelpers.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace
+{
+using rbfknn_test::Point;
+
+struct Params
+{
+  int K = 25;
+  int KernelSize = 5;
+  double SigmaScale = 1.0;
+  double InitialRadius = 1e-6;
+  double RadiusStep = 0.1;
+  double Radius = 0.0;
+  int OutlierThreshold = 3;
+  bool RemoveOutliers = true;
+  int Iterations = 1;
+};
+
+struct Result
+{
+  std::vector<Point> Points;
+  std::vector<int> Counts;
+  double Radius = 0.0;
+};
+
+double Dist2(const Point& a, const Point& b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/// NNSearch(x, k, r) by brute force: indices sorted by (distance, index), within r.
+std::vector<int> BruteNNSearch(const std::vector<Point>& pts, const Point& x, int k, double r)
+{
+  std::vector<int> order(pts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double da = Dist2(pts[a], x), db = Dist2(pts[b], x);
+    return da < db || (da == db && a < b);
+  });
+  std::vector<int> result;
+  for (int id : order)
+  {
+    if (static_cast<int>(result.size()) == k || Dist2(pts[id], x) > r * r)
+    {
+      break;
+    }
+    result.push_back(id);
+  }
+  return result;
+}
+
+/// The cells of an m x m matrix in the spiral order of ALGORITHM.md, found by walking:
+/// from the centre, each ring starts straight above it and goes clockwise.
+std::vector<std::pair<int, int>> WalkSpiral(int m)
+{
+  const int c = m / 2;
+  std::vector<std::pair<int, int>> cells{ { c, c } };
+  for (int r = 1; r <= c; ++r)
+  {
+    int row = c - r, col = c;
+    cells.emplace_back(row, col);
+    const int moves[5][3] = {
+      { 0, 1, r },         // right along the top edge to the corner
+      { 1, 0, 2 * r },     // down the right edge
+      { 0, -1, 2 * r },    // left along the bottom
+      { -1, 0, 2 * r },    // up the left edge
+      { 0, 1, r - 1 },     // right along the top, back to (row -r, col -1)
+    };
+    for (const auto& mv : moves)
+    {
+      for (int s = 0; s < mv[2]; ++s)
+      {
+        row += mv[0];
+        col += mv[1];
+        cells.emplace_back(row, col);
+      }
+    }
+  }
+  return cells;
+}
+
+Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
+{
+  Result res;
+  const size_t n = input.size();
+  // Step 1: normalization with one isotropic scale.
+  Point mu{ 0, 0, 0 };
+  for (const auto& p : input)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      mu[c] += p[c] / n;
+    }
+  }
+  double var[3] = { 0, 0, 0 };
+  for (const auto& p : input)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      var[c] += (p[c] - mu[c]) * (p[c] - mu[c]) / n;
+    }
+  }
+  const double s = std::sqrt((var[0] + var[1] + var[2]) / 3.0);
+  std::vector<Point> q(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      q[i][c] = (input[i][c] - mu[c]) / s;
+    }
+  }
+  // Step 2: the radius search r0, r0 + step, ... from the point nearest to the mean,
+  // until its ball holds min(k, N) points.
+  double r;
+  if (prm.Radius > 0)
+  {
+    r = prm.Radius / s;
+  }
+  else
+  {
+    int seed = 0;
+    for (size_t i = 1; i < n; ++i)
+    {
+      if (Dist2(input[i], mu) < Dist2(input[seed], mu))
+      {
+        seed = static_cast<int>(i);
+      }
+    }
+    const size_t want = std::min<size_t>(prm.K, n);
+    for (long j = 0;; ++j)
+    {
+      r = prm.InitialRadius + j * prm.RadiusStep;
+      size_t inside = 0;
+      for (const auto& p : q)
+      {
+        inside += std::sqrt(Dist2(p, q[seed])) <= r ? 1 : 0;
+      }
+      if (inside >= want)
+      {
+        break;
+      }
+    }
+  }
+  res.Radius = r * s;
+
+  const int m = vtkRBFKNNSmoothFilter::GetMappingMatrixSide(prm.K);
+  const auto spiral = WalkSpiral(m);
+  std::vector<int> ids(n);
+  std::iota(ids.begin(), ids.end(), 0);
+  std::vector<int> counts(n, 0);
+  for (int it = 0; it < prm.Iterations; ++it)
+  {
+    std::vector<Point> next(q.size());
+    std::vector<bool> outlier(q.size(), false);
+    for (size_t i = 0; i < q.size(); ++i)
+    {
+      const auto nb = BruteNNSearch(q, q[i], prm.K, r);
+      const int kp = static_cast<int>(nb.size());
+      counts[i] = kp;
+      if (kp < prm.OutlierThreshold)
+      {
+        outlier[i] = true;
+        next[i] = q[i];
+        continue;
+      }
+      // Step 4: the matrix, one plane per coordinate, padded with the mean.
+      Point mean{ 0, 0, 0 };
+      for (int id : nb)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          mean[c] += q[id][c];
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        mean[c] /= kp;
+      }
+      std::vector<std::vector<Point>> M(m, std::vector<Point>(m, mean));
+      for (int j = 0; j < kp; ++j)
+      {
+        M[spiral[j].first][spiral[j].second] = q[nb[j]];
+      }
+      // Step 5: the normalized Gaussian mask, and the centre of M (*) G.
+      const int g = prm.KernelSize, h = g / 2, c0 = m / 2;
+      const double sigma = prm.SigmaScale * kp / prm.K;
+      std::vector<std::vector<double>> G(g, std::vector<double>(g));
+      double total = 0;
+      for (int a = -h; a <= h; ++a)
+      {
+        for (int b = -h; b <= h; ++b)
+        {
+          G[a + h][b + h] = std::exp(-(a * a + b * b) / (2 * sigma * sigma));
+          total += G[a + h][b + h];
+        }
+      }
+      Point out{ 0, 0, 0 };
+      for (int a = -h; a <= h; ++a)
+      {
+        for (int b = -h; b <= h; ++b)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            out[c] += G[a + h][b + h] / total * M[c0 + a][c0 + b][c];
+          }
+        }
+      }
+      next[i] = out;
+    }
+    // Step 6: outliers leave the cloud before the next iteration.
+    std::vector<Point> kept;
+    std::vector<int> keptIds, keptCounts;
+    for (size_t i = 0; i < q.size(); ++i)
+    {
+      if (outlier[i] && prm.RemoveOutliers)
+      {
+        continue;
+      }
+      kept.push_back(next[i]);
+      keptIds.push_back(ids[i]);
+      keptCounts.push_back(counts[i]);
+    }
+    q.swap(kept);
+    ids.swap(keptIds);
+    counts.swap(keptCounts);
+  }
+  for (auto& p : q)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      p[c] = mu[c] + s * p[c];
+    }
+  }
+  res.Points = q;
+  res.Counts = counts;
+  return res;
+}
+
+/// A dense blob, a sparse halo where k' < k, a few isolated points, and duplicates.
+std::vector<Point> MixedCloud(unsigned seed)
+{
+  auto pts = rbfknn_test::NoisySphere(300, 1.0, 0.02, seed);
+  auto halo = rbfknn_test::UniformBox(40, -4.0, 4.0, seed + 1);
+  pts.insert(pts.end(), halo.begin(), halo.end());
+  pts.push_back({ 9.0, 9.0, 9.0 });
+  pts.push_back({ -9.0, 8.0, 0.0 });
+  pts.push_back({ -9.0, 8.01, 0.0 });
+  for (int d = 0; d < 20; ++d)
+  {
+    pts.push_back(pts[7]); // one point 21 times: ties broken by id
+  }
+  return pts;
+}
+
+int Compare(const std::string& name, const std::vector<Point>& pts, const Params& prm)
+{
+  const Result ref = ReferenceSmooth(pts, prm);
+  vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetNumberOfNeighbors(prm.K);
+  filter->SetKernelSize(prm.KernelSize);
+  filter->SetSigmaScale(prm.SigmaScale);
+  filter->SetInitialRadius(prm.InitialRadius);
+  filter->SetRadiusStep(prm.RadiusStep);
+  filter->SetRadius(prm.Radius);
+  filter->SetOutlierThreshold(prm.OutlierThreshold);
+  filter->SetRemoveOutliers(prm.RemoveOutliers);
+  filter->SetNumberOfIterations(prm.Iterations);
+  auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
+  const auto got = rbfknn_test::GetPoints(out);
+  double scale = 0;
+  for (const auto& p : ref.Points)
+  {
+    scale = std::max({ scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2]) });
+  }
+  const double diff = rbfknn_test::MaxDifference(got, ref.Points);
+  auto* counts = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("RBFKNNNeighborCount"));
+  auto* radius = out->GetFieldData()->GetArray("RBFKNNRadius");
+  bool countsOk = counts && counts->GetNumberOfValues() == static_cast<vtkIdType>(ref.Counts.size());
+  for (size_t i = 0; countsOk && i < ref.Counts.size(); ++i)
+  {
+    countsOk = counts->GetValue(static_cast<vtkIdType>(i)) == ref.Counts[i];
+  }
+  const bool radiusOk =
+    radius && std::abs(radius->GetTuple1(0) - ref.Radius) <= 1e-12 * std::max(1.0, ref.Radius);
+  std::printf("%-28s k=%2d g=%d it=%d: %4zu -> %4zu points (ref %4zu), max diff %.3g, "
+              "radius %.6g (ref %.6g)\n",
+    name.c_str(), prm.K, prm.KernelSize, prm.Iterations, pts.size(), got.size(), ref.Points.size(),
+    diff, radius ? radius->GetTuple1(0) : -1.0, ref.Radius);
+  if (!(diff <= 1e-12 * std::max(1.0, scale)) || !countsOk || !radiusOk)
+  {
+    std::fprintf(stderr, "  MISMATCH (points %s, counts %s, radius %s)\n",
+      diff <= 1e-12 * std::max(1.0, scale) ? "ok" : "differ", countsOk ? "ok" : "differ",
+      radiusOk ? "ok" : "differs");
+    return 1;
+  }
+  return 0;
+}
+} // namespace
+
+int TestRBFKNNSmoothReference(int, char*[])
+{
+  int failures = 0;
+  const auto sphere = rbfknn_test::NoisySphere(400, 2.0, 0.03, 11);
+  const auto box = rbfknn_test::UniformBox(300, -1.0, 3.0, 12);
+  const auto mixed = MixedCloud(13);
+  const auto few = rbfknn_test::UniformBox(10, 0.0, 1.0, 14); // N < k
+
+  struct Case
+  {
+    const char* Name;
+    const std::vector<Point>* Cloud;
+    Params P;
+  };
+  std::vector<Case> cases;
+  for (int k : { 9, 10, 25, 49 })
+  {
+    for (int g : { 3, 5, 7 })
+    {
+      if (g > vtkRBFKNNSmoothFilter::GetMappingMatrixSide(k))
+      {
+        continue;
+      }
+      for (int it : { 1, 4 })
+      {
+        Params p;
+        p.K = k;
+        p.KernelSize = g;
+        p.Iterations = it;
+        cases.push_back({ "sphere", &sphere, p });
+        cases.push_back({ "mixed density + duplicates", &mixed, p });
+      }
+    }
+  }
+  Params p;
+  cases.push_back({ "box", &box, p });
+  p.SigmaScale = 0.4;
+  cases.push_back({ "box, SigmaScale 0.4", &box, p });
+  p.SigmaScale = 3.0;
+  p.Iterations = 2;
+  cases.push_back({ "box, SigmaScale 3", &box, p });
+  Params fixed;
+  fixed.Radius = 0.35;
+  fixed.Iterations = 3;
+  cases.push_back({ "mixed, fixed radius", &mixed, fixed });
+  Params keep;
+  keep.RemoveOutliers = false;
+  keep.Iterations = 4;
+  keep.OutlierThreshold = 6;
+  cases.push_back({ "mixed, outliers kept", &mixed, keep });
+  Params coarse;
+  coarse.RadiusStep = 0.5;
+  coarse.InitialRadius = 0.2;
+  cases.push_back({ "mixed, coarse radius step", &mixed, coarse });
+  Params small;
+  small.OutlierThreshold = 2;
+  cases.push_back({ "N < k", &few, small });
+  small.K = 3;
+  small.KernelSize = 1;
+  cases.push_back({ "N < k, g = 1", &few, small });
+
+  for (const auto& c : cases)
+  {
+    failures += Compare(c.Name, *c.Cloud, c.P);
+  }
+  std::printf("%d of %zu cases agree with the literal reference\n",
+    static_cast<int>(cases.size()) - failures, cases.size());
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

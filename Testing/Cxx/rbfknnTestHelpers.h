@@ -1,0 +1,131 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * Small helpers the C++ tests share: deterministic clouds, running a filter,
+ * comparing point sets, and a check macro that reports file and line.
+ */
+#ifndef rbfknnTestHelpers_h
+#define rbfknnTestHelpers_h
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <vector>
+
+#define RBFKNN_CHECK(cond)                                                                         \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);               \
+      return EXIT_FAILURE;                                                                         \
+    }                                                                                              \
+  } while (false)
+
+namespace rbfknn_test
+{
+using Point = std::array<double, 3>;
+
+/// A vtkPolyData holding `pts` (double, or float when `asFloat`) and one vertex per point.
+inline vtkSmartPointer<vtkPolyData> MakeCloud(const std::vector<Point>& pts, bool asFloat = false)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataType(asFloat ? VTK_FLOAT : VTK_DOUBLE);
+  points->SetNumberOfPoints(static_cast<vtkIdType>(pts.size()));
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(pts.size()); ++i)
+  {
+    points->SetPoint(i, pts[i].data());
+    verts->InsertNextCell(1, &i);
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  cloud->SetVerts(verts);
+  return cloud;
+}
+
+/// The points of a data set, in double.
+inline std::vector<Point> GetPoints(vtkPointSet* data)
+{
+  std::vector<Point> pts(data && data->GetPoints() ? data->GetNumberOfPoints() : 0);
+  for (size_t i = 0; i < pts.size(); ++i)
+  {
+    data->GetPoint(static_cast<vtkIdType>(i), pts[i].data());
+  }
+  return pts;
+}
+
+/// `n` points on the unit sphere (radius `radius`, centre 0) with Gaussian noise `sigma`.
+inline std::vector<Point> NoisySphere(int n, double radius, double sigma, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<Point> pts(n);
+  for (auto& p : pts)
+  {
+    double d[3] = { gauss(rng), gauss(rng), gauss(rng) };
+    const double len = vtkMath::Norm(d);
+    const double r = radius + sigma * gauss(rng);
+    p = { r * d[0] / len, r * d[1] / len, r * d[2] / len };
+  }
+  return pts;
+}
+
+/// `n` points uniform in the box [lo, hi]^3.
+inline std::vector<Point> UniformBox(int n, double lo, double hi, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<Point> pts(n);
+  for (auto& p : pts)
+  {
+    p = { u(rng), u(rng), u(rng) };
+  }
+  return pts;
+}
+
+/// Largest coordinate difference between two equally long point lists, or +inf.
+inline double MaxDifference(const std::vector<Point>& a, const std::vector<Point>& b)
+{
+  if (a.size() != b.size())
+  {
+    return HUGE_VAL;
+  }
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::abs(a[i][c] - b[i][c]));
+    }
+  }
+  return worst;
+}
+
+/// Run `filter` on `input` and return its polydata output.
+inline vtkSmartPointer<vtkPolyData> Run(vtkAlgorithm* filter, vtkDataObject* input)
+{
+  filter->SetInputDataObject(0, input);
+  filter->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(filter->GetOutputDataObject(0));
+  return out;
+}
+
+} // namespace rbfknn_test
+
+#endif
