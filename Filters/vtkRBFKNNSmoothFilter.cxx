@@ -45,6 +45,7 @@ public:
   double* QNext = nullptr;        // their smoothed positions
   int* Counts = nullptr;          // k'_i
   unsigned char* Outlier = nullptr;
+  unsigned char* Moved = nullptr; // set for each point this pass moves
   const NeighborSearch* Search = nullptr;
   const SpiralKernel* Kernel = nullptr;
   int OutlierThreshold = 0;
@@ -82,6 +83,7 @@ public:
         y[2] = x[2];
         continue;
       }
+      this->Moved[i] = 1;
       const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, scratch.Weights);
       const int ranked = std::min(kPrime, window);
       double acc[3] = { 0.0, 0.0, 0.0 };
@@ -127,7 +129,7 @@ vtkIdType GrainFor(vtkIdType n)
 
 /// Drop the points whose flag is set from the arrays that follow the points.
 void Compact(const std::vector<unsigned char>& drop, std::vector<double>& q,
-  std::vector<vtkIdType>& ids, std::vector<int>& counts)
+  std::vector<vtkIdType>& ids, std::vector<int>& counts, std::vector<unsigned char>& moved)
 {
   size_t kept = 0;
   for (size_t i = 0; i < ids.size(); ++i)
@@ -138,11 +140,13 @@ void Compact(const std::vector<unsigned char>& drop, std::vector<double>& q,
     }
     ids[kept] = ids[i];
     counts[kept] = counts[i];
+    moved[kept] = moved[i];
     std::copy_n(&q[3 * i], 3, &q[3 * kept]);
     ++kept;
   }
   ids.resize(kept);
   counts.resize(kept);
+  moved.resize(kept);
   q.resize(3 * kept);
 }
 } // namespace
@@ -228,6 +232,9 @@ int vtkRBFKNNSmoothFilter::RequestData(
   }
 
   std::vector<int> counts(n, static_cast<int>(std::min<vtkIdType>(k, n)));
+  // Points that no pass moved (outliers kept, zero iterations, all points equal) are
+  // written back from the input, bit for bit.
+  std::vector<unsigned char> moved(n, 0);
   bool aborted = false;
   if (n > 0 && frame.Scale > 0.0)
   {
@@ -264,6 +271,7 @@ int vtkRBFKNNSmoothFilter::RequestData(
         work.QNext = qNext.data();
         work.Counts = counts.data();
         work.Outlier = outlier.data();
+        work.Moved = moved.data();
         work.Search = &search;
         work.Kernel = &kernel;
         work.OutlierThreshold = this->OutlierThreshold;
@@ -281,7 +289,7 @@ int vtkRBFKNNSmoothFilter::RequestData(
         q.swap(qNext);
         if (work.Move && this->RemoveOutliers)
         {
-          Compact(outlier, q, cloud.Ids, counts);
+          Compact(outlier, q, cloud.Ids, counts, moved);
         }
       }
       // Back to data units.
@@ -314,12 +322,18 @@ int vtkRBFKNNSmoothFilter::RequestData(
   points->SetDataType(rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
   points->SetNumberOfPoints(kept);
   vtkDataArray* pointData = points->GetData();
-  vtkSMPTools::For(0, kept, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
+  vtkPoints* inPoints = input->GetPoints();
+  for (vtkIdType i = 0; i < kept; ++i)
+  {
+    if (moved[i])
     {
       pointData->SetTuple(i, &cloud.XYZ[3 * i]);
     }
-  });
+    else
+    {
+      pointData->SetTuple(i, inPoints->GetPoint(cloud.Ids[i]));
+    }
+  }
   output->SetPoints(points);
   output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
 

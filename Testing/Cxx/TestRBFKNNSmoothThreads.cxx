@@ -1,0 +1,97 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Bit-identical output for 1, 2 and 4 threads and for the automatic backend switch;
+// the switch itself: a parallel backend only where Sequential was not chosen, all
+// cores or VTK_SMP_MAX_THREADS of them.
+#include "vtkRBFKNNSmoothFilter.h"
+
+#include "rbfknnSMPScope.h"
+#include "rbfknnTestHelpers.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+
+namespace
+{
+std::vector<double> Bits(vtkPolyData* out)
+{
+  auto* data = vtkDoubleArray::SafeDownCast(out->GetPoints()->GetData());
+  std::vector<double> v(data->GetPointer(0), data->GetPointer(0) + 3 * out->GetNumberOfPoints());
+  auto* counts = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("RBFKNNNeighborCount"));
+  for (vtkIdType i = 0; i < counts->GetNumberOfValues(); ++i)
+  {
+    v.push_back(counts->GetValue(i));
+  }
+  return v;
+}
+
+int ExpectedThreads()
+{
+  const char* env = std::getenv("VTK_SMP_MAX_THREADS");
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  return env ? std::min(std::atoi(env), cores) : cores;
+}
+} // namespace
+
+int TestRBFKNNSmoothThreads(int, char*[])
+{
+  auto pts = rbfknn_test::NoisySphere(20000, 1.0, 0.02, 31);
+  auto halo = rbfknn_test::UniformBox(300, -3.0, 3.0, 32); // outliers, removed
+  pts.insert(pts.end(), halo.begin(), halo.end());
+  auto cloud = rbfknn_test::MakeCloud(pts);
+  vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetNumberOfIterations(2);
+
+  const bool haveSTDThread = vtkSMPTools::SetBackend("STDThread");
+  RBFKNN_CHECK(haveSTDThread);
+  std::vector<double> reference;
+  for (int threads : { 1, 2, 4 })
+  {
+    vtkSMPTools::Initialize(threads);
+    RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr); // chosen: kept
+    filter->Modified();
+    const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+    std::printf("STDThread, %d thread(s): %zu values\n", threads, bits.size());
+    if (reference.empty())
+    {
+      reference = bits;
+    }
+    RBFKNN_CHECK(bits.size() == reference.size());
+    RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
+  }
+
+  // Sequential, as Debian's VTK defaults to: the filter switches to a parallel backend
+  // for its own work, and the result is still the same bits.
+  vtkSMPTools::SetBackend("Sequential");
+  vtkSMPTools::Initialize(0);
+  const char* chosen = rbfknn::detail::ParallelBackendToUse();
+  RBFKNN_CHECK(chosen != nullptr);
+  std::string inside;
+  int threadsInside = 0;
+  rbfknn::detail::RunOnParallelBackend([&]() {
+    inside = vtkSMPTools::GetBackend();
+    threadsInside = vtkSMPTools::GetEstimatedNumberOfThreads();
+  });
+  std::printf("Sequential active: ran on %s with %d thread(s), expected %d\n", inside.c_str(),
+    threadsInside, ExpectedThreads());
+  RBFKNN_CHECK(inside == chosen);
+  RBFKNN_CHECK(threadsInside == ExpectedThreads());
+  RBFKNN_CHECK(std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0); // restored
+  filter->Modified();
+  const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+  RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
+
+  // A backend named in the environment is the user's choice, Sequential included.
+  setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 1);
+  RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr);
+  unsetenv("VTK_SMP_BACKEND_IN_USE");
+  return EXIT_SUCCESS;
+}
