@@ -39,6 +39,11 @@ foreach (test IN LISTS rbfknn_cxx_tests)
   add_test(NAME "RBFKNN::${test}" COMMAND RBFKNNCxxTests ${test})
   set_tests_properties("RBFKNN::${test}" PROPERTIES LABELS "RBFKNN;cxx")
 endforeach ()
+# The automatic backend switch must honour VTK_SMP_MAX_THREADS.
+add_test(NAME "RBFKNN::TestRBFKNNSmoothThreads-MaxThreads1"
+  COMMAND RBFKNNCxxTests TestRBFKNNSmoothThreads)
+set_tests_properties("RBFKNN::TestRBFKNNSmoothThreads-MaxThreads1" PROPERTIES
+  LABELS "RBFKNN;cxx" ENVIRONMENT "VTK_SMP_MAX_THREADS=1")
 foreach (test IN LISTS rbfknn_image_tests)
   add_test(NAME "RBFKNN::${test}" COMMAND RBFKNNCxxTests ${test}
     -D "${PROJECT_SOURCE_DIR}/Data"

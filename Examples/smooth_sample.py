@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Smooth a point cloud with vtkRBFKNNSmoothFilter and picture it before and after.
+
+Reads a .vtp, .vtk or .ply point set, runs the filter (4 iterations by default, as in
+the paper's figures), and writes into --output-dir:
+
+  <name>_smoothed.vtp       the smoothed cloud (XML Binary inline mode, which
+                            Debian 12's VTK can read back; appended mode it cannot)
+  <name>_before_after.png   the input (left) and the result (right), side by side
+
+Run with Debian's /usr/bin/python3, pvpython or pvbatch, with the build tree's
+package on PYTHONPATH (`. Scripts/env.sh`); rendering needs a display (xvfb-run -a).
+"""
+import argparse
+import os
+import sys
+import time
+
+from vtkmodules.vtkFiltersCore import vtkElevationFilter
+from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
+                                         vtkRenderWindow, vtkWindowToImageFilter)
+from vtkmodules.vtkIOImage import vtkPNGWriter
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL factories)
+
+from rbfknn import vtkRBFKNNSmoothFilter
+
+
+def read_points(path):
+    """Read a point set; exits with a message when there is nothing to read."""
+    ext = os.path.splitext(path)[1].lower()
+    readers = {".vtp": vtkXMLPolyDataReader, ".ply": vtkPLYReader, ".vtk": vtkPolyDataReader}
+    if ext not in readers:
+        sys.exit(f"smooth_sample: {path}: unsupported extension (use .vtp, .ply or .vtk)")
+    if not os.path.isfile(path):
+        sys.exit(f"smooth_sample: {path}: no such file")
+    reader = readers[ext]()
+    reader.SetFileName(path)
+    reader.Update()
+    cloud = reader.GetOutput()
+    if cloud.GetNumberOfPoints() == 0:
+        sys.exit(f"smooth_sample: {path}: no points")
+    return cloud
+
+
+def render_side_by_side(left, right, png_path, size=(1200, 600)):
+    """Both clouds as points coloured by height, under the same side-on camera."""
+    window = vtkRenderWindow()
+    window.SetSize(*size)
+    window.SetMultiSamples(0)
+    window.SetOffScreenRendering(1)
+    bounds = left.GetBounds()
+    cameras = []
+    for index, cloud in enumerate((left, right)):
+        height = vtkElevationFilter()
+        height.SetInputData(cloud)
+        height.SetLowPoint(0.0, bounds[2], 0.0)
+        height.SetHighPoint(0.0, bounds[3], 0.0)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(height.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetRepresentationToPoints()
+        actor.GetProperty().SetPointSize(2)
+        renderer = vtkRenderer()
+        renderer.SetViewport(0.5 * index, 0.0, 0.5 * index + 0.5, 1.0)
+        renderer.SetBackground(0.1, 0.1, 0.15)
+        renderer.AddActor(actor)
+        window.AddRenderer(renderer)
+        cameras.append(renderer)
+    # Look across the cloud's longest horizontal axis from the side, where noise
+    # along a scanner's rays shows as fuzz.
+    first = cameras[0]
+    first.ResetCamera()
+    camera = first.GetActiveCamera()
+    camera.Azimuth(-70)
+    camera.Zoom(1.3)
+    first.ResetCameraClippingRange()
+    cameras[1].SetActiveCamera(camera)
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(png_path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--input", required=True, help="input point set (.vtp, .ply, .vtk)")
+    parser.add_argument("--output-dir", default="results", help="where results go")
+    parser.add_argument("--iterations", type=int, default=4, help="NumberOfIterations (4)")
+    parser.add_argument("--neighbors", type=int, default=25, help="NumberOfNeighbors (25)")
+    parser.add_argument("--kernel-size", type=int, default=5, help="KernelSize (5)")
+    parser.add_argument("--no-picture", action="store_true", help="skip the PNG")
+    args = parser.parse_args(argv)
+
+    cloud = read_points(args.input)
+    smooth = vtkRBFKNNSmoothFilter()
+    smooth.SetInputData(cloud)
+    smooth.SetNumberOfIterations(args.iterations)
+    smooth.SetNumberOfNeighbors(args.neighbors)
+    smooth.SetKernelSize(args.kernel_size)
+    start = time.perf_counter()
+    smooth.Update()
+    seconds = time.perf_counter() - start
+    result = smooth.GetOutput()
+
+    os.makedirs(args.output_dir, exist_ok=True)
+    name = os.path.splitext(os.path.basename(args.input))[0]
+    vtp_path = os.path.join(args.output_dir, f"{name}_smoothed.vtp")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(vtp_path)
+    writer.SetInputData(result)
+    writer.SetDataModeToBinary()
+    if not writer.Write():
+        sys.exit(f"smooth_sample: could not write {vtp_path}")
+    print(f"input       {args.input}: {cloud.GetNumberOfPoints()} points")
+    print(f"smoothed    {result.GetNumberOfPoints()} points "
+          f"({cloud.GetNumberOfPoints() - result.GetNumberOfPoints()} outliers removed), "
+          f"{args.iterations} iteration(s), radius {smooth.GetComputedRadius():.6g}, "
+          f"{seconds * 1e3:.0f} ms")
+    print(f"wrote       {vtp_path}")
+    if not args.no_picture:
+        png_path = os.path.join(args.output_dir, f"{name}_before_after.png")
+        render_side_by_side(cloud, result, png_path)
+        print(f"wrote       {png_path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,57 @@
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""The Python package: `from rbfknn import vtkRBFKNNSmoothFilter` works in the
+interpreter running this test (Debian's /usr/bin/python3, pvpython or pvbatch), the
+defaults are those of ALGORITHM.md, and the filter runs in a VTK pipeline."""
+import math
+import random
+import sys
+
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+from rbfknn import vtkRBFKNNSmoothFilter
+
+
+def check(condition, what):
+    if not condition:
+        print(f"FAILED: {what}")
+        sys.exit(1)
+
+
+def main():
+    f = vtkRBFKNNSmoothFilter()
+    defaults = {
+        "NumberOfNeighbors": 25, "KernelSize": 5, "SigmaScale": 1.0, "InitialRadius": 1e-6,
+        "RadiusStep": 0.1, "Radius": 0.0, "OutlierThreshold": 3, "RemoveOutliers": True,
+        "NumberOfIterations": 1, "OutputPointsPrecision": 2,
+    }
+    for name, value in defaults.items():
+        got = getattr(f, "Get" + name)()
+        check(got == value, f"{name} default {got} != {value}")
+    check(f.GetLocator().GetClassName() == "vtkKdTreePointLocator", "default locator")
+
+    rng = random.Random(5)
+    points = vtkPoints()
+    for _ in range(2000):
+        x, y, z = (rng.gauss(0, 1) for _ in range(3))
+        r = math.sqrt(x * x + y * y + z * z)
+        points.InsertNextPoint(x / r, y / r, z / r)
+    points.InsertNextPoint(10, 10, 10)  # an isolated point: an outlier
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    f.SetInputData(cloud)
+    f.SetNumberOfIterations(2)
+    f.Update()
+    out = f.GetOutput()
+    check(out.GetNumberOfPoints() == 2000, f"{out.GetNumberOfPoints()} points, expected 2000")
+    check(out.GetNumberOfVerts() == 2000, "one vertex cell per point")
+    check(out.GetPointData().GetArray("RBFKNNNeighborCount") is not None, "neighbour counts")
+    radius = out.GetFieldData().GetArray("RBFKNNRadius").GetValue(0)
+    check(abs(radius - f.GetComputedRadius()) < 1e-15 and radius > 0, "RBFKNNRadius")
+    print(f"rbfknn from {sys.executable}: {out.GetNumberOfPoints()} points, radius {radius:.4g}")
+    print("1 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
