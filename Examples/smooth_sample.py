@@ -127,7 +127,9 @@ def main(argv=None):
           f"{args.iterations} iteration(s), radius {smooth.GetComputedRadius():.6g}, "
           f"{seconds * 1e3:.0f} ms")
     print(f"wrote       {vtp_path}")
-    if not args.no_picture:
+    if not args.no_picture and not os.environ.get("DISPLAY"):
+        print("no X display: no picture (run under xvfb-run -a, or pass --no-picture)")
+    elif not args.no_picture:
         png_path = os.path.join(args.output_dir, f"{name}_before_after.png")
         render_side_by_side(cloud, result, png_path)
         print(f"wrote       {png_path}")

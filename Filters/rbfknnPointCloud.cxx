@@ -111,15 +111,17 @@ void ToFrame(const Frame& frame, std::vector<double>& xyz)
   const double inv = 1.0 / frame.Scale;
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   double* q = xyz.data();
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      for (int c = 0; c < 3; ++c)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        q[3 * i + c] = (q[3 * i + c] - frame.Center[c]) * inv;
+        for (int c = 0; c < 3; ++c)
+        {
+          q[3 * i + c] = (q[3 * i + c] - frame.Center[c]) * inv;
+        }
       }
-    }
-  });
+    });
 }
 
 double MaxAbsCoordinate(const std::vector<double>& xyz)
@@ -140,7 +142,8 @@ double EstimateDensityRadius(
   {
     return r0;
   }
-  auto dist2 = [&](size_t i, const double x[3]) {
+  auto dist2 = [&](size_t i, const double x[3])
+  {
     const double dx = xyz[3 * i] - x[0];
     const double dy = xyz[3 * i + 1] - x[1];
     const double dz = xyz[3 * i + 2] - x[2];
@@ -173,7 +176,8 @@ double EstimateDensityRadius(
   return r0 + step * std::ceil((dk - r0) / step);
 }
 
-vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, std::vector<double>& xyz)
+vtkSmartPointer<vtkPolyData> BuildLocator(
+  vtkAbstractPointLocator* locator, std::vector<double>& xyz)
 {
   vtkNew<vtkDoubleArray> data;
   data->SetNumberOfComponents(3);

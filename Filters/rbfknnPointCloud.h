@@ -28,8 +28,8 @@ namespace detail
 /// A cloud's points in double, with the input ids they came from.
 struct PointBuffer
 {
-  std::vector<double> XYZ;       ///< 3 values a point
-  std::vector<vtkIdType> Ids;    ///< input point id of each point
+  std::vector<double> XYZ;         ///< 3 values a point
+  std::vector<vtkIdType> Ids;      ///< input point id of each point
   vtkIdType NumberOfNonFinite = 0; ///< input points skipped for a NaN or Inf coordinate
 
   vtkIdType Size() const { return static_cast<vtkIdType>(this->Ids.size()); }
@@ -70,7 +70,8 @@ double EstimateDensityRadius(
  * vtkPolyData that references the buffer without copying; the returned data set
  * must outlive the queries.
  */
-vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, std::vector<double>& xyz);
+vtkSmartPointer<vtkPolyData> BuildLocator(
+  vtkAbstractPointLocator* locator, std::vector<double>& xyz);
 
 /// A locator of the same class as `prototype` (VTK's vtkKdTreePointLocator when null),
 /// carrying its vtkLocator settings, so the user's own locator is never reconfigured.

@@ -41,9 +41,9 @@ using rbfknn::detail::SpiralKernel;
 class SmoothPass
 {
 public:
-  const double* Q = nullptr;      // current normalized points, 3 a point
-  double* QNext = nullptr;        // their smoothed positions
-  int* Counts = nullptr;          // k'_i
+  const double* Q = nullptr; // current normalized points, 3 a point
+  double* QNext = nullptr;   // their smoothed positions
+  int* Counts = nullptr;     // k'_i
   unsigned char* Outlier = nullptr;
   unsigned char* Moved = nullptr; // set for each point this pass moves
   const NeighborSearch* Search = nullptr;
@@ -205,8 +205,8 @@ int vtkRBFKNNSmoothFilter::RequestData(
   rbfknn::detail::GatherFinitePoints(input->GetPoints(), cloud);
   if (cloud.NumberOfNonFinite > 0)
   {
-    vtkWarningMacro("Skipping " << cloud.NumberOfNonFinite
-                                << " point(s) with a NaN or infinite coordinate.");
+    vtkWarningMacro(
+      "Skipping " << cloud.NumberOfNonFinite << " point(s) with a NaN or infinite coordinate.");
   }
   const vtkIdType n = cloud.Size();
   const int k = this->NumberOfNeighbors;
@@ -238,72 +238,75 @@ int vtkRBFKNNSmoothFilter::RequestData(
   bool aborted = false;
   if (n > 0 && frame.Scale > 0.0)
   {
-    rbfknn::detail::RunOnParallelBackend([&]() {
-      std::vector<double>& q = cloud.XYZ;
-      rbfknn::detail::ToFrame(frame, q);
-      const double origin[3] = { 0.0, 0.0, 0.0 };
-      const double radius = this->Radius > 0.0
-        ? this->Radius / frame.Scale
-        : rbfknn::detail::EstimateDensityRadius(
-            q, origin, k, this->InitialRadius, this->RadiusStep);
-      this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
-
-      const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
-      const int passes = std::max(this->NumberOfIterations, 1);
-      std::vector<double> qNext;
-      std::vector<unsigned char> outlier;
-      for (int pass = 0; pass < passes && !aborted; ++pass)
+    rbfknn::detail::RunOnParallelBackend(
+      [&]()
       {
-        const vtkIdType count = cloud.Size();
-        if (count == 0)
-        {
-          break;
-        }
-        auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
-        auto dataSet = rbfknn::detail::BuildLocator(locator, q);
-        const NeighborSearch search(
-          locator, q.data(), radius, k, rbfknn::detail::MaxAbsCoordinate(q));
-        qNext.resize(q.size());
-        outlier.assign(count, 0);
+        std::vector<double>& q = cloud.XYZ;
+        rbfknn::detail::ToFrame(frame, q);
+        const double origin[3] = { 0.0, 0.0, 0.0 };
+        const double radius = this->Radius > 0.0 ? this->Radius / frame.Scale
+                                                 : rbfknn::detail::EstimateDensityRadius(q, origin,
+                                                     k, this->InitialRadius, this->RadiusStep);
+        this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
 
-        SmoothPass work;
-        work.Q = q.data();
-        work.QNext = qNext.data();
-        work.Counts = counts.data();
-        work.Outlier = outlier.data();
-        work.Moved = moved.data();
-        work.Search = &search;
-        work.Kernel = &kernel;
-        work.OutlierThreshold = this->OutlierThreshold;
-        work.Move = this->NumberOfIterations > 0;
-        rbfknn::detail::PassProgress progress(
-          this, count, static_cast<double>(pass) / passes, 1.0 / passes);
-        work.Progress = &progress;
-        vtkSMPTools::For(
-          0, count, GrainFor(count), [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
-        if (this->GetAbortOutput())
+        const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
+        const int passes = std::max(this->NumberOfIterations, 1);
+        std::vector<double> qNext;
+        std::vector<unsigned char> outlier;
+        for (int pass = 0; pass < passes && !aborted; ++pass)
         {
-          aborted = true;
-          break;
-        }
-        q.swap(qNext);
-        if (work.Move && this->RemoveOutliers)
-        {
-          Compact(outlier, q, cloud.Ids, counts, moved);
-        }
-      }
-      // Back to data units.
-      const vtkIdType kept = cloud.Size();
-      vtkSMPTools::For(0, kept, [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
+          const vtkIdType count = cloud.Size();
+          if (count == 0)
           {
-            q[3 * i + c] = frame.Center[c] + frame.Scale * q[3 * i + c];
+            break;
+          }
+          auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
+          auto dataSet = rbfknn::detail::BuildLocator(locator, q);
+          const NeighborSearch search(
+            locator, q.data(), radius, k, rbfknn::detail::MaxAbsCoordinate(q));
+          qNext.resize(q.size());
+          outlier.assign(count, 0);
+
+          SmoothPass work;
+          work.Q = q.data();
+          work.QNext = qNext.data();
+          work.Counts = counts.data();
+          work.Outlier = outlier.data();
+          work.Moved = moved.data();
+          work.Search = &search;
+          work.Kernel = &kernel;
+          work.OutlierThreshold = this->OutlierThreshold;
+          work.Move = this->NumberOfIterations > 0;
+          rbfknn::detail::PassProgress progress(
+            this, count, static_cast<double>(pass) / passes, 1.0 / passes);
+          work.Progress = &progress;
+          vtkSMPTools::For(
+            0, count, GrainFor(count), [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+          if (this->GetAbortOutput())
+          {
+            aborted = true;
+            break;
+          }
+          q.swap(qNext);
+          if (work.Move && this->RemoveOutliers)
+          {
+            Compact(outlier, q, cloud.Ids, counts, moved);
           }
         }
+        // Back to data units.
+        const vtkIdType kept = cloud.Size();
+        vtkSMPTools::For(0, kept,
+          [&](vtkIdType b, vtkIdType e)
+          {
+            for (vtkIdType i = b; i < e; ++i)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                q[3 * i + c] = frame.Center[c] + frame.Scale * q[3 * i + c];
+              }
+            }
+          });
       });
-    });
   }
   else if (n > 0)
   {
@@ -319,7 +322,8 @@ int vtkRBFKNNSmoothFilter::RequestData(
   // Assemble the output: kept points in input order, vertex cells, kept cells.
   const vtkIdType kept = cloud.Size();
   vtkNew<vtkPoints> points;
-  points->SetDataType(rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
+  points->SetDataType(
+    rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
   points->SetNumberOfPoints(kept);
   vtkDataArray* pointData = points->GetData();
   vtkPoints* inPoints = input->GetPoints();

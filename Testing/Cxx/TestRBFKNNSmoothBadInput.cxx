@@ -136,7 +136,8 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     filter->SetKernelSize(9);
     RBFKNN_CHECK(rbfknn_test::GetPoints(rbfknn_test::Run(filter, cloud)) == five);
     RBFKNN_CHECK(observer->GetWarning());
-    std::printf("KernelSize 9 with k = 25: warning \"%s\"\n", observer->GetWarningMessage().c_str());
+    std::printf(
+      "KernelSize 9 with k = 25: warning \"%s\"\n", observer->GetWarningMessage().c_str());
   }
   return EXIT_SUCCESS;
 }

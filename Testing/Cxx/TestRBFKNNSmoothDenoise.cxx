@@ -62,8 +62,8 @@ int TestRBFKNNSmoothDenoise(int, char*[])
   std::printf("RMS distance to the sphere: %.5f -> %.5f (x%.3f) after 4 iterations; "
               "%zu of %zu points kept\n",
     before, after, after / before, smoothed.size(), noisy.size());
-  std::printf("RBFKNNRadius %.5f, mean 25th-neighbour distance %.5f (ratio %.2f)\n", radius,
-    mean25, radius / mean25);
+  std::printf("RBFKNNRadius %.5f, mean 25th-neighbour distance %.5f (ratio %.2f)\n", radius, mean25,
+    radius / mean25);
   RBFKNN_CHECK(after <= 0.6 * before);
   RBFKNN_CHECK(radius >= 0.5 * mean25 && radius <= 2.0 * mean25);
   return EXIT_SUCCESS;

@@ -120,7 +120,8 @@ int TestRBFKNNSmoothProperties(int, char*[])
   double worst = 0;
   for (const auto& p : flat)
   {
-    worst = std::max(worst, std::abs(normal[0] * p[0] + normal[1] * p[1] + normal[2] * p[2] - offset));
+    worst =
+      std::max(worst, std::abs(normal[0] * p[0] + normal[1] * p[1] + normal[2] * p[2] - offset));
   }
   std::printf("plane: %zu points, largest distance to the plane %.3g\n", flat.size(), worst);
   RBFKNN_CHECK(flat.size() >= plane.size() * 99 / 100);

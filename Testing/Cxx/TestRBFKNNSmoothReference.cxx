@@ -56,10 +56,12 @@ std::vector<int> BruteNNSearch(const std::vector<Point>& pts, const Point& x, in
 {
   std::vector<int> order(pts.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double da = Dist2(pts[a], x), db = Dist2(pts[b], x);
-    return da < db || (da == db && a < b);
-  });
+  std::sort(order.begin(), order.end(),
+    [&](int a, int b)
+    {
+      const double da = Dist2(pts[a], x), db = Dist2(pts[b], x);
+      return da < db || (da == db && a < b);
+    });
   std::vector<int> result;
   for (int id : order)
   {
@@ -83,11 +85,11 @@ std::vector<std::pair<int, int>> WalkSpiral(int m)
     int row = c - r, col = c;
     cells.emplace_back(row, col);
     const int moves[5][3] = {
-      { 0, 1, r },         // right along the top edge to the corner
-      { 1, 0, 2 * r },     // down the right edge
-      { 0, -1, 2 * r },    // left along the bottom
-      { -1, 0, 2 * r },    // up the left edge
-      { 0, 1, r - 1 },     // right along the top, back to (row -r, col -1)
+      { 0, 1, r },      // right along the top edge to the corner
+      { 1, 0, 2 * r },  // down the right edge
+      { 0, -1, 2 * r }, // left along the bottom
+      { -1, 0, 2 * r }, // up the left edge
+      { 0, 1, r - 1 },  // right along the top, back to (row -r, col -1)
     };
     for (const auto& mv : moves)
     {
@@ -298,7 +300,8 @@ int Compare(const std::string& name, const std::vector<Point>& pts, const Params
   const double diff = rbfknn_test::MaxDifference(got, ref.Points);
   auto* counts = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("RBFKNNNeighborCount"));
   auto* radius = out->GetFieldData()->GetArray("RBFKNNRadius");
-  bool countsOk = counts && counts->GetNumberOfValues() == static_cast<vtkIdType>(ref.Counts.size());
+  bool countsOk =
+    counts && counts->GetNumberOfValues() == static_cast<vtkIdType>(ref.Counts.size());
   for (size_t i = 0; countsOk && i < ref.Counts.size(); ++i)
   {
     countsOk = counts->GetValue(static_cast<vtkIdType>(i)) == ref.Counts[i];

@@ -76,10 +76,12 @@ int TestRBFKNNSmoothThreads(int, char*[])
   RBFKNN_CHECK(chosen != nullptr);
   std::string inside;
   int threadsInside = 0;
-  rbfknn::detail::RunOnParallelBackend([&]() {
-    inside = vtkSMPTools::GetBackend();
-    threadsInside = vtkSMPTools::GetEstimatedNumberOfThreads();
-  });
+  rbfknn::detail::RunOnParallelBackend(
+    [&]()
+    {
+      inside = vtkSMPTools::GetBackend();
+      threadsInside = vtkSMPTools::GetEstimatedNumberOfThreads();
+    });
   std::printf("Sequential active: ran on %s with %d thread(s), expected %d\n", inside.c_str(),
     threadsInside, ExpectedThreads());
   RBFKNN_CHECK(inside == chosen);

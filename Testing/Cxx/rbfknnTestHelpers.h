@@ -31,7 +31,7 @@
   {                                                                                                \
     if (!(cond))                                                                                   \
     {                                                                                              \
-      std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);               \
+      std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);                \
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \
   } while (false)
