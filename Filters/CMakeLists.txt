@@ -1,14 +1,17 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
+  vtkGridDecimatePoints
   vtkRBFKNNSmoothFilter)
 
 set(sources
-  rbfknnPointCloud.cxx)
+  rbfknnPointCloud.cxx
+  rbfknnPointDataReduction.cxx)
 
 set(private_headers
   rbfknnNeighborhood.h
   rbfknnPointCloud.h
+  rbfknnPointDataReduction.h
   rbfknnSMPScope.h
   rbfknnSpiralKernel.h)
 

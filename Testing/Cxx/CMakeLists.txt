@@ -12,9 +12,14 @@ set(rbfknn_cxx_tests
   TestRBFKNNSmoothDenoise
   TestRBFKNNSmoothBadInput
   TestRBFKNNSmoothCells
-  TestRBFKNNSmoothProgress)
+  TestRBFKNNSmoothProgress
+  TestGridDecimateReference
+  TestGridDecimateDegenerate
+  TestGridDecimateProperties
+  TestGridDecimateAttributes)
 set(rbfknn_image_tests
-  TestRBFKNNSmoothImage)
+  TestRBFKNNSmoothImage
+  TestGridDecimateImage)
 
 set(test_sources)
 foreach (test IN LISTS rbfknn_cxx_tests rbfknn_image_tests)

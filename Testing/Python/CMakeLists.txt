@@ -17,9 +17,9 @@ endfunction ()
 
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(PythonSystem "${RBFKNN_SYSTEM_PYTHON}" TestRBFKNNPython.py)
-  rbfknn_add_python_test(ExampleSmoothSample "${RBFKNN_SYSTEM_PYTHON}"
-    ../../Examples/smooth_sample.py --input "${PROJECT_SOURCE_DIR}/Data/scan.vtp"
-    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/smooth_sample" --iterations 1)
+  rbfknn_add_python_test(ExampleDemo "${RBFKNN_SYSTEM_PYTHON}"
+    ../../Examples/rbfknn_demo.py --input "${PROJECT_SOURCE_DIR}/Data/scan.vtp"
+    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/rbfknn_demo" --iterations 1)
 endif ()
 if (RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PythonPvpython "${RBFKNN_PVPYTHON}" TestRBFKNNPython.py)

@@ -1,8 +1,9 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The Python package: `from rbfknn import vtkRBFKNNSmoothFilter` works in the
-interpreter running this test (Debian's /usr/bin/python3, pvpython or pvbatch), the
-defaults are those of ALGORITHM.md, and the filter runs in a VTK pipeline."""
+"""The Python package: `from rbfknn import vtkRBFKNNSmoothFilter, vtkGridDecimatePoints`
+works in the interpreter running this test (Debian's /usr/bin/python3, pvpython or
+pvbatch), the defaults are those of ALGORITHM.md, and both filters run in a VTK
+pipeline."""
 import math
 import random
 import sys
@@ -10,7 +11,7 @@ import sys
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from rbfknn import vtkRBFKNNSmoothFilter
+from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
 
 
 def check(condition, what):
@@ -49,8 +50,24 @@ def main():
     check(out.GetPointData().GetArray("RBFKNNNeighborCount") is not None, "neighbour counts")
     radius = out.GetFieldData().GetArray("RBFKNNRadius").GetValue(0)
     check(abs(radius - f.GetComputedRadius()) < 1e-15 and radius > 0, "RBFKNNRadius")
-    print(f"rbfknn from {sys.executable}: {out.GetNumberOfPoints()} points, radius {radius:.4g}")
-    print("1 passed, 0 failed")
+
+    d = vtkGridDecimatePoints()
+    check(d.GetGridResolution() == (50, 50, 50), "GridResolution default")
+    for name, value in {"NumberOfNeighbors": 25, "Radius": 0.0, "MinimumSupport": 1,
+                        "RadiusMode": 0, "OutputPointsPrecision": 2}.items():
+        got = getattr(d, "Get" + name)()
+        check(got == value, f"decimation {name} default {got} != {value}")
+    d.SetInputConnection(f.GetOutputPort())
+    d.SetGridResolution(10, 10, 10)
+    d.Update()
+    dec = d.GetOutput()
+    check(0 < dec.GetNumberOfPoints() < 2000, f"{dec.GetNumberOfPoints()} decimated points")
+    check(dec.GetPointData().GetArray("SupportCount") is not None, "SupportCount")
+    spacing = dec.GetFieldData().GetArray("GridSpacing").GetTuple3(0)
+    check(all(abs(a - b) < 1e-15 for a, b in zip(spacing, d.GetComputedSpacing())), "GridSpacing")
+    print(f"rbfknn from {sys.executable}: {out.GetNumberOfPoints()} smoothed points, "
+          f"radius {radius:.4g}; {dec.GetNumberOfPoints()} decimated on 10^3")
+    print("2 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,201 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkGridDecimatePoints
+ * @brief   decimate a point cloud on a semi-rigid grid with k-nearest-neighbour support
+ *
+ * vtkGridDecimatePoints implements the decimation of R. Morales, Y. Wang, Z. Zhang,
+ * "Unstructured Point Cloud Surface Denoising and Decimation Using Distance RBF
+ * K-Nearest Neighbor Kernel" (section 4), as fixed by the project's ALGORITHM.md.
+ * A regular grid of (u+1) x (v+1) x (w+1) nodes spans the cloud's bounding box; each
+ * node gathers its support set L = NNSearch(node, k, r), the up-to-k points nearest
+ * to it within r, and a node with at least MinimumSupport of them yields one output
+ * point, the mean of L (Eq. 7).
+ *
+ * 1. p_min = the per-axis minimum of the points, range = max - min, spacing
+ *    h = (range_x / u, range_y / v, range_z / w) (Eq. 6) for GridResolution (u, v, w).
+ * 2. r = |h| / 3 (section 4.1); or Radius when Radius > 0; or, with
+ *    RadiusMode = DENSITY_RADIUS, the density radius of vtkRBFKNNSmoothFilter computed
+ *    on the input (the paper's "or (r_min)": the distance from the point nearest the
+ *    mean to its k-th neighbour, rounded up on the search InitialRadius +
+ *    j * RadiusStep in units of the cloud's standard deviation).
+ * 3. Nodes p_min + h * (i, j, l), both ends of each axis included. An axis whose
+ *    range is 0 has the single index 0 (all points equal: one node, one point).
+ * 4. NNSearch(node, k, r): distances <= r, nearest first, ties by point id.
+ * 5. Output order: ascending node id i + c_x (j + c_y l), c_a being the node count
+ *    of axis a (u+1, or 1 on an axis of range 0). Deterministic for any thread count.
+ *
+ * Sparse by construction: the candidate nodes are enumerated from the points (per
+ * axis, the node indices within r of each point), so neither time nor memory grows
+ * with the number of empty nodes; a 2000^3 grid is fine. Node counts are computed in
+ * 64 bits, and a resolution whose node count overflows them is an error.
+ *
+ * Point data. Every array of the input survives, reduced over each node's L:
+ * - floating-point arrays (float, double): the mean, accumulated in double;
+ * - the array set as the normals: the mean, re-normalized (zero stays zero);
+ * - single-component integer arrays (classification, segment labels): the most
+ *   frequent value of L, ties to the smallest;
+ * - multi-component integer arrays (RGB colours): the mean rounded to the nearest
+ *   integer (halves away from zero);
+ * - other arrays (strings, variants): the value of the nearest support point.
+ * Added: point data "SupportCount" (vtkIntArray, |L|); field data
+ * "GridDecimateRadius" (r in data units) and "GridSpacing" (h, 3 components).
+ *
+ * Input: any vtkPointSet; points with a NaN or infinite coordinate are skipped with
+ * a warning. Output: vtkPolyData with one vertex cell per point; points float or
+ * double as OutputPointsPrecision says (DEFAULT_PRECISION: float for float input,
+ * double otherwise). Distances and means are computed in double, relative to p_min.
+ *
+ * Neighbour search goes through the locator (SetLocator, a vtkKdTreePointLocator by
+ * default), used as a prototype: the filter builds its own instance of that class
+ * and never reconfigures the one set here.
+ *
+ * @warning
+ * This class is threaded with vtkSMPTools over the candidate nodes. Like
+ * vtkRBFKNNSmoothFilter, it runs on a parallel backend when VTK's active one is the
+ * default Sequential and VTK_SMP_BACKEND_IN_USE is unset; the output is
+ * bit-identical for any thread count and backend.
+ *
+ * @sa
+ * vtkRBFKNNSmoothFilter vtkVoxelGrid vtkQuadricClustering
+ */
+#ifndef vtkGridDecimatePoints_h
+#define vtkGridDecimatePoints_h
+
+#include "RBFKNNFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkAbstractPointLocator;
+
+class RBFKNNFILTERS_EXPORT vtkGridDecimatePoints : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkGridDecimatePoints* New();
+  vtkTypeMacro(vtkGridDecimatePoints, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * T = (u, v, w), the number of grid intervals per axis; each at least 1 (smaller
+   * values are clamped to 1). Default 50 50 50. A finer grid keeps more points.
+   */
+  void SetGridResolution(int u, int v, int w);
+  void SetGridResolution(const int resolution[3])
+  {
+    this->SetGridResolution(resolution[0], resolution[1], resolution[2]);
+  }
+  vtkGetVector3Macro(GridResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * k, the largest support set of a node. Default 25, at least 1. A larger k
+   * averages more points into each output point.
+   */
+  vtkSetClampMacro(NumberOfNeighbors, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  /// How the support radius is chosen when Radius is 0.
+  enum RadiusModes
+  {
+    GRID_RADIUS = 0,   ///< r = |h| / 3, the paper's r_bin
+    DENSITY_RADIUS = 1 ///< the density radius r_min of vtkRBFKNNSmoothFilter
+  };
+
+  ///@{
+  /**
+   * GRID_RADIUS (the default): r = |h| / 3; DENSITY_RADIUS: the density radius
+   * estimated on the input. Ignored when Radius > 0.
+   */
+  vtkSetClampMacro(RadiusMode, int, GRID_RADIUS, DENSITY_RADIUS);
+  vtkGetMacro(RadiusMode, int);
+  void SetRadiusModeToGridRadius() { this->SetRadiusMode(GRID_RADIUS); }
+  void SetRadiusModeToDensityRadius() { this->SetRadiusMode(DENSITY_RADIUS); }
+  ///@}
+
+  ///@{
+  /**
+   * A fixed support radius in data units; when > 0 it overrides RadiusMode.
+   * Default 0, at least 0. A larger radius lets each node gather farther points.
+   */
+  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * r0 and the step of the density radius search (DENSITY_RADIUS only), in units of
+   * the cloud's standard deviation, as in vtkRBFKNNSmoothFilter. Defaults 1e-6 and
+   * 0.1.
+   */
+  vtkSetClampMacro(InitialRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InitialRadius, double);
+  vtkSetClampMacro(RadiusStep, double, 1e-9, VTK_DOUBLE_MAX);
+  vtkGetMacro(RadiusStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * A node with fewer support points gives no output point. Default 1, at least 1.
+   * A larger value drops nodes on sparse regions and stray points.
+   */
+  vtkSetClampMacro(MinimumSupport, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MinimumSupport, int);
+  ///@}
+
+  ///@{
+  /**
+   * The output points' precision: vtkAlgorithm::SINGLE_PRECISION,
+   * DOUBLE_PRECISION or DEFAULT_PRECISION (the default: float for float input,
+   * double otherwise).
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * The locator whose class answers the support queries. Default a
+   * vtkKdTreePointLocator; the filter builds its own instance of this class.
+   */
+  void SetLocator(vtkAbstractPointLocator* locator);
+  vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
+  ///@}
+
+  /// The support radius of the last execution in data units (0 before any).
+  double GetComputedRadius() const { return this->ComputedRadius; }
+
+  ///@{
+  /// The grid spacing h of the last execution (0 0 0 before any).
+  vtkGetVector3Macro(ComputedSpacing, double);
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkGridDecimatePoints();
+  ~vtkGridDecimatePoints() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkGridDecimatePoints(const vtkGridDecimatePoints&) = delete;
+  void operator=(const vtkGridDecimatePoints&) = delete;
+
+  int GridResolution[3] = { 50, 50, 50 };
+  int NumberOfNeighbors = 25;
+  int RadiusMode = GRID_RADIUS;
+  double Radius = 0.0;
+  double InitialRadius = 1e-6;
+  double RadiusStep = 0.1;
+  int MinimumSupport = 1;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+  vtkAbstractPointLocator* Locator = nullptr;
+
+  double ComputedRadius = 0.0;
+  double ComputedSpacing[3] = { 0.0, 0.0, 0.0 };
+};
+
+#endif
