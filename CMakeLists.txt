@@ -45,6 +45,9 @@ else ()
 endif ()
 
 option(RBFKNN_WRAP_PYTHON "Build the rbfknn Python package" ON)
+include(CMakeDependentOption)
+cmake_dependent_option(RBFKNN_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" ON
+  "ParaView_FOUND" OFF)
 
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
@@ -82,6 +85,47 @@ if (RBFKNN_WRAP_PYTHON)
   install(FILES "${rbfknn_init}" DESTINATION "${RBFKNN_PYTHON_DESTINATION}/rbfknn" COMPONENT python)
 endif ()
 
+
+# The CMake package: find_package(RBFKNN) from the build tree (RBFKNN_DIR =
+# <build>/lib/cmake/rbfknn) or from an installation.
+set(RBFKNN_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rbfknn")
+configure_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/rbfknn-config.cmake.in"
+  "${CMAKE_BINARY_DIR}/${RBFKNN_CMAKE_DESTINATION}/rbfknn-config.cmake"
+  @ONLY)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${RBFKNN_CMAKE_DESTINATION}/rbfknn-config-version.cmake"
+  VERSION "${PROJECT_VERSION}"
+  COMPATIBILITY SameMinorVersion)
+install(
+  FILES
+    "${CMAKE_BINARY_DIR}/${RBFKNN_CMAKE_DESTINATION}/rbfknn-config.cmake"
+    "${CMAKE_BINARY_DIR}/${RBFKNN_CMAKE_DESTINATION}/rbfknn-config-version.cmake"
+  DESTINATION "${RBFKNN_CMAKE_DESTINATION}"
+  COMPONENT   development)
+
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
+  # Installed under ParaView's plugin folder layout: <prefix>/<libdir>/paraview-5.11/plugins/RBFKNN.
+  set(RBFKNN_PLUGIN_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  paraview_plugin_scan(
+    PLUGIN_FILES            "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
+    PROVIDES_PLUGINS        rbfknn_plugins
+    ENABLE_BY_DEFAULT       ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS              ${rbfknn_plugins}
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${RBFKNN_PLUGIN_SUBDIRECTORY}"
+    PLUGINS_FILE_NAME    "rbfknn.plugins.xml"
+    # The XML documentation needs Qt's help tools (qttools5-dev); the property
+    # documentation still shows in the GUI from the XML itself.
+    DISABLE_XML_DOCUMENTATION ON
+    INSTALL_HEADERS      OFF)
+  set(RBFKNN_PLUGIN_FILE
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${RBFKNN_PLUGIN_SUBDIRECTORY}/RBFKNN/RBFKNN.so")
+endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

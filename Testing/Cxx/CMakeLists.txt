@@ -16,7 +16,8 @@ set(rbfknn_cxx_tests
   TestGridDecimateReference
   TestGridDecimateDegenerate
   TestGridDecimateProperties
-  TestGridDecimateAttributes)
+  TestGridDecimateAttributes
+  TestRBFKNNComposite)
 set(rbfknn_image_tests
   TestRBFKNNSmoothImage
   TestGridDecimateImage)

@@ -1,29 +1,110 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The Python package from the build tree, with the environment the README gives
-# (PYTHONPATH = the folder holding rbfknn/), in each interpreter a user may run.
+# Python, ParaView and packaging tests: the build tree's package with the
+# environment the README gives (PYTHONPATH = the folder holding rbfknn/), in each
+# interpreter a user may run; the plugin in pvpython, pvbatch and the GUI; the pvbatch
+# tools; the CMake package from the build tree and after `cmake --install`.
 set(rbfknn_python_path "${CMAKE_BINARY_DIR}/${RBFKNN_PYTHON_DESTINATION}")
+set(temp_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
+set(sample "${PROJECT_SOURCE_DIR}/Data/scan.vtp")
 find_program(RBFKNN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(RBFKNN_PVPYTHON NAMES pvpython)
 find_program(RBFKNN_PVBATCH NAMES pvbatch)
+find_program(RBFKNN_PARAVIEW NAMES paraview)
 
-function (rbfknn_add_python_test name interpreter script)
-  add_test(NAME "RBFKNN::${name}"
-    COMMAND ${interpreter} "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${ARGN})
+function (rbfknn_add_python_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PYTHONPATH" "COMMAND;LABELS;PROPERTIES")
+  if (NOT arg_PYTHONPATH)
+    set(arg_PYTHONPATH "${rbfknn_python_path}")
+  endif ()
+  add_test(NAME "RBFKNN::${name}" COMMAND ${arg_COMMAND})
   set_tests_properties("RBFKNN::${name}" PROPERTIES
-    LABELS "RBFKNN;python"
-    ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};VTK_TESTING=1")
+    LABELS "RBFKNN;python;${arg_LABELS}"
+    ENVIRONMENT "PYTHONPATH=${arg_PYTHONPATH};VTK_TESTING=1"
+    ${arg_PROPERTIES})
 endfunction ()
 
+set(here "${CMAKE_CURRENT_SOURCE_DIR}")
 if (RBFKNN_SYSTEM_PYTHON)
-  rbfknn_add_python_test(PythonSystem "${RBFKNN_SYSTEM_PYTHON}" TestRBFKNNPython.py)
-  rbfknn_add_python_test(ExampleDemo "${RBFKNN_SYSTEM_PYTHON}"
-    ../../Examples/rbfknn_demo.py --input "${PROJECT_SOURCE_DIR}/Data/scan.vtp"
-    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/rbfknn_demo" --iterations 1)
+  rbfknn_add_python_test(PythonSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPython.py")
 endif ()
 if (RBFKNN_PVPYTHON)
-  rbfknn_add_python_test(PythonPvpython "${RBFKNN_PVPYTHON}" TestRBFKNNPython.py)
+  rbfknn_add_python_test(PythonPvpython COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPython.py")
 endif ()
 if (RBFKNN_PVBATCH)
-  rbfknn_add_python_test(PythonPvbatch "${RBFKNN_PVBATCH}" TestRBFKNNPython.py)
+  rbfknn_add_python_test(PythonPvbatch COMMAND "${RBFKNN_PVBATCH}" "${here}/TestRBFKNNPython.py")
+  if (RBFKNN_SYSTEM_PYTHON)
+    rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
+      --pvbatch "${RBFKNN_PVBATCH}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
+      --temp "${temp_dir}/tool")
+  endif ()
+  # The README's main job, through the same tools, on the embedded sample.
+  rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
+    "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" "${sample}" "${temp_dir}/demo/scan_decimated.vtp"
+    --smooth --iterations 4 --decimate --save-smoothed "${temp_dir}/demo/scan_smoothed.vtp"
+    PROPERTIES FIXTURES_SETUP demo)
+  rbfknn_add_python_test(DemoPicture COMMAND "${RBFKNN_PVBATCH}"
+    "${PROJECT_SOURCE_DIR}/Examples/render_clouds.py" "${sample}"
+    "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_decimated.vtp"
+    --output "${temp_dir}/demo/scan_three_clouds.png"
+    LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
+endif ()
+
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
+  foreach (interpreter IN ITEMS PVPYTHON PVBATCH)
+    if (RBFKNN_${interpreter})
+      string(TOLOWER "${interpreter}" lower)
+      rbfknn_add_python_test(PluginProperties-${lower} COMMAND "${RBFKNN_${interpreter}}"
+        "${here}/TestRBFKNNPluginProperties.py" --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
+        LABELS plugin)
+    endif ()
+  endforeach ()
+  if (RBFKNN_PVBATCH)
+    rbfknn_add_python_test(PluginImage COMMAND "${RBFKNN_PVBATCH}"
+      "${here}/TestRBFKNNPluginImage.py" --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
+      -V "${baseline_dir}/TestRBFKNNPluginImage.png" -T "${temp_dir}"
+      LABELS plugin rendering)
+  endif ()
+  if (RBFKNN_PARAVIEW)
+    add_test(NAME "RBFKNN::PluginGui"
+      COMMAND "${CMAKE_COMMAND}" -DPARAVIEW=${RBFKNN_PARAVIEW}
+        "-DSCRIPT=${here}/TestRBFKNNGuiSmoke.py" "-DRESULT=${temp_dir}/gui/result.txt"
+        -P "${here}/RunParaViewGui.cmake")
+    file(MAKE_DIRECTORY "${temp_dir}/gui")
+    set_tests_properties("RBFKNN::PluginGui" PROPERTIES
+      LABELS "RBFKNN;plugin;rendering"
+      ENVIRONMENT "RBFKNN_PLUGIN=${RBFKNN_PLUGIN_FILE};RBFKNN_DATA=${sample};RBFKNN_RESULT=${temp_dir}/gui/result.txt")
+  endif ()
+endif ()
+
+# The CMake package: a consumer built against the build tree, then an installation
+# into a temporary prefix with the consumer built against it and the installed
+# plugin and Python package loaded from it.
+set(consumer "${PROJECT_SOURCE_DIR}/Examples/Consumer")
+set(prefix "${temp_dir}/install")
+add_test(NAME "RBFKNN::ConsumerBuildTree"
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${consumer}" "${temp_dir}/consumer-build-tree"
+    --build-generator "${CMAKE_GENERATOR}" --build-noclean
+    --build-options "-DRBFKNN_DIR=${CMAKE_BINARY_DIR}/${RBFKNN_CMAKE_DESTINATION}"
+      -DCMAKE_BUILD_TYPE=Release
+    --test-command rbfknn_consumer)
+add_test(NAME "RBFKNN::Install"
+  COMMAND "${CMAKE_COMMAND}" --install "${CMAKE_BINARY_DIR}" --prefix "${prefix}")
+set_tests_properties("RBFKNN::Install" PROPERTIES FIXTURES_SETUP installed)
+add_test(NAME "RBFKNN::ConsumerInstalled"
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${consumer}" "${temp_dir}/consumer-installed"
+    --build-generator "${CMAKE_GENERATOR}" --build-noclean
+    --build-options "-DRBFKNN_DIR=${prefix}/${RBFKNN_CMAKE_DESTINATION}" -DCMAKE_BUILD_TYPE=Release
+    --test-command rbfknn_consumer)
+set_tests_properties("RBFKNN::ConsumerBuildTree" "RBFKNN::Install" "RBFKNN::ConsumerInstalled"
+  PROPERTIES LABELS "RBFKNN;package")
+set_tests_properties("RBFKNN::ConsumerInstalled" PROPERTIES FIXTURES_REQUIRED installed)
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(PluginInstalled COMMAND "${RBFKNN_PVPYTHON}"
+    "${here}/TestRBFKNNPluginProperties.py"
+    --plugin "${prefix}/${CMAKE_INSTALL_LIBDIR}/${RBFKNN_PLUGIN_SUBDIRECTORY}/RBFKNN/RBFKNN.so"
+    --data "${sample}"
+    PYTHONPATH "${prefix}/${RBFKNN_PYTHON_DESTINATION}"
+    LABELS plugin package PROPERTIES FIXTURES_REQUIRED installed)
 endif ()

@@ -1,0 +1,285 @@
+#!/usr/bin/env pvbatch
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Denoise and/or decimate a point cloud file with RBFKNN.
+
+  pvbatch Examples/rbfknn_tool.py INPUT OUTPUT [--smooth] [--decimate] [options]
+
+INPUT: .ply, .vtp, .vtk (legacy), .xyz (whitespace-separated x y z [more columns]),
+.csv (a header naming x, y and z columns; other numeric columns become point arrays),
+or .pts (Leica). OUTPUT: .ply (binary) or .vtp (XML Binary inline mode, which
+Debian 12's VTK reads back). With both --smooth and --decimate the cloud is smoothed,
+then decimated; with neither, --smooth is assumed. Every filter property is an
+option (see --help). Also runs with pvpython or /usr/bin/python3 when the `rbfknn`
+package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to
+this script is tried.
+
+Exit status: 0 on success, 1 when the input holds no points or a filter fails,
+2 for a usage error or an unreadable file.
+"""
+import argparse
+import glob
+import os
+import sys
+import time
+
+
+def import_filters():
+    """The rbfknn package: from PYTHONPATH, else from the build tree next to this script."""
+    try:
+        import rbfknn
+        return rbfknn
+    except ImportError:
+        here = os.path.dirname(os.path.abspath(__file__))
+        for build in (os.environ.get("RBFKNN_BUILD_DIR"), os.path.join(here, "..", "build")):
+            if not build:
+                continue
+            for folder in glob.glob(os.path.join(build, "lib", "python3*", "site-packages")):
+                if os.path.isdir(os.path.join(folder, "rbfknn")):
+                    sys.path.insert(0, folder)
+                    import rbfknn
+                    return rbfknn
+    fail(2, "cannot import the rbfknn package: build the project and run `. Scripts/env.sh`")
+
+
+def fail(code, message):
+    print(f"rbfknn_tool: {message}", file=sys.stderr)
+    sys.exit(code)
+
+
+def read_text_table(path, delimiter):
+    """Columns of a text file as a dict name -> numpy array, names from a CSV header or
+    x, y, z, column3, ... for XYZ files."""
+    import numpy as np
+    with open(path, "r", encoding="utf-8", errors="replace") as handle:
+        lines = [line for line in handle if line.strip() and not line.lstrip().startswith("#")]
+    if not lines:
+        return None
+    names = None
+    if delimiter == ",":
+        header = [h.strip().strip('"').lower() for h in lines[0].split(",")]
+        if not {"x", "y", "z"} <= set(header):
+            fail(2, f"{path}: the CSV header must name x, y and z columns (found {lines[0].strip()})")
+        names, lines = header, lines[1:]
+    try:
+        rows = [[float(v) for v in (line.split(",") if delimiter == "," else line.split())]
+                for line in lines]
+    except ValueError as error:
+        fail(2, f"{path}: not a table of numbers ({error})")
+    if not rows:
+        return None
+    width = min(len(r) for r in rows)
+    if width < 3:
+        fail(2, f"{path}: each row needs at least x, y and z")
+    data = np.array([r[:width] for r in rows], dtype=float)
+    if names is None:
+        names = ["x", "y", "z"] + [f"column{c}" for c in range(3, width)]
+    return {name: data[:, c] for c, name in enumerate(names[:width])}
+
+
+def table_to_cloud(columns):
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    import numpy as np
+    xyz = np.column_stack([columns["x"], columns["y"], columns["z"]])
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=1))
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    for name, values in columns.items():
+        if name in ("x", "y", "z"):
+            continue
+        array = numpy_to_vtk(np.ascontiguousarray(values), deep=1)
+        array.SetName(name)
+        cloud.GetPointData().AddArray(array)
+    return cloud
+
+
+def read_cloud(path):
+    """A vtkPointSet with the file's points and point data."""
+    if not os.path.isfile(path):
+        fail(2, f"{path}: no such file")
+    ext = os.path.splitext(path)[1].lower()
+    if ext in (".xyz", ".txt", ".csv"):
+        columns = read_text_table(path, "," if ext == ".csv" else None)
+        if columns is None:
+            fail(1, f"{path}: no points")
+        return table_to_cloud(columns)
+    if ext == ".ply":
+        from vtkmodules.vtkIOPLY import vtkPLYReader as Reader
+    elif ext == ".vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as Reader
+    elif ext == ".vtk":
+        from vtkmodules.vtkIOLegacy import vtkDataSetReader as Reader
+    elif ext == ".pts":
+        from vtkmodules.vtkIOGeometry import vtkPTSReader as Reader
+    else:
+        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .xyz, .csv or .pts)")
+    from vtkmodules.vtkCommonCore import vtkCommand
+    reader = Reader()
+    reader.SetFileName(path)
+    errors = []
+    reader.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+    reader.Update()
+    data = reader.GetOutputDataObject(0)
+    if errors or data is None or not data.IsA("vtkPointSet"):
+        fail(2, f"{path}: could not read a point set from it")
+    return data
+
+
+def write_cloud(data, path):
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".ply":
+        from vtkmodules.vtkIOPLY import vtkPLYWriter
+        writer = vtkPLYWriter()
+        writer.SetFileTypeToBinary()
+        if data.GetPointData().GetScalars() is not None:
+            writer.SetArrayName(data.GetPointData().GetScalars().GetName() or "")
+    elif ext == ".vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+        writer = vtkXMLPolyDataWriter()
+        writer.SetDataModeToBinary()  # appended mode is unreadable on Debian 12 (VTK 19258)
+    else:
+        fail(2, f"{path}: unknown output format '{ext}' (use .ply or .vtp)")
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    if not writer.Write():
+        fail(2, f"{path}: could not write")
+
+
+class Progress:
+    """A progress line on standard error for runs longer than a second."""
+
+    def __init__(self, label):
+        self.label = label
+        self.start = time.perf_counter()
+        self.last = -1
+
+    def __call__(self, algorithm, event):
+        percent = int(100 * algorithm.GetProgress())
+        if time.perf_counter() - self.start > 1.0 and percent >= self.last + 5:
+            self.last = percent
+            print(f"\r{self.label}: {percent:3d}%", end="", file=sys.stderr, flush=True)
+
+    def done(self):
+        if self.last >= 0:
+            print(f"\r{self.label}: done", file=sys.stderr)
+
+
+def run(algorithm, data, label):
+    from vtkmodules.vtkCommonCore import vtkCommand
+    progress = Progress(label)
+    algorithm.AddObserver(vtkCommand.ProgressEvent, progress)
+    errors = []
+    algorithm.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+    algorithm.SetInputData(data)
+    start = time.perf_counter()
+    algorithm.Update()
+    progress.done()
+    if errors:
+        fail(1, f"{label} failed (see the message above)")
+    output = algorithm.GetOutputDataObject(0)
+    return output, time.perf_counter() - start
+
+
+PRECISION = {"single": 0, "double": 1, "input": 2}
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog="rbfknn_tool.py", description=__doc__.split("\n")[0],
+        epilog="Example: pvbatch Examples/rbfknn_tool.py scan.ply clean.vtp --smooth "
+               "--iterations 4 --decimate --grid 50 50 50")
+    parser.add_argument("input", help="input point file (.ply .vtp .vtk .xyz .csv .pts)")
+    parser.add_argument("output", help="output file (.ply or .vtp)")
+    parser.add_argument("--smooth", action="store_true", help="denoise with RBF KNN Smooth")
+    parser.add_argument("--decimate", action="store_true",
+                        help="decimate with Grid Decimate Points (after smoothing, if both)")
+    parser.add_argument("--save-smoothed", metavar="FILE",
+                        help="with --smooth --decimate: also write the smoothed cloud")
+    parser.add_argument("--precision", choices=PRECISION, default="input",
+                        help="output point precision (default: input)")
+    s = parser.add_argument_group("smoothing (vtkRBFKNNSmoothFilter)")
+    s.add_argument("--neighbors", type=int, default=25, help="NumberOfNeighbors k (25)")
+    s.add_argument("--iterations", type=int, default=1, help="NumberOfIterations (1)")
+    s.add_argument("--kernel-size", type=int, default=5, help="KernelSize, odd (5)")
+    s.add_argument("--sigma-scale", type=float, default=1.0, help="SigmaScale (1)")
+    s.add_argument("--radius", type=float, default=0.0,
+                   help="Radius in data units; 0 estimates it (0)")
+    s.add_argument("--initial-radius", type=float, default=1e-6, help="InitialRadius (1e-6)")
+    s.add_argument("--radius-step", type=float, default=0.1, help="RadiusStep (0.1)")
+    s.add_argument("--outlier-threshold", type=int, default=3, help="OutlierThreshold (3)")
+    s.add_argument("--keep-outliers", action="store_true",
+                   help="RemoveOutliers off: pass outliers through unmoved")
+    d = parser.add_argument_group("decimation (vtkGridDecimatePoints)")
+    d.add_argument("--grid", type=int, nargs=3, default=(50, 50, 50), metavar=("U", "V", "W"),
+                   help="GridResolution (50 50 50)")
+    d.add_argument("--support-neighbors", type=int, default=25,
+                   help="NumberOfNeighbors of the decimation (25)")
+    d.add_argument("--support-radius", type=float, default=0.0,
+                   help="Radius of the decimation in data units; 0: --radius-mode (0)")
+    d.add_argument("--radius-mode", choices=("grid", "density"), default="grid",
+                   help="RadiusMode: grid |h|/3 or the density radius (grid)")
+    d.add_argument("--minimum-support", type=int, default=1, help="MinimumSupport (1)")
+    return parser
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    if not args.smooth and not args.decimate:
+        args.smooth = True
+    if args.save_smoothed and not (args.smooth and args.decimate):
+        fail(2, "--save-smoothed needs both --smooth and --decimate")
+    for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
+        if os.path.splitext(path)[1].lower() not in (".ply", ".vtp"):
+            fail(2, f"{path}: unknown output format (use .ply or .vtp)")
+    data = read_cloud(args.input)
+    rbfknn = import_filters()
+    if data.GetNumberOfPoints() == 0:
+        fail(1, f"{args.input}: no points")
+    print(f"read      {args.input}: {data.GetNumberOfPoints()} points")
+
+    if args.smooth:
+        f = rbfknn.vtkRBFKNNSmoothFilter()
+        f.SetNumberOfNeighbors(args.neighbors)
+        f.SetNumberOfIterations(args.iterations)
+        f.SetKernelSize(args.kernel_size)
+        f.SetSigmaScale(args.sigma_scale)
+        f.SetRadius(args.radius)
+        f.SetInitialRadius(args.initial_radius)
+        f.SetRadiusStep(args.radius_step)
+        f.SetOutlierThreshold(args.outlier_threshold)
+        f.SetRemoveOutliers(not args.keep_outliers)
+        f.SetOutputPointsPrecision(PRECISION[args.precision])
+        count = data.GetNumberOfPoints()
+        data, seconds = run(f, data, "smoothing")
+        print(f"smoothed  {data.GetNumberOfPoints()} points ({count - data.GetNumberOfPoints()} "
+              f"outliers removed), {args.iterations} iteration(s), radius "
+              f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+        if args.save_smoothed:
+            write_cloud(data, args.save_smoothed)
+            print(f"wrote     {args.save_smoothed}")
+    if args.decimate:
+        f = rbfknn.vtkGridDecimatePoints()
+        f.SetGridResolution(*args.grid)
+        f.SetNumberOfNeighbors(args.support_neighbors)
+        f.SetRadius(args.support_radius)
+        f.SetRadiusMode(1 if args.radius_mode == "density" else 0)
+        f.SetInitialRadius(args.initial_radius)
+        f.SetRadiusStep(args.radius_step)
+        f.SetMinimumSupport(args.minimum_support)
+        f.SetOutputPointsPrecision(PRECISION[args.precision])
+        data, seconds = run(f, data, "decimating")
+        grid = " x ".join(str(v) for v in f.GetGridResolution())
+        print(f"decimated {data.GetNumberOfPoints()} points on a {grid} grid, radius "
+              f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+    write_cloud(data, args.output)
+    print(f"wrote     {args.output}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,98 @@
+#!/usr/bin/env pvbatch
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Render point clouds side by side into a PNG, under one camera.
+
+  pvbatch Examples/render_clouds.py BEFORE.vtp AFTER.vtp [MORE ...] --output PICTURE.png
+
+Each file (.vtp, .ply or .vtk) gets a panel; the points are coloured by height (the
+second axis) over the first cloud's bounds, seen in a three-quarter view, so noise
+along a scanner's rays shows as fuzz. Needs a display: run under `xvfb-run -a` on a
+machine without one. Also runs with pvpython or /usr/bin/python3.
+"""
+import argparse
+import os
+import sys
+
+from vtkmodules.vtkFiltersCore import vtkElevationFilter
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkIOLegacy import vtkDataSetReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkDataSetMapper, vtkRenderer,
+                                         vtkRenderWindow, vtkWindowToImageFilter)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL factories)
+
+READERS = {".vtp": vtkXMLPolyDataReader, ".ply": vtkPLYReader, ".vtk": vtkDataSetReader}
+
+
+def read(path):
+    reader_class = READERS.get(os.path.splitext(path)[1].lower())
+    if reader_class is None or not os.path.isfile(path):
+        sys.exit(f"render_clouds: {path}: not a readable .vtp, .ply or .vtk file")
+    reader = reader_class()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutputDataObject(0)
+
+
+def render(clouds, png_path, panel_size=(300, 600)):
+    window = vtkRenderWindow()
+    window.SetSize(panel_size[0] * len(clouds), panel_size[1])
+    window.SetMultiSamples(0)
+    window.SetOffScreenRendering(1)
+    bounds = clouds[0].GetBounds()
+    renderers = []
+    width = 1.0 / len(clouds)
+    for index, cloud in enumerate(clouds):
+        height = vtkElevationFilter()
+        height.SetInputData(cloud)
+        height.SetLowPoint(0.0, bounds[2], 0.0)
+        height.SetHighPoint(0.0, bounds[3], 0.0)
+        mapper = vtkDataSetMapper()
+        mapper.SetInputConnection(height.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetRepresentationToPoints()
+        actor.GetProperty().SetPointSize(2)
+        renderer = vtkRenderer()
+        renderer.SetViewport(width * index, 0.0, width * (index + 1), 1.0)
+        renderer.SetBackground(0.1, 0.1, 0.15)
+        renderer.AddActor(actor)
+        window.AddRenderer(renderer)
+        renderers.append(renderer)
+    first = renderers[0]
+    first.ResetCamera()
+    camera = first.GetActiveCamera()
+    camera.Azimuth(-45)
+    camera.Elevation(10)
+    camera.Zoom(1.9)
+    first.ResetCameraClippingRange()
+    for renderer in renderers[1:]:
+        renderer.SetActiveCamera(camera)
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.Update()
+    folder = os.path.dirname(os.path.abspath(png_path))
+    os.makedirs(folder, exist_ok=True)
+    writer = vtkPNGWriter()
+    writer.SetFileName(png_path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("files", nargs="+", help="point clouds, left to right")
+    parser.add_argument("--output", required=True, help="the PNG to write")
+    args = parser.parse_args(argv)
+    if not os.environ.get("DISPLAY"):
+        sys.exit("render_clouds: no X display (run under xvfb-run -a)")
+    render([read(path) for path in args.files], args.output)
+    print(f"wrote     {args.output}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

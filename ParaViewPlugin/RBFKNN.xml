@@ -1,0 +1,209 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+SPDX-License-Identifier: BSD-3-Clause
+
+Server-manager XML of both RBFKNN filters. Property names are the C++ property
+names, default_values the C++ initialisers and range domains the clamp macros of the
+class headers (Testing/Python/TestRBFKNNPluginProperties.py checks all three).
+The labels are the paraview.simple names: keep them stable.
+-->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <SourceProxy name="RBFKNNSmoothFilter" class="vtkRBFKNNSmoothFilter" label="RBF KNN Smooth">
+      <Documentation
+        long_help="Denoise a point cloud with the distance RBF k-nearest-neighbour kernel (Morales, Wang and Zhang)."
+        short_help="Point-cloud denoising with an RBF k-NN kernel.">
+        Each point is replaced by a Gaussian-weighted combination of its k nearest
+        neighbours within a search radius, laid out by distance rank in a small mapping
+        matrix (Morales, Wang and Zhang, "Unstructured Point Cloud Surface Denoising and
+        Decimation Using Distance RBF K-Nearest Neighbor Kernel", sections 3.1-3.3). The
+        radius is estimated from the sampling density near the cloud's centre. Points
+        with too few neighbours are outliers. Any point set is accepted; the output is a
+        polygonal point cloud (one vertex per point) with the point data carried, the
+        array RBFKNNNeighborCount, and the radius in the field data RBFKNNRadius.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The point cloud to smooth: any point set, or a composite dataset of point sets (smoothed block by block).</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
+        number_of_elements="1" default_values="25">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>k, the size of each neighbourhood, the point itself included (at least 1). A larger k averages over more points and smooths more; it also sets the mapping matrix side m, the smallest odd m with m*m >= k.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
+        number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>How many smoothing passes run, each on the previous result (the paper's figures use 4). More passes smooth more. 0 moves nothing and only counts the neighbourhoods.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RemoveOutliers" command="SetRemoveOutliers"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Drop outliers (points with fewer than OutlierThreshold neighbours within the radius) from the output; when off, they pass through unmoved.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutlierThreshold" command="SetOutlierThreshold"
+        number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>A point with fewer neighbours than this within the radius (itself included) is an outlier. A larger threshold flags more points; 0 and 1 flag none.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="KernelSize" command="SetKernelSize"
+        number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="99" />
+        <Documentation>g, the side of the Gaussian mask in matrix cells: odd and at most the matrix side m (an even value is lowered to the odd one below, a larger one to m, with a warning). A larger mask reaches farther neighbours.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SigmaScale" command="SetSigmaScale"
+        number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-6" max="1e6" />
+        <Documentation>The Gaussian's sigma is SigmaScale * k'/k matrix cells (k' the neighbours found). A larger value spreads the weight over farther neighbours and smooths more.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Radius" command="SetRadius"
+        number_of_elements="1" default_values="0.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>A fixed search radius in data units; 0 (the default) estimates it from the sampling density. A larger radius finds more neighbours and flags fewer outliers.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="InitialRadius" command="SetInitialRadius"
+        number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>r0, the first radius of the estimation (Radius 0 only), in units of the cloud's standard deviation.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="RadiusStep" command="SetRadiusStep"
+        number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-9" />
+        <Documentation>The step of the radius estimation (Radius 0 only), in units of the cloud's standard deviation. A larger step rounds the radius up more coarsely.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single" />
+          <Entry value="1" text="Double" />
+          <Entry value="2" text="Same as input" />
+        </EnumerationDomain>
+        <Documentation>The output points' precision. Same as input: float for float input, double otherwise.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ComputedRadius" command="GetComputedRadius"
+        information_only="1" panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The search radius of the last run, in data units.</Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Point Cloud" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="GridDecimatePoints" class="vtkGridDecimatePoints" label="Grid Decimate Points">
+      <Documentation
+        long_help="Decimate a point cloud on a semi-rigid grid with k-nearest-neighbour support (Morales, Wang and Zhang)."
+        short_help="Point-cloud decimation on a grid.">
+        A regular grid of (u+1) x (v+1) x (w+1) nodes spans the bounding box; every node
+        with support points within the radius gives one output point, the mean of its k
+        nearest (Morales, Wang and Zhang, section 4). The grid is never allocated, so
+        fine grids are cheap. Point data is reduced over each support set: floating-point
+        arrays averaged, normals averaged and re-normalized, single-component integer
+        arrays (labels) by majority, multi-component integer arrays (colours) by rounded
+        mean. Adds SupportCount, and the field data GridDecimateRadius and GridSpacing.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The point cloud to decimate: any point set, or a composite dataset of point sets (decimated block by block).</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="GridResolution" command="SetGridResolution"
+        number_of_elements="3" default_values="50 50 50">
+        <IntRangeDomain name="range" min="1 1 1" />
+        <Documentation>T = (u, v, w), the number of grid intervals along x, y and z (each at least 1). A finer grid keeps more points; the output has at most (u+1)(v+1)(w+1).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
+        number_of_elements="1" default_values="25">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>k, the largest support set of a node (at least 1). A larger k averages more points into each output point.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MinimumSupport" command="SetMinimumSupport"
+        number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>A node with fewer support points gives no output point. A larger value drops nodes over sparse regions and stray points.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadiusMode" command="SetRadiusMode"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Grid Radius" />
+          <Entry value="1" text="Density Radius" />
+        </EnumerationDomain>
+        <Documentation>How the support radius is chosen when Radius is 0: Grid Radius, |h|/3 with h the grid spacing (the paper's r_bin); Density Radius, the smoothing filter's radius estimated from the sampling density.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="Radius" command="SetRadius"
+        number_of_elements="1" default_values="0.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>A fixed support radius in data units; when greater than 0 it overrides RadiusMode. A larger radius gathers farther points into each node.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="InitialRadius" command="SetInitialRadius"
+        number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RadiusMode" value="1" />
+        </Hints>
+        <Documentation>r0 of the density radius search, in units of the cloud's standard deviation.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="RadiusStep" command="SetRadiusStep"
+        number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-9" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RadiusMode" value="1" />
+        </Hints>
+        <Documentation>The step of the density radius search, in units of the cloud's standard deviation.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single" />
+          <Entry value="1" text="Double" />
+          <Entry value="2" text="Same as input" />
+        </EnumerationDomain>
+        <Documentation>The output points' precision. Same as input: float for float input, double otherwise.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ComputedRadius" command="GetComputedRadius"
+        information_only="1" panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The support radius of the last run, in data units.</Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Point Cloud" />
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

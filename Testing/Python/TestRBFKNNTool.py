@@ -1,0 +1,136 @@
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""The pvbatch command-line tool Examples/rbfknn_tool.py, run as a user would:
+on a PLY written here (smooth, decimate, both), on XYZ and CSV text files, with
+--help, on a missing file, on files with no points, and with a bad output format.
+
+  python3 TestRBFKNNTool.py --pvbatch /usr/bin/pvbatch --tool Examples/rbfknn_tool.py --temp DIR
+"""
+import argparse
+import math
+import os
+import random
+import subprocess
+import sys
+
+from vtkmodules.vtkCommonCore import vtkPoints, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+FAILURES = []
+
+
+def check(condition, what):
+    print(("ok     " if condition else "FAILED ") + what)
+    if not condition:
+        FAILURES.append(what)
+
+
+def sphere(n, seed):
+    rng = random.Random(seed)
+    pts = []
+    for _ in range(n):
+        x, y, z = (rng.gauss(0, 1) for _ in range(3))
+        r = math.sqrt(x * x + y * y + z * z) / (1 + rng.gauss(0, 0.01))
+        pts.append((x / r, y / r, z / r))
+    return pts
+
+
+def count_points(path):
+    reader = vtkPLYReader() if path.endswith(".ply") else vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput().GetNumberOfPoints()
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--pvbatch", required=True)
+    parser.add_argument("--tool", required=True)
+    parser.add_argument("--temp", required=True)
+    args = parser.parse_args()
+    os.makedirs(args.temp, exist_ok=True)
+
+    def tool(*arguments):
+        run = subprocess.run([args.pvbatch, args.tool, *arguments], capture_output=True,
+                             text=True, timeout=300)
+        return run.returncode, run.stdout + run.stderr
+
+    # A PLY with colours, written by VTK.
+    pts = sphere(3000, 7)
+    points = vtkPoints()
+    colours = vtkUnsignedCharArray()
+    colours.SetName("RGB")
+    colours.SetNumberOfComponents(3)
+    for p in pts:
+        points.InsertNextPoint(p)
+        colours.InsertNextTuple3(200, 100 if p[2] > 0 else 20, 50)
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    cloud.GetPointData().SetScalars(colours)
+    ply = os.path.join(args.temp, "sphere.ply")
+    writer = vtkPLYWriter()
+    writer.SetFileName(ply)
+    writer.SetInputData(cloud)
+    writer.SetArrayName("RGB")
+    writer.Write()
+
+    code, out = tool("--help")
+    check(code == 0 and "--grid" in out and "--iterations" in out, "--help lists the options")
+
+    smoothed = os.path.join(args.temp, "smoothed.vtp")
+    code, out = tool(ply, smoothed, "--smooth", "--iterations", "2")
+    check(code == 0 and count_points(smoothed) == 3000, f"smooth a PLY into VTP ({out.strip()})")
+
+    both = os.path.join(args.temp, "both.ply")
+    middle = os.path.join(args.temp, "middle.vtp")
+    code, out = tool(ply, both, "--smooth", "--decimate", "--grid", "8", "8", "8",
+                     "--save-smoothed", middle, "--minimum-support", "2")
+    check(code == 0 and 0 < count_points(both) < 3000 and count_points(middle) == 3000,
+          "smooth then decimate a PLY into PLY, saving the smoothed cloud")
+
+    xyz = os.path.join(args.temp, "sphere.xyz")
+    with open(xyz, "w", encoding="utf-8") as handle:
+        handle.write("# x y z intensity\n")
+        for p in pts:
+            handle.write(f"{p[0]} {p[1]} {p[2]} 0.5\n")
+    code, out = tool(xyz, os.path.join(args.temp, "from_xyz.vtp"), "--decimate")
+    check(code == 0 and count_points(os.path.join(args.temp, "from_xyz.vtp")) > 0, "XYZ input")
+
+    csv = os.path.join(args.temp, "sphere.csv")
+    with open(csv, "w", encoding="utf-8") as handle:
+        handle.write("id,X,Y,Z\n")
+        for i, p in enumerate(pts):
+            handle.write(f"{i},{p[0]},{p[1]},{p[2]}\n")
+    code, out = tool(csv, os.path.join(args.temp, "from_csv.ply"))
+    check(code == 0 and count_points(os.path.join(args.temp, "from_csv.ply")) == 3000,
+          "CSV input with x, y, z columns (smoothing by default)")
+
+    code, out = tool(os.path.join(args.temp, "missing.ply"), os.path.join(args.temp, "x.vtp"))
+    check(code == 2 and "no such file" in out, f"a missing file: exit 2 ({out.strip()})")
+
+    empty_ply = os.path.join(args.temp, "empty.ply")
+    with open(empty_ply, "w", encoding="ascii") as handle:
+        handle.write("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+                     "property float y\nproperty float z\nend_header\n")
+    code, out = tool(empty_ply, os.path.join(args.temp, "x.vtp"))
+    check(code in (1, 2) and ("no points" in out or "could not read" in out),
+          f"a PLY with no points: exit {code} ({out.strip()})")
+
+    empty_csv = os.path.join(args.temp, "empty.csv")
+    with open(empty_csv, "w", encoding="utf-8") as handle:
+        handle.write("x,y,z\n")
+    code, out = tool(empty_csv, os.path.join(args.temp, "x.vtp"))
+    check(code == 1 and "no points" in out, f"a CSV with no rows: exit 1 ({out.strip()})")
+
+    code, out = tool(ply, os.path.join(args.temp, "x.stl"))
+    check(code == 2 and "unknown output format" in out, "an unknown output format: exit 2")
+
+    passed = 9 - len(FAILURES)
+    print(f"{passed} passed, {len(FAILURES)} failed")
+    sys.exit(1 if FAILURES else 0)
+
+
+if __name__ == "__main__":
+    main()
