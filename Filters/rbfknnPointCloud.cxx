@@ -8,9 +8,11 @@
 #include "vtkCellArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -70,6 +72,25 @@ void GatherFinitePoints(vtkPoints* points, PointBuffer& buffer)
   {
     worker(data, buffer); // any other array type, through the vtkDataArray API
   }
+}
+
+void GatherInputPoints(vtkAlgorithm* filter, vtkPointSet* input, PointBuffer& buffer)
+{
+  GatherFinitePoints(input->GetPoints(), buffer);
+  if (buffer.NumberOfNonFinite > 0)
+  {
+    vtkWarningWithObjectMacro(filter,
+      "Skipping " << buffer.NumberOfNonFinite << " point(s) with a NaN or infinite coordinate.");
+  }
+}
+
+void AddFieldArray(vtkFieldData* fieldData, const char* name, const double* values, int components)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->InsertNextTuple(values);
+  fieldData->AddArray(array);
 }
 
 Frame ComputeFrame(const std::vector<double>& xyz)

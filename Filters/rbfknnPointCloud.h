@@ -15,9 +15,12 @@
 #include <vector>
 
 class vtkAbstractPointLocator;
+class vtkAlgorithm;
 class vtkCellArray;
 class vtkDataArray;
+class vtkFieldData;
 class vtkPoints;
+class vtkPointSet;
 class vtkPolyData;
 
 namespace rbfknn
@@ -37,6 +40,13 @@ struct PointBuffer
 
 /// Copy the points of `points` whose three coordinates are finite into `buffer`.
 void GatherFinitePoints(vtkPoints* points, PointBuffer& buffer);
+
+/// GatherFinitePoints() on the input of `filter`, with the warning both filters give
+/// when points are skipped.
+void GatherInputPoints(vtkAlgorithm* filter, vtkPointSet* input, PointBuffer& buffer);
+
+/// Add to `fieldData` a one-tuple double array `name` holding `values`.
+void AddFieldArray(vtkFieldData* fieldData, const char* name, const double* values, int components);
 
 /**
  * ALGORITHM.md step 1: mean and isotropic scale s = sqrt((sd_x^2 + sd_y^2 + sd_z^2)/3)

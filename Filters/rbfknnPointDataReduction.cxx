@@ -20,6 +20,23 @@ namespace detail
 namespace
 {
 
+/// sum <- the component-wise sum of the tuples of `in` at the support ids.
+template <typename ArrayT>
+void SumTuples(ArrayT* in, const Neighbor* support, int count, std::vector<double>& sum)
+{
+  const int components = in->GetNumberOfComponents();
+  sum.assign(components, 0.0);
+  const auto tuples = vtk::DataArrayTupleRange(in);
+  for (int s = 0; s < count; ++s)
+  {
+    const auto tuple = tuples[support[s].Id];
+    for (int c = 0; c < components; ++c)
+    {
+      sum[c] += static_cast<double>(tuple[c]);
+    }
+  }
+}
+
 /// Floating-point arrays: the mean in double; the normals re-normalized.
 template <typename ArrayT>
 class MeanReducer : public ArrayReducer
@@ -36,16 +53,7 @@ public:
   void Reduce(const Neighbor* support, int count, vtkIdType outId) override
   {
     std::vector<double>& sum = this->Sum.Local();
-    sum.assign(this->Components, 0.0);
-    const auto in = vtk::DataArrayTupleRange(this->In);
-    for (int s = 0; s < count; ++s)
-    {
-      const auto tuple = in[support[s].Id];
-      for (int c = 0; c < this->Components; ++c)
-      {
-        sum[c] += static_cast<double>(tuple[c]);
-      }
-    }
+    SumTuples(this->In, support, count, sum);
     auto out = vtk::DataArrayTupleRange(this->Out)[outId];
     if (!this->Normalize)
     {
@@ -90,16 +98,7 @@ public:
   void Reduce(const Neighbor* support, int count, vtkIdType outId) override
   {
     std::vector<double>& sum = this->Sum.Local();
-    sum.assign(this->Components, 0.0);
-    const auto in = vtk::DataArrayTupleRange(this->In);
-    for (int s = 0; s < count; ++s)
-    {
-      const auto tuple = in[support[s].Id];
-      for (int c = 0; c < this->Components; ++c)
-      {
-        sum[c] += static_cast<double>(tuple[c]);
-      }
-    }
+    SumTuples(this->In, support, count, sum);
     auto out = vtk::DataArrayTupleRange(this->Out)[outId];
     for (int c = 0; c < this->Components; ++c)
     {

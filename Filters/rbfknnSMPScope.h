@@ -76,6 +76,13 @@ void RunOnParallelBackend(Work&& work)
   vtkSMPTools::LocalScope(config, std::forward<Work>(work));
 }
 
+/// The chunk size of a pass over n items: about 1/64 of them (a live progress bar and
+/// an even load), at least 256.
+inline vtkIdType ChunkSize(vtkIdType n)
+{
+  return n / 64 > 256 ? n / 64 : 256;
+}
+
 /**
  * Progress and abort for one threaded pass over `total` items. Each chunk calls
  * Continue() first and Finished() last. One thread, the first to run a chunk, reports

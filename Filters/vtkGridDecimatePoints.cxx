@@ -8,7 +8,6 @@
 #include "rbfknnSMPScope.h"
 
 #include "vtkAbstractPointLocator.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -147,12 +146,7 @@ int vtkGridDecimatePoints::RequestData(
   }
 
   rbfknn::detail::PointBuffer cloud;
-  rbfknn::detail::GatherFinitePoints(input->GetPoints(), cloud);
-  if (cloud.NumberOfNonFinite > 0)
-  {
-    vtkWarningMacro(
-      "Skipping " << cloud.NumberOfNonFinite << " point(s) with a NaN or infinite coordinate.");
-  }
+  rbfknn::detail::GatherInputPoints(this, input, cloud);
   const vtkIdType n = cloud.Size();
   const int k = this->NumberOfNeighbors;
 
@@ -314,12 +308,12 @@ int vtkGridDecimatePoints::RequestData(
         const bool withArrays = inPD->GetNumberOfArrays() > 0;
         vtkSMPThreadLocal<NodeScratch> scratch;
 
-        // Pass 1: every candidate's support set, its size and mean.
-        support.assign(candidates, 0);
-        means.assign(3 * candidates, 0.0);
+        // Both passes: the support set of every candidate that `wanted` accepts,
+        // handed to `visit`, on all threads, with progress over [begin, begin + span].
+        auto forEachSupport = [&](double begin, double span, auto wanted, auto visit)
         {
-          rbfknn::detail::PassProgress progress(this, candidates, 0.0, withArrays ? 0.6 : 1.0);
-          vtkSMPTools::For(0, candidates, std::max<vtkIdType>(256, candidates / 64),
+          rbfknn::detail::PassProgress progress(this, candidates, begin, span);
+          vtkSMPTools::For(0, candidates, rbfknn::detail::ChunkSize(candidates),
             [&](vtkIdType b, vtkIdType e)
             {
               if (!progress.Continue())
@@ -329,31 +323,44 @@ int vtkGridDecimatePoints::RequestData(
               auto& neighbors = scratch.Local().Neighbors;
               for (vtkIdType c = b; c < e; ++c)
               {
-                double x[3];
-                grid.Node(nodes[c], x);
-                search.Find(x, neighbors);
-                const int count = static_cast<int>(neighbors.Neighbors.size());
-                support[c] = count;
-                if (count < this->MinimumSupport)
+                if (wanted(c))
                 {
-                  continue;
-                }
-                double sum[3] = { 0.0, 0.0, 0.0 };
-                for (const auto& nb : neighbors.Neighbors)
-                {
-                  for (int a = 0; a < 3; ++a)
-                  {
-                    sum[a] += q[3 * nb.Id + a];
-                  }
-                }
-                for (int a = 0; a < 3; ++a)
-                {
-                  means[3 * c + a] = sum[a] / count;
+                  double x[3];
+                  grid.Node(nodes[c], x);
+                  search.Find(x, neighbors);
+                  visit(c, neighbors.Neighbors);
                 }
               }
               progress.Finished(e - b);
             });
-        }
+        };
+
+        // Pass 1: every candidate's support set, its size and mean.
+        support.assign(candidates, 0);
+        means.assign(3 * candidates, 0.0);
+        forEachSupport(
+          0.0, withArrays ? 0.6 : 1.0, [](vtkIdType) { return true; },
+          [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+          {
+            const int count = static_cast<int>(neighbors.size());
+            support[c] = count;
+            if (count < this->MinimumSupport)
+            {
+              return;
+            }
+            double sum[3] = { 0.0, 0.0, 0.0 };
+            for (const auto& nb : neighbors)
+            {
+              for (int a = 0; a < 3; ++a)
+              {
+                sum[a] += q[3 * nb.Id + a];
+              }
+            }
+            for (int a = 0; a < 3; ++a)
+            {
+              means[3 * c + a] = sum[a] / count;
+            }
+          });
         if (this->GetAbortOutput())
         {
           aborted = true;
@@ -372,28 +379,10 @@ int vtkGridDecimatePoints::RequestData(
         if (withArrays && kept > 0)
         {
           rbfknn::detail::PointDataReduction reduction(inPD, outPD, kept);
-          rbfknn::detail::PassProgress progress(this, candidates, 0.6, 0.4);
-          vtkSMPTools::For(0, candidates, std::max<vtkIdType>(256, candidates / 64),
-            [&](vtkIdType b, vtkIdType e)
-            {
-              if (!progress.Continue())
-              {
-                return;
-              }
-              auto& neighbors = scratch.Local().Neighbors;
-              for (vtkIdType c = b; c < e; ++c)
-              {
-                if (outputIds[c] < 0)
-                {
-                  continue;
-                }
-                double x[3];
-                grid.Node(nodes[c], x);
-                search.Find(x, neighbors);
-                reduction.Reduce(neighbors.Neighbors.data(),
-                  static_cast<int>(neighbors.Neighbors.size()), outputIds[c]);
-              }
-              progress.Finished(e - b);
+          forEachSupport(
+            0.6, 0.4, [&](vtkIdType c) { return outputIds[c] >= 0; },
+            [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors) {
+              reduction.Reduce(neighbors.data(), static_cast<int>(neighbors.size()), outputIds[c]);
             });
           aborted = this->GetAbortOutput();
           if (!aborted)
@@ -444,15 +433,9 @@ int vtkGridDecimatePoints::RequestData(
   output->GetPointData()->AddArray(supportArray);
 
   output->GetFieldData()->PassData(input->GetFieldData());
-  vtkNew<vtkDoubleArray> radiusArray;
-  radiusArray->SetName("GridDecimateRadius");
-  radiusArray->InsertNextValue(this->ComputedRadius);
-  output->GetFieldData()->AddArray(radiusArray);
-  vtkNew<vtkDoubleArray> spacingArray;
-  spacingArray->SetName("GridSpacing");
-  spacingArray->SetNumberOfComponents(3);
-  spacingArray->InsertNextTuple(this->ComputedSpacing);
-  output->GetFieldData()->AddArray(spacingArray);
+  rbfknn::detail::AddFieldArray(
+    output->GetFieldData(), "GridDecimateRadius", &this->ComputedRadius, 1);
+  rbfknn::detail::AddFieldArray(output->GetFieldData(), "GridSpacing", this->ComputedSpacing, 3);
   return 1;
 }
 

@@ -8,7 +8,6 @@
 #include "rbfknnSpiralKernel.h"
 
 #include "vtkAbstractPointLocator.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -121,12 +120,6 @@ private:
   vtkSMPThreadLocal<Scratch> Local;
 };
 
-/// Chunks of about 1/64 of the points, for a live progress bar and even load.
-vtkIdType GrainFor(vtkIdType n)
-{
-  return std::max<vtkIdType>(256, n / 64);
-}
-
 /// Drop the points whose flag is set from the arrays that follow the points.
 void Compact(const std::vector<unsigned char>& drop, std::vector<double>& q,
   std::vector<vtkIdType>& ids, std::vector<int>& counts, std::vector<unsigned char>& moved)
@@ -202,12 +195,7 @@ int vtkRBFKNNSmoothFilter::RequestData(
   }
 
   rbfknn::detail::PointBuffer cloud;
-  rbfknn::detail::GatherFinitePoints(input->GetPoints(), cloud);
-  if (cloud.NumberOfNonFinite > 0)
-  {
-    vtkWarningMacro(
-      "Skipping " << cloud.NumberOfNonFinite << " point(s) with a NaN or infinite coordinate.");
-  }
+  rbfknn::detail::GatherInputPoints(this, input, cloud);
   const vtkIdType n = cloud.Size();
   const int k = this->NumberOfNeighbors;
   const rbfknn::detail::Frame frame = rbfknn::detail::ComputeFrame(cloud.XYZ);
@@ -280,8 +268,8 @@ int vtkRBFKNNSmoothFilter::RequestData(
           rbfknn::detail::PassProgress progress(
             this, count, static_cast<double>(pass) / passes, 1.0 / passes);
           work.Progress = &progress;
-          vtkSMPTools::For(
-            0, count, GrainFor(count), [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+          vtkSMPTools::For(0, count, rbfknn::detail::ChunkSize(count),
+            [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
           if (this->GetAbortOutput())
           {
             aborted = true;
@@ -374,10 +362,7 @@ int vtkRBFKNNSmoothFilter::RequestData(
   outPD->AddArray(countArray);
 
   output->GetFieldData()->PassData(input->GetFieldData());
-  vtkNew<vtkDoubleArray> radiusArray;
-  radiusArray->SetName("RBFKNNRadius");
-  radiusArray->InsertNextValue(this->ComputedRadius);
-  output->GetFieldData()->AddArray(radiusArray);
+  rbfknn::detail::AddFieldArray(output->GetFieldData(), "RBFKNNRadius", &this->ComputedRadius, 1);
   return 1;
 }
 

@@ -5,40 +5,21 @@
 // height. Arguments: -D <Data dir> -T <temporary dir> -V <baseline PNG>.
 #include "vtkRBFKNNSmoothFilter.h"
 
-#include "vtkActor.h"
-#include "vtkCamera.h"
-#include "vtkElevationFilter.h"
-#include "vtkNew.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkTestUtilities.h"
-#include "vtkXMLPolyDataReader.h"
+#include "rbfknnTestRendering.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <string>
+#include "vtkRegressionTestImage.h"
 
 int TestRBFKNNSmoothImage(int argc, char* argv[])
 {
-  if (!std::getenv("DISPLAY"))
+  if (!rbfknn_test::HaveDisplay())
   {
-    std::printf("no X display (run under xvfb-run -a): skipped\n");
     return 125;
   }
-  char* fileName = vtkTestUtilities::ExpandDataFileName(argc, argv, "scan.vtp");
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(fileName);
-  delete[] fileName;
-  reader->Update();
-  if (reader->GetOutput()->GetNumberOfPoints() == 0)
+  auto reader = rbfknn_test::ReadSample(argc, argv);
+  if (!reader)
   {
-    std::fprintf(stderr, "could not read the sample scan.vtp (pass its folder with -D)\n");
     return EXIT_FAILURE;
   }
-
   vtkNew<vtkRBFKNNSmoothFilter> smooth;
   smooth->SetInputConnection(reader->GetOutputPort());
   smooth->SetNumberOfIterations(4);
@@ -46,33 +27,14 @@ int TestRBFKNNSmoothImage(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->SetMultiSamples(0);
-  double bounds[6];
-  reader->GetOutput()->GetBounds(bounds);
+  // A side view: across the scanner's rays, where the depth noise is visible.
+  const double position[3] = { -5.6, 0.8, 1.9 };
+  const double focal[3] = { 0.0, 0.5, 0.3 };
   vtkAlgorithm* stages[2] = { reader, smooth };
   for (int side = 0; side < 2; ++side)
   {
-    vtkNew<vtkElevationFilter> height;
-    height->SetInputConnection(stages[side]->GetOutputPort());
-    height->SetLowPoint(0.0, bounds[2], 0.0);
-    height->SetHighPoint(0.0, bounds[3], 0.0);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(height->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetPointSize(1.0f);
-    actor->GetProperty()->SetRepresentationToPoints();
-    vtkNew<vtkRenderer> renderer;
-    renderer->SetViewport(0.5 * side, 0.0, 0.5 * side + 0.5, 1.0);
-    renderer->SetBackground(0.1, 0.1, 0.15);
-    renderer->AddActor(actor);
-    // A side view: across the scanner's rays, where the depth noise is visible.
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetFocalPoint(0.0, 0.5, 0.3);
-    camera->SetPosition(-5.6, 0.8, 1.9);
-    camera->SetViewUp(0.0, 1.0, 0.0);
-    camera->SetViewAngle(30.0);
-    renderer->ResetCameraClippingRange();
-    window->AddRenderer(renderer);
+    rbfknn_test::AddPointsPanel(
+      window, stages[side], side, reader->GetOutput()->GetBounds(), 1.0f, position, focal);
   }
   window->Render();
   const int result = vtkRegressionTestImage(window);
