@@ -18,7 +18,9 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 
 namespace rbfknn
 {
@@ -34,26 +36,43 @@ struct GatherWorker
   {
     const auto tuples = vtk::DataArrayTupleRange<3>(array);
     const vtkIdType n = tuples.size();
-    buffer.XYZ.clear();
-    buffer.Ids.clear();
-    buffer.XYZ.reserve(3 * n);
-    buffer.Ids.reserve(n);
-    vtkIdType id = 0;
-    for (const auto tuple : tuples)
-    {
-      const double x = static_cast<double>(tuple[0]);
-      const double y = static_cast<double>(tuple[1]);
-      const double z = static_cast<double>(tuple[2]);
-      if (std::isfinite(x) && std::isfinite(y) && std::isfinite(z))
+    buffer.XYZ.resize(3 * n);
+    buffer.Ids.resize(n);
+    // Copy in parallel; the (rare) non-finite points are dropped afterwards.
+    std::atomic<vtkIdType> nonFinite{ 0 };
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
       {
-        buffer.XYZ.push_back(x);
-        buffer.XYZ.push_back(y);
-        buffer.XYZ.push_back(z);
-        buffer.Ids.push_back(id);
-      }
-      ++id;
+        vtkIdType bad = 0;
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          const auto tuple = tuples[i];
+          double* p = &buffer.XYZ[3 * i];
+          p[0] = static_cast<double>(tuple[0]);
+          p[1] = static_cast<double>(tuple[1]);
+          p[2] = static_cast<double>(tuple[2]);
+          buffer.Ids[i] = i;
+          bad += (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) ? 0 : 1;
+        }
+        nonFinite += bad;
+      });
+    buffer.NumberOfNonFinite = nonFinite.load();
+    if (buffer.NumberOfNonFinite == 0)
+    {
+      return;
     }
-    buffer.NumberOfNonFinite = n - static_cast<vtkIdType>(buffer.Ids.size());
+    vtkIdType kept = 0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double* p = &buffer.XYZ[3 * i];
+      if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+      {
+        std::copy_n(p, 3, &buffer.XYZ[3 * kept]);
+        buffer.Ids[kept++] = i;
+      }
+    }
+    buffer.XYZ.resize(3 * kept);
+    buffer.Ids.resize(kept);
   }
 };
 } // namespace
@@ -93,7 +112,7 @@ void AddFieldArray(vtkFieldData* fieldData, const char* name, const double* valu
   fieldData->AddArray(array);
 }
 
-Frame ComputeFrame(const std::vector<double>& xyz)
+Frame ComputeFrame(const Coordinates& xyz)
 {
   Frame frame;
   const size_t n = xyz.size() / 3;
@@ -127,7 +146,7 @@ Frame ComputeFrame(const std::vector<double>& xyz)
   return frame;
 }
 
-void ToFrame(const Frame& frame, std::vector<double>& xyz)
+void ToFrame(const Frame& frame, Coordinates& xyz)
 {
   const double inv = 1.0 / frame.Scale;
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
@@ -145,7 +164,87 @@ void ToFrame(const Frame& frame, std::vector<double>& xyz)
     });
 }
 
-double MaxAbsCoordinate(const std::vector<double>& xyz)
+namespace
+{
+/// The 21 low bits of v spread to every third bit.
+std::uint64_t SpreadBits(std::uint64_t v)
+{
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+} // namespace
+
+Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  Buffer<vtkIdType> order(n);
+  if (n == 0)
+  {
+    return order;
+  }
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = hi[a] = xyz[a];
+  }
+  for (vtkIdType i = 1; i < n; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], xyz[3 * i + a]);
+      hi[a] = std::max(hi[a], xyz[3 * i + a]);
+    }
+  }
+  double scale[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
+  }
+  Buffer<std::uint64_t> codes(n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        std::uint64_t code = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const auto cell = static_cast<std::uint64_t>((xyz[3 * i + a] - lo[a]) * scale[a]);
+          code |= SpreadBits(cell) << a;
+        }
+        codes[i] = code;
+        order[i] = i;
+      }
+    });
+  vtkSMPTools::Sort(order.begin(), order.end(),
+    [&](vtkIdType a, vtkIdType b)
+    { return codes[a] < codes[b] || (codes[a] == codes[b] && a < b); });
+  return order;
+}
+
+SortedCloud SortedCopy(const Coordinates& xyz)
+{
+  SortedCloud sorted;
+  sorted.Order = SpatialOrder(xyz);
+  const vtkIdType n = static_cast<vtkIdType>(sorted.Order.size());
+  sorted.XYZ.resize(3 * n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType j = b; j < e; ++j)
+      {
+        std::copy_n(&xyz[3 * sorted.Order[j]], 3, &sorted.XYZ[3 * j]);
+      }
+    });
+  return sorted;
+}
+
+double MaxAbsCoordinate(const Coordinates& xyz)
 {
   double m = 0.0;
   for (double v : xyz)
@@ -156,7 +255,7 @@ double MaxAbsCoordinate(const std::vector<double>& xyz)
 }
 
 double EstimateDensityRadius(
-  const std::vector<double>& xyz, const double center[3], int k, double r0, double step)
+  const Coordinates& xyz, const double center[3], int k, double r0, double step)
 {
   const size_t n = xyz.size() / 3;
   if (n == 0)
@@ -197,8 +296,7 @@ double EstimateDensityRadius(
   return r0 + step * std::ceil((dk - r0) / step);
 }
 
-vtkSmartPointer<vtkPolyData> BuildLocator(
-  vtkAbstractPointLocator* locator, std::vector<double>& xyz)
+vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, Coordinates& xyz)
 {
   vtkNew<vtkDoubleArray> data;
   data->SetNumberOfComponents(3);

@@ -12,6 +12,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <memory>
+#include <utility>
 #include <vector>
 
 class vtkAbstractPointLocator;
@@ -28,11 +30,46 @@ namespace rbfknn
 namespace detail
 {
 
+/// An allocator whose value-less construct() leaves trivial types uninitialized, so
+/// that resize() of a large buffer neither zeroes it nor touches its pages: the
+/// threaded loop that fills it first touches them, on every thread at once.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <typename U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept
+  {
+  }
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// A large buffer that threaded loops fill (see DefaultInitAllocator).
+template <typename T>
+using Buffer = std::vector<T, DefaultInitAllocator<T>>;
+
+/// Coordinates, 3 doubles a point.
+using Coordinates = Buffer<double>;
+
 /// A cloud's points in double, with the input ids they came from.
 struct PointBuffer
 {
-  std::vector<double> XYZ;         ///< 3 values a point
-  std::vector<vtkIdType> Ids;      ///< input point id of each point
+  Coordinates XYZ;                 ///< 3 values a point
+  Buffer<vtkIdType> Ids;           ///< input point id of each point
   vtkIdType NumberOfNonFinite = 0; ///< input points skipped for a NaN or Inf coordinate
 
   vtkIdType Size() const { return static_cast<vtkIdType>(this->Ids.size()); }
@@ -57,13 +94,30 @@ struct Frame
   double Center[3] = { 0.0, 0.0, 0.0 };
   double Scale = 0.0;
 };
-Frame ComputeFrame(const std::vector<double>& xyz);
+Frame ComputeFrame(const Coordinates& xyz);
 
 /// xyz <- (xyz - Center) / Scale (Scale > 0).
-void ToFrame(const Frame& frame, std::vector<double>& xyz);
+void ToFrame(const Frame& frame, Coordinates& xyz);
+
+/**
+ * The point indices of `xyz` in Morton (Z-curve) order of their position in the
+ * bounding box, 21 bits an axis: consecutive indices are close in space, so a pass
+ * that visits the points in this order finds its neighbours in the caches. The order
+ * changes no result; it only makes the queries of a thread spatially coherent.
+ */
+Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz);
+
+/// A copy of a cloud's coordinates in SpatialOrder: slot j holds point Order[j].
+/// Searches built on it read their candidates from nearby memory.
+struct SortedCloud
+{
+  Coordinates XYZ;
+  Buffer<vtkIdType> Order;
+};
+SortedCloud SortedCopy(const Coordinates& xyz);
 
 /// Largest |coordinate| of xyz, 0 when empty.
-double MaxAbsCoordinate(const std::vector<double>& xyz);
+double MaxAbsCoordinate(const Coordinates& xyz);
 
 /**
  * ALGORITHM.md step 2 in the units of `xyz`: seed = the point nearest to `center`
@@ -73,15 +127,14 @@ double MaxAbsCoordinate(const std::vector<double>& xyz);
  * Exact and O(n): one pass and one std::nth_element, no locator.
  */
 double EstimateDensityRadius(
-  const std::vector<double>& xyz, const double center[3], int k, double r0, double step);
+  const Coordinates& xyz, const double center[3], int k, double r0, double step);
 
 /**
  * Build `locator` (or, when it is null, nothing) on the points `xyz` through a
  * vtkPolyData that references the buffer without copying; the returned data set
  * must outlive the queries.
  */
-vtkSmartPointer<vtkPolyData> BuildLocator(
-  vtkAbstractPointLocator* locator, std::vector<double>& xyz);
+vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, Coordinates& xyz);
 
 /// A locator of the same class as `prototype` (VTK's vtkKdTreePointLocator when null),
 /// carrying its vtkLocator settings, so the user's own locator is never reconfigured.

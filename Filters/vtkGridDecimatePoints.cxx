@@ -23,9 +23,11 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 vtkStandardNewMacro(vtkGridDecimatePoints);
@@ -86,19 +88,363 @@ struct NodeScratch
 {
   NeighborScratch Neighbors;
 };
+
+/// What the node stage yields: per kept node, in node order, |L| and the mean of L
+/// (relative to p_min).
+struct Decimation
+{
+  rbfknn::detail::Buffer<int> Support;
+  rbfknn::detail::Coordinates Means;
+};
+
+/**
+ * Steps 3-5 of ALGORITHM.md on the candidate nodes, by either of two exact paths:
+ * - ByLocator: the candidate nodes (from the points' boxes) each query NNSearch
+ *   through a locator;
+ * - ByBinning: every point is binned to the nodes within r of it, with its exact
+ *   distance; sorting the (node, distance, id) triples makes each node's run its
+ *   support set in NNSearch order. No search structure, one sort.
+ * Both compute each distance as (point - node) in the frame of p_min, so they give
+ * the same bits.
+ */
+struct NodeStage
+{
+  vtkGridDecimatePoints* Filter;
+  const Grid& G;
+  rbfknn::detail::Coordinates& Q; // the points relative to p_min
+  int K;
+  int MinimumSupport;
+  vtkPointData* InPD;
+  vtkPointData* OutPD;
+
+  /**
+   * offsets[i + 1] - offsets[i] = the number of nodes in point i's box, or, with
+   * `withinRadius`, of those nodes within r of it (the exact count ByBinning needs);
+   * false when the boxes hold more than MaximumCandidatePairs nodes in all.
+   */
+  bool CountPairs(rbfknn::detail::Buffer<std::int64_t>& offsets, bool withinRadius) const
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    offsets.resize(n + 1);
+    offsets[0] = 0;
+    std::atomic<std::int64_t> boxes{ 0 };
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        std::int64_t local = 0;
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          std::int64_t volume = 1;
+          for (int a = 0; a < 3; ++a)
+          {
+            std::int64_t lo, hi;
+            this->G.Range(a, this->Q[3 * i + a], lo, hi);
+            volume = hi < lo ? 0 : std::min(volume * (hi - lo + 1), MaximumCandidatePairs + 1);
+          }
+          local = std::min(local + volume, MaximumCandidatePairs + 1);
+          std::int64_t count = volume;
+          if (withinRadius && volume > 0 && volume <= MaximumCandidatePairs)
+          {
+            count = 0;
+            this->ForEachBoxNode(i,
+              [&](std::int64_t, const double* x)
+              {
+                double d2;
+                count += this->Within(i, x, d2) ? 1 : 0;
+              });
+          }
+          offsets[i + 1] = count;
+        }
+        boxes += local;
+      });
+    if (boxes.load() > MaximumCandidatePairs)
+    {
+      return false;
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      offsets[i + 1] += offsets[i];
+    }
+    return true;
+  }
+
+  /// Whether point i lies within r of x, with its squared distance: (point - node),
+  /// the expression NeighborSearch uses, so both paths agree to the bit.
+  bool Within(vtkIdType i, const double* x, double& d2) const
+  {
+    const double* p = &this->Q[3 * i];
+    const double dx = p[0] - x[0];
+    const double dy = p[1] - x[1];
+    const double dz = p[2] - x[2];
+    d2 = dx * dx + dy * dy + dz * dz;
+    return d2 <= this->G.Radius * this->G.Radius;
+  }
+
+  /// Call visit(node id, node position) for each node in the box of point i.
+  template <typename Visit>
+  void ForEachBoxNode(vtkIdType i, Visit&& visit) const
+  {
+    std::int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      this->G.Range(a, this->Q[3 * i + a], lo[a], hi[a]);
+    }
+    for (std::int64_t l = lo[2]; l <= hi[2]; ++l)
+    {
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+      {
+        for (std::int64_t c = lo[0]; c <= hi[0]; ++c)
+        {
+          const std::int64_t id = c + this->G.Count[0] * (j + this->G.Count[1] * l);
+          double x[3];
+          this->G.Node(id, x);
+          visit(id, x);
+        }
+      }
+    }
+  }
+
+  /// The mean of a support set, summed in its order from `xyz` (by slot).
+  static void Mean(const std::vector<rbfknn::detail::Neighbor>& support,
+    const rbfknn::detail::Coordinates& xyz, double* mean)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (const auto& nb : support)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        sum[a] += xyz[3 * nb.Slot + a];
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      mean[a] = sum[a] / static_cast<double>(support.size());
+    }
+  }
+
+  Decimation ByLocator(
+    const rbfknn::detail::Buffer<std::int64_t>& offsets, vtkAbstractPointLocator* prototype)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    rbfknn::detail::Buffer<std::int64_t> nodes(offsets[n]);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          std::int64_t* out = nodes.data() + offsets[i];
+          this->ForEachBoxNode(i, [&](std::int64_t id, const double*) { *out++ = id; });
+        }
+      });
+    vtkSMPTools::Sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const vtkIdType candidates = static_cast<vtkIdType>(nodes.size());
+
+    // The search reads the points from a copy sorted for locality.
+    rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(this->Q);
+    auto locator = rbfknn::detail::NewLocatorLike(prototype);
+    auto dataSet = rbfknn::detail::BuildLocator(locator, sorted.XYZ);
+    double extent = rbfknn::detail::MaxAbsCoordinate(sorted.XYZ);
+    for (int a = 0; a < 3; ++a)
+    {
+      extent = std::max(extent, this->G.Spacing[a] * static_cast<double>(this->G.Count[a] - 1));
+    }
+    const NeighborSearch search(
+      locator, sorted.XYZ.data(), sorted.Order.data(), this->G.Radius, this->K, extent);
+    const bool withArrays = this->InPD->GetNumberOfArrays() > 0;
+    vtkSMPThreadLocal<NodeScratch> scratch;
+
+    // The support set of every candidate that `wanted` accepts, handed to `visit`, on
+    // all threads, with progress over [begin, begin + span].
+    auto forEachSupport = [&](double begin, double span, auto wanted, auto visit)
+    {
+      rbfknn::detail::PassProgress progress(this->Filter, candidates, begin, span);
+      vtkSMPTools::For(0, candidates, rbfknn::detail::ChunkSize(candidates),
+        [&](vtkIdType b, vtkIdType e)
+        {
+          if (!progress.Continue())
+          {
+            return;
+          }
+          auto& neighbors = scratch.Local().Neighbors;
+          for (vtkIdType c = b; c < e; ++c)
+          {
+            if (wanted(c))
+            {
+              double x[3];
+              this->G.Node(nodes[c], x);
+              search.Find(x, neighbors);
+              visit(c, neighbors.Neighbors);
+            }
+          }
+          progress.Finished(e - b);
+        });
+    };
+
+    // Pass 1: every candidate's support set, its size and mean.
+    std::vector<int> support(candidates, 0);
+    std::vector<double> means(3 * candidates, 0.0);
+    forEachSupport(
+      0.0, withArrays ? 0.6 : 1.0, [](vtkIdType) { return true; },
+      [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+      {
+        support[c] = static_cast<int>(neighbors.size());
+        if (support[c] >= this->MinimumSupport)
+        {
+          Mean(neighbors, sorted.XYZ, &means[3 * c]);
+        }
+      });
+    Decimation result;
+    if (this->Filter->GetAbortOutput())
+    {
+      return result;
+    }
+    std::vector<vtkIdType> outputIds(candidates, -1);
+    for (vtkIdType c = 0; c < candidates; ++c)
+    {
+      if (support[c] >= this->MinimumSupport)
+      {
+        outputIds[c] = static_cast<vtkIdType>(result.Support.size());
+        result.Support.push_back(support[c]);
+        result.Means.insert(result.Means.end(), &means[3 * c], &means[3 * c] + 3);
+      }
+    }
+    // Pass 2: the point data of the kept nodes, over the same support sets.
+    const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
+    if (withArrays && kept > 0)
+    {
+      rbfknn::detail::PointDataReduction reduction(this->InPD, this->OutPD, kept);
+      forEachSupport(
+        0.6, 0.4, [&](vtkIdType c) { return outputIds[c] >= 0; },
+        [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+        { reduction.Reduce(neighbors.data(), static_cast<int>(neighbors.size()), outputIds[c]); });
+      if (!this->Filter->GetAbortOutput())
+      {
+        reduction.Finish();
+      }
+    }
+    return result;
+  }
+
+  /// One point within r of one node.
+  struct Pair
+  {
+    std::int64_t Node;
+    double Dist2;
+    vtkIdType Id;
+    bool operator<(const Pair& o) const
+    {
+      return this->Node < o.Node ||
+        (this->Node == o.Node &&
+          (this->Dist2 < o.Dist2 || (this->Dist2 == o.Dist2 && this->Id < o.Id)));
+    }
+  };
+
+  /// `offsets` from CountPairs(offsets, true).
+  Decimation ByBinning(rbfknn::detail::Buffer<std::int64_t>& offsets)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    // Write the (node, distance, id) triples within r.
+    rbfknn::detail::Buffer<Pair> pairs(offsets[n]);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          Pair* out = pairs.data() + offsets[i];
+          if (offsets[i + 1] > offsets[i])
+          {
+            this->ForEachBoxNode(i,
+              [&](std::int64_t id, const double* x)
+              {
+                double d2;
+                if (this->Within(i, x, d2))
+                {
+                  *out++ = Pair{ id, d2, i };
+                }
+              });
+          }
+        }
+      });
+    rbfknn::detail::Buffer<std::int64_t>().swap(offsets);
+    vtkSMPTools::Sort(pairs.begin(), pairs.end());
+
+    // Each node's run, cut to K, is its support set; keep those with enough.
+    std::vector<std::int64_t> runs; // start of each kept run
+    const std::int64_t total = static_cast<std::int64_t>(pairs.size());
+    for (std::int64_t p = 0; p < total;)
+    {
+      std::int64_t e = p + 1;
+      while (e < total && pairs[e].Node == pairs[p].Node)
+      {
+        ++e;
+      }
+      if (std::min<std::int64_t>(e - p, this->K) >= this->MinimumSupport)
+      {
+        runs.push_back(p);
+      }
+      p = e;
+    }
+    const vtkIdType kept = static_cast<vtkIdType>(runs.size());
+    Decimation result;
+    result.Support.resize(kept);
+    result.Means.resize(3 * kept);
+    const bool withArrays = this->InPD->GetNumberOfArrays() > 0 && kept > 0;
+    std::unique_ptr<rbfknn::detail::PointDataReduction> reduction;
+    if (withArrays)
+    {
+      reduction.reset(new rbfknn::detail::PointDataReduction(this->InPD, this->OutPD, kept));
+    }
+    vtkSMPThreadLocal<std::vector<rbfknn::detail::Neighbor>> scratch;
+    rbfknn::detail::PassProgress progress(this->Filter, kept, 0.0, 1.0);
+    vtkSMPTools::For(0, kept, rbfknn::detail::ChunkSize(kept),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        if (!progress.Continue())
+        {
+          return;
+        }
+        std::vector<rbfknn::detail::Neighbor>& support = scratch.Local();
+        for (vtkIdType o = b; o < e; ++o)
+        {
+          const std::int64_t start = runs[o];
+          support.clear();
+          for (std::int64_t p = start; p < total && pairs[p].Node == pairs[start].Node &&
+               static_cast<int>(support.size()) < this->K;
+               ++p)
+          {
+            support.push_back(rbfknn::detail::Neighbor{ pairs[p].Dist2, pairs[p].Id, pairs[p].Id });
+          }
+          result.Support[o] = static_cast<int>(support.size());
+          Mean(support, this->Q, &result.Means[3 * o]);
+          if (reduction)
+          {
+            reduction->Reduce(support.data(), static_cast<int>(support.size()), o);
+          }
+        }
+        progress.Finished(e - b);
+      });
+    if (reduction && !this->Filter->GetAbortOutput())
+    {
+      reduction->Finish();
+    }
+    return result;
+  }
+};
 } // namespace
 
 //------------------------------------------------------------------------------
 vtkGridDecimatePoints::vtkGridDecimatePoints()
 {
-  vtkNew<vtkKdTreePointLocator> locator;
-  this->SetLocator(locator);
+  this->DefaultLocator = vtkKdTreePointLocator::New();
+  this->SetLocator(this->DefaultLocator);
 }
 
 //------------------------------------------------------------------------------
 vtkGridDecimatePoints::~vtkGridDecimatePoints()
 {
   this->SetLocator(nullptr);
+  this->DefaultLocator->Delete();
 }
 
 //------------------------------------------------------------------------------
@@ -137,13 +483,22 @@ int vtkGridDecimatePoints::RequestData(
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->ComputedRadius = 0.0;
-  std::fill_n(this->ComputedSpacing, 3, 0.0);
   if (!input || !output)
   {
     vtkErrorMacro("The input must be a vtkPointSet.");
     return 0;
   }
+  // All the work, serial parts included, on a parallel vtkSMPTools backend.
+  int status = 0;
+  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
+  return status;
+}
+
+//------------------------------------------------------------------------------
+int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
+{
+  this->ComputedRadius = 0.0;
+  std::fill_n(this->ComputedSpacing, 3, 0.0);
 
   rbfknn::detail::PointBuffer cloud;
   rbfknn::detail::GatherInputPoints(this, input, cloud);
@@ -202,7 +557,7 @@ int vtkGridDecimatePoints::RequestData(
       const rbfknn::detail::Frame frame = rbfknn::detail::ComputeFrame(cloud.XYZ);
       if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
       {
-        std::vector<double> q = cloud.XYZ;
+        rbfknn::detail::Coordinates q = cloud.XYZ;
         rbfknn::detail::ToFrame(frame, q);
         const double origin[3] = { 0.0, 0.0, 0.0 };
         grid.Radius = frame.Scale *
@@ -220,190 +575,33 @@ int vtkGridDecimatePoints::RequestData(
     std::copy_n(grid.Spacing, 3, this->ComputedSpacing);
   }
 
-  // Steps 3-5 on the candidate nodes.
-  std::vector<std::int64_t> nodes;  // candidate node ids, ascending
-  std::vector<int> support;         // |L| per candidate
-  std::vector<double> means;        // mean of L per candidate, local frame
-  std::vector<vtkIdType> outputIds; // output index per candidate, -1 when dropped
-  vtkIdType kept = 0;
-  bool failed = false;
-  bool aborted = false;
-  vtkPointData* inPD = input->GetPointData();
+  // Steps 3-5: the kept nodes in node order, their support counts and means.
+  Decimation result;
   vtkNew<vtkPointData> outPD;
   if (n > 0)
   {
-    rbfknn::detail::RunOnParallelBackend(
-      [&]()
-      {
-        std::vector<double>& q = cloud.XYZ;
-        rbfknn::detail::ToFrame(local, q);
-
-        // Candidates: for each point, the box of node indices within r on each axis.
-        std::vector<std::int64_t> offsets(n + 1, 0);
-        vtkSMPTools::For(0, n,
-          [&](vtkIdType b, vtkIdType e)
-          {
-            for (vtkIdType i = b; i < e; ++i)
-            {
-              std::int64_t volume = 1;
-              for (int a = 0; a < 3; ++a)
-              {
-                std::int64_t lo, hi;
-                grid.Range(a, q[3 * i + a], lo, hi);
-                volume = hi < lo ? 0 : std::min(volume * (hi - lo + 1), MaximumCandidatePairs + 1);
-              }
-              offsets[i + 1] = volume;
-            }
-          });
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          offsets[i + 1] = std::min(offsets[i + 1] + offsets[i], MaximumCandidatePairs + 1);
-        }
-        if (offsets[n] > MaximumCandidatePairs)
-        {
-          vtkErrorMacro("The support radius " << grid.Radius << " covers too many grid nodes (over "
-                                              << MaximumCandidatePairs
-                                              << " point-node pairs): lower Radius or "
-                                                 "GridResolution.");
-          failed = true;
-          return;
-        }
-        nodes.resize(offsets[n]);
-        vtkSMPTools::For(0, n,
-          [&](vtkIdType b, vtkIdType e)
-          {
-            for (vtkIdType i = b; i < e; ++i)
-            {
-              std::int64_t lo[3], hi[3];
-              for (int a = 0; a < 3; ++a)
-              {
-                grid.Range(a, q[3 * i + a], lo[a], hi[a]);
-              }
-              std::int64_t* out = nodes.data() + offsets[i];
-              for (std::int64_t l = lo[2]; l <= hi[2]; ++l)
-              {
-                for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-                {
-                  for (std::int64_t c = lo[0]; c <= hi[0]; ++c)
-                  {
-                    *out++ = c + grid.Count[0] * (j + grid.Count[1] * l);
-                  }
-                }
-              }
-            }
-          });
-        std::vector<std::int64_t>().swap(offsets);
-        vtkSMPTools::Sort(nodes.begin(), nodes.end());
-        nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-        const vtkIdType candidates = static_cast<vtkIdType>(nodes.size());
-
-        auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
-        auto dataSet = rbfknn::detail::BuildLocator(locator, q);
-        double extent = rbfknn::detail::MaxAbsCoordinate(q);
-        for (int a = 0; a < 3; ++a)
-        {
-          extent = std::max(extent, grid.Spacing[a] * static_cast<double>(grid.Count[a] - 1));
-        }
-        const NeighborSearch search(locator, q.data(), grid.Radius, k, extent);
-        const bool withArrays = inPD->GetNumberOfArrays() > 0;
-        vtkSMPThreadLocal<NodeScratch> scratch;
-
-        // Both passes: the support set of every candidate that `wanted` accepts,
-        // handed to `visit`, on all threads, with progress over [begin, begin + span].
-        auto forEachSupport = [&](double begin, double span, auto wanted, auto visit)
-        {
-          rbfknn::detail::PassProgress progress(this, candidates, begin, span);
-          vtkSMPTools::For(0, candidates, rbfknn::detail::ChunkSize(candidates),
-            [&](vtkIdType b, vtkIdType e)
-            {
-              if (!progress.Continue())
-              {
-                return;
-              }
-              auto& neighbors = scratch.Local().Neighbors;
-              for (vtkIdType c = b; c < e; ++c)
-              {
-                if (wanted(c))
-                {
-                  double x[3];
-                  grid.Node(nodes[c], x);
-                  search.Find(x, neighbors);
-                  visit(c, neighbors.Neighbors);
-                }
-              }
-              progress.Finished(e - b);
-            });
-        };
-
-        // Pass 1: every candidate's support set, its size and mean.
-        support.assign(candidates, 0);
-        means.assign(3 * candidates, 0.0);
-        forEachSupport(
-          0.0, withArrays ? 0.6 : 1.0, [](vtkIdType) { return true; },
-          [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
-          {
-            const int count = static_cast<int>(neighbors.size());
-            support[c] = count;
-            if (count < this->MinimumSupport)
-            {
-              return;
-            }
-            double sum[3] = { 0.0, 0.0, 0.0 };
-            for (const auto& nb : neighbors)
-            {
-              for (int a = 0; a < 3; ++a)
-              {
-                sum[a] += q[3 * nb.Id + a];
-              }
-            }
-            for (int a = 0; a < 3; ++a)
-            {
-              means[3 * c + a] = sum[a] / count;
-            }
-          });
-        if (this->GetAbortOutput())
-        {
-          aborted = true;
-          return;
-        }
-        outputIds.assign(candidates, -1);
-        for (vtkIdType c = 0; c < candidates; ++c)
-        {
-          if (support[c] >= this->MinimumSupport)
-          {
-            outputIds[c] = kept++;
-          }
-        }
-
-        // Pass 2: the point data of the kept nodes, over the same support sets.
-        if (withArrays && kept > 0)
-        {
-          rbfknn::detail::PointDataReduction reduction(inPD, outPD, kept);
-          forEachSupport(
-            0.6, 0.4, [&](vtkIdType c) { return outputIds[c] >= 0; },
-            [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors) {
-              reduction.Reduce(neighbors.data(), static_cast<int>(neighbors.size()), outputIds[c]);
-            });
-          aborted = this->GetAbortOutput();
-          if (!aborted)
-          {
-            reduction.Finish();
-          }
-        }
-      });
+    rbfknn::detail::ToFrame(local, cloud.XYZ);
+    NodeStage stage{ this, grid, cloud.XYZ, k, this->MinimumSupport, input->GetPointData(), outPD };
+    rbfknn::detail::Buffer<std::int64_t> offsets;
+    const bool ownLocator = !this->Locator || this->Locator == this->DefaultLocator;
+    if (!stage.CountPairs(offsets, ownLocator))
+    {
+      vtkErrorMacro("The support radius " << grid.Radius << " covers too many grid nodes (over "
+                                          << MaximumCandidatePairs
+                                          << " point-node pairs): lower Radius or GridResolution.");
+      output->Initialize();
+      return 0;
+    }
+    result = ownLocator ? stage.ByBinning(offsets) : stage.ByLocator(offsets, this->Locator);
   }
-  if (failed)
-  {
-    output->Initialize();
-    return 0;
-  }
-  if (aborted)
+  if (this->GetAbortOutput())
   {
     output->Initialize();
     return 1;
   }
 
   // Output: kept nodes in node order, one vertex each.
+  const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
   vtkNew<vtkPoints> points;
   points->SetDataType(
     rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
@@ -412,20 +610,15 @@ int vtkGridDecimatePoints::RequestData(
   vtkNew<vtkIntArray> supportArray;
   supportArray->SetName("SupportCount");
   supportArray->SetNumberOfValues(kept);
-  for (size_t c = 0; c < outputIds.size(); ++c)
+  for (vtkIdType o = 0; o < kept; ++o)
   {
-    const vtkIdType o = outputIds[c];
-    if (o < 0)
-    {
-      continue;
-    }
     double x[3];
     for (int a = 0; a < 3; ++a)
     {
-      x[a] = local.Center[a] + means[3 * c + a];
+      x[a] = local.Center[a] + result.Means[3 * o + a];
     }
     pointData->SetTuple(o, x);
-    supportArray->SetValue(o, support[c]);
+    supportArray->SetValue(o, result.Support[o]);
   }
   output->SetPoints(points);
   output->SetVerts(rbfknn::detail::MakeVertexCells(kept));

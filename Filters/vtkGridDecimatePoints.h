@@ -46,9 +46,14 @@
  * double as OutputPointsPrecision says (DEFAULT_PRECISION: float for float input,
  * double otherwise). Distances and means are computed in double, relative to p_min.
  *
- * Neighbour search goes through the locator (SetLocator, a vtkKdTreePointLocator by
- * default), used as a prototype: the filter builds its own instance of that class
- * and never reconfigures the one set here.
+ * Neighbour search. While the locator is the filter's own default (a
+ * vtkKdTreePointLocator) or null, the filter needs no search structure: it bins every
+ * point to the nodes within r of it, with its exact distance, and one sort of the
+ * (node, distance, point id) triples makes each node's run its support set in
+ * NNSearch order. Set a locator (SetLocator) and the candidate nodes query NNSearch
+ * through it instead, as a prototype: the filter builds its own instance of that
+ * class and never reconfigures the one set. Both paths compute every distance the
+ * same way and give the same output, bit for bit (tested).
  *
  * @warning
  * This class is threaded with vtkSMPTools over the candidate nodes. Like
@@ -156,8 +161,10 @@ public:
 
   ///@{
   /**
-   * The locator whose class answers the support queries. Default a
-   * vtkKdTreePointLocator; the filter builds its own instance of this class.
+   * The locator whose class answers the support queries. By default the filter's own
+   * vtkKdTreePointLocator, with which (or with null) it takes its exact binning path
+   * instead of queries; any other locator is used for the queries, through an
+   * instance of its class that the filter builds.
    */
   void SetLocator(vtkAbstractPointLocator* locator);
   vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
@@ -184,6 +191,9 @@ private:
   vtkGridDecimatePoints(const vtkGridDecimatePoints&) = delete;
   void operator=(const vtkGridDecimatePoints&) = delete;
 
+  /// RequestData's work, run on a parallel vtkSMPTools backend.
+  int Execute(vtkPointSet* input, vtkPolyData* output);
+
   int GridResolution[3] = { 50, 50, 50 };
   int NumberOfNeighbors = 25;
   int RadiusMode = GRID_RADIUS;
@@ -193,6 +203,7 @@ private:
   int MinimumSupport = 1;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   vtkAbstractPointLocator* Locator = nullptr;
+  vtkAbstractPointLocator* DefaultLocator = nullptr; // the binning path's marker
 
   double ComputedRadius = 0.0;
   double ComputedSpacing[3] = { 0.0, 0.0, 0.0 };

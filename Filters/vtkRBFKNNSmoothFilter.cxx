@@ -40,9 +40,10 @@ using rbfknn::detail::SpiralKernel;
 class SmoothPass
 {
 public:
-  const double* Q = nullptr; // current normalized points, 3 a point
-  double* QNext = nullptr;   // their smoothed positions
-  int* Counts = nullptr;     // k'_i
+  const double* Sorted = nullptr;   // the current normalized points in SortedCloud slots
+  const vtkIdType* Order = nullptr; // the point of each slot
+  double* Out = nullptr;            // the smoothed positions, by point
+  int* Counts = nullptr;            // k'_i
   unsigned char* Outlier = nullptr;
   unsigned char* Moved = nullptr; // set for each point this pass moves
   const NeighborSearch* Search = nullptr;
@@ -64,56 +65,67 @@ public:
       return;
     }
     Scratch& scratch = this->Local.Local();
-    const int window = this->Kernel->GetNumberOfCells();
-    for (vtkIdType i = begin; i < end; ++i)
+    // Groups of consecutive slots are close in space: one locator query each.
+    constexpr vtkIdType group = 8;
+    for (vtkIdType o = begin; o < end; o += group)
     {
-      const double* x = this->Q + 3 * i;
-      double* y = this->QNext + 3 * i;
-      this->Search->Find(x, scratch.Neighbors);
-      const auto& neighbors = scratch.Neighbors.Neighbors;
-      const int kPrime = static_cast<int>(neighbors.size());
-      this->Counts[i] = kPrime;
-      const bool outlier = kPrime < this->OutlierThreshold;
-      this->Outlier[i] = outlier ? 1 : 0;
-      if (outlier || !this->Move)
-      {
-        y[0] = x[0];
-        y[1] = x[1];
-        y[2] = x[2];
-        continue;
-      }
-      this->Moved[i] = 1;
-      const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, scratch.Weights);
-      const int ranked = std::min(kPrime, window);
-      double acc[3] = { 0.0, 0.0, 0.0 };
-      for (int j = 0; j < ranked; ++j)
-      {
-        const double* p = this->Q + 3 * neighbors[j].Id;
-        const double wj = w.Rank[j];
-        acc[0] += wj * p[0];
-        acc[1] += wj * p[1];
-        acc[2] += wj * p[2];
-      }
-      if (w.Padding > 0.0)
-      {
-        double mean[3] = { 0.0, 0.0, 0.0 };
-        for (const auto& nb : neighbors)
-        {
-          const double* p = this->Q + 3 * nb.Id;
-          mean[0] += p[0];
-          mean[1] += p[1];
-          mean[2] += p[2];
-        }
-        for (int c = 0; c < 3; ++c)
-        {
-          acc[c] += w.Padding * (mean[c] / kPrime);
-        }
-      }
-      y[0] = acc[0];
-      y[1] = acc[1];
-      y[2] = acc[2];
+      const int count = static_cast<int>(std::min(group, end - o));
+      this->Search->FindGroup(this->Sorted + 3 * o, count, scratch.Neighbors,
+        [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+        { this->Smooth(o + j, neighbors, scratch.Weights); });
     }
     this->Progress->Finished(end - begin);
+  }
+
+  /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
+  void Smooth(vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors,
+    rbfknn::detail::RankWeights& weights)
+  {
+    const int window = this->Kernel->GetNumberOfCells();
+    const vtkIdType i = this->Order[o];
+    const double* x = this->Sorted + 3 * o;
+    double* y = this->Out + 3 * i;
+    const int kPrime = static_cast<int>(neighbors.size());
+    this->Counts[i] = kPrime;
+    const bool outlier = kPrime < this->OutlierThreshold;
+    this->Outlier[i] = outlier ? 1 : 0;
+    if (outlier || !this->Move)
+    {
+      y[0] = x[0];
+      y[1] = x[1];
+      y[2] = x[2];
+      return;
+    }
+    this->Moved[i] = 1;
+    const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, weights);
+    const int ranked = std::min(kPrime, window);
+    double acc[3] = { 0.0, 0.0, 0.0 };
+    for (int j = 0; j < ranked; ++j)
+    {
+      const double* p = this->Sorted + 3 * neighbors[j].Slot;
+      const double wj = w.Rank[j];
+      acc[0] += wj * p[0];
+      acc[1] += wj * p[1];
+      acc[2] += wj * p[2];
+    }
+    if (w.Padding > 0.0)
+    {
+      double mean[3] = { 0.0, 0.0, 0.0 };
+      for (const auto& nb : neighbors)
+      {
+        const double* p = this->Sorted + 3 * nb.Slot;
+        mean[0] += p[0];
+        mean[1] += p[1];
+        mean[2] += p[2];
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        acc[c] += w.Padding * (mean[c] / kPrime);
+      }
+    }
+    y[0] = acc[0];
+    y[1] = acc[1];
+    y[2] = acc[2];
   }
 
 private:
@@ -121,8 +133,9 @@ private:
 };
 
 /// Drop the points whose flag is set from the arrays that follow the points.
-void Compact(const std::vector<unsigned char>& drop, std::vector<double>& q,
-  std::vector<vtkIdType>& ids, std::vector<int>& counts, std::vector<unsigned char>& moved)
+void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::Coordinates& q,
+  rbfknn::detail::Buffer<vtkIdType>& ids, std::vector<int>& counts,
+  std::vector<unsigned char>& moved)
 {
   size_t kept = 0;
   for (size_t i = 0; i < ids.size(); ++i)
@@ -187,12 +200,21 @@ int vtkRBFKNNSmoothFilter::RequestData(
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->ComputedRadius = 0.0;
   if (!input || !output)
   {
     vtkErrorMacro("The input must be a vtkPointSet.");
     return 0;
   }
+  // All the work, serial parts included, on a parallel vtkSMPTools backend.
+  int status = 0;
+  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
+  return status;
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
+{
+  this->ComputedRadius = 0.0;
 
   rbfknn::detail::PointBuffer cloud;
   rbfknn::detail::GatherInputPoints(this, input, cloud);
@@ -226,74 +248,71 @@ int vtkRBFKNNSmoothFilter::RequestData(
   bool aborted = false;
   if (n > 0 && frame.Scale > 0.0)
   {
-    rbfknn::detail::RunOnParallelBackend(
-      [&]()
+    rbfknn::detail::Coordinates& q = cloud.XYZ;
+    rbfknn::detail::ToFrame(frame, q);
+    const double origin[3] = { 0.0, 0.0, 0.0 };
+    const double radius = this->Radius > 0.0
+      ? this->Radius / frame.Scale
+      : rbfknn::detail::EstimateDensityRadius(q, origin, k, this->InitialRadius, this->RadiusStep);
+    this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
+
+    const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
+    const int passes = std::max(this->NumberOfIterations, 1);
+    std::vector<unsigned char> outlier;
+    for (int pass = 0; pass < passes && !aborted; ++pass)
+    {
+      const vtkIdType count = cloud.Size();
+      if (count == 0)
       {
-        std::vector<double>& q = cloud.XYZ;
-        rbfknn::detail::ToFrame(frame, q);
-        const double origin[3] = { 0.0, 0.0, 0.0 };
-        const double radius = this->Radius > 0.0 ? this->Radius / frame.Scale
-                                                 : rbfknn::detail::EstimateDensityRadius(q, origin,
-                                                     k, this->InitialRadius, this->RadiusStep);
-        this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
+        break;
+      }
+      // The pass reads the points from a copy sorted for locality and writes the
+      // new positions over q.
+      rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(q);
+      auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
+      auto dataSet = rbfknn::detail::BuildLocator(locator, sorted.XYZ);
+      const NeighborSearch search(locator, sorted.XYZ.data(), sorted.Order.data(), radius, k,
+        rbfknn::detail::MaxAbsCoordinate(sorted.XYZ));
+      outlier.assign(count, 0);
 
-        const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
-        const int passes = std::max(this->NumberOfIterations, 1);
-        std::vector<double> qNext;
-        std::vector<unsigned char> outlier;
-        for (int pass = 0; pass < passes && !aborted; ++pass)
+      SmoothPass work;
+      work.Sorted = sorted.XYZ.data();
+      work.Order = sorted.Order.data();
+      work.Out = q.data();
+      work.Counts = counts.data();
+      work.Outlier = outlier.data();
+      work.Moved = moved.data();
+      work.Search = &search;
+      work.Kernel = &kernel;
+      work.OutlierThreshold = this->OutlierThreshold;
+      work.Move = this->NumberOfIterations > 0;
+      rbfknn::detail::PassProgress progress(
+        this, count, static_cast<double>(pass) / passes, 1.0 / passes);
+      work.Progress = &progress;
+      vtkSMPTools::For(0, count, rbfknn::detail::ChunkSize(count),
+        [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      if (this->GetAbortOutput())
+      {
+        aborted = true;
+        break;
+      }
+      if (work.Move && this->RemoveOutliers)
+      {
+        Compact(outlier, q, cloud.Ids, counts, moved);
+      }
+    }
+    // Back to data units.
+    const vtkIdType kept = cloud.Size();
+    vtkSMPTools::For(0, kept,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
         {
-          const vtkIdType count = cloud.Size();
-          if (count == 0)
+          for (int c = 0; c < 3; ++c)
           {
-            break;
-          }
-          auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
-          auto dataSet = rbfknn::detail::BuildLocator(locator, q);
-          const NeighborSearch search(
-            locator, q.data(), radius, k, rbfknn::detail::MaxAbsCoordinate(q));
-          qNext.resize(q.size());
-          outlier.assign(count, 0);
-
-          SmoothPass work;
-          work.Q = q.data();
-          work.QNext = qNext.data();
-          work.Counts = counts.data();
-          work.Outlier = outlier.data();
-          work.Moved = moved.data();
-          work.Search = &search;
-          work.Kernel = &kernel;
-          work.OutlierThreshold = this->OutlierThreshold;
-          work.Move = this->NumberOfIterations > 0;
-          rbfknn::detail::PassProgress progress(
-            this, count, static_cast<double>(pass) / passes, 1.0 / passes);
-          work.Progress = &progress;
-          vtkSMPTools::For(0, count, rbfknn::detail::ChunkSize(count),
-            [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
-          if (this->GetAbortOutput())
-          {
-            aborted = true;
-            break;
-          }
-          q.swap(qNext);
-          if (work.Move && this->RemoveOutliers)
-          {
-            Compact(outlier, q, cloud.Ids, counts, moved);
+            q[3 * i + c] = frame.Center[c] + frame.Scale * q[3 * i + c];
           }
         }
-        // Back to data units.
-        const vtkIdType kept = cloud.Size();
-        vtkSMPTools::For(0, kept,
-          [&](vtkIdType b, vtkIdType e)
-          {
-            for (vtkIdType i = b; i < e; ++i)
-            {
-              for (int c = 0; c < 3; ++c)
-              {
-                q[3 * i + c] = frame.Center[c] + frame.Scale * q[3 * i + c];
-              }
-            }
-          });
       });
   }
   else if (n > 0)

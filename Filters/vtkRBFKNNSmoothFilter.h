@@ -236,6 +236,9 @@ private:
   vtkRBFKNNSmoothFilter(const vtkRBFKNNSmoothFilter&) = delete;
   void operator=(const vtkRBFKNNSmoothFilter&) = delete;
 
+  /// RequestData's work, run on a parallel vtkSMPTools backend.
+  int Execute(vtkPointSet* input, vtkPolyData* output);
+
   int NumberOfNeighbors = 25;
   int KernelSize = 5;
   double SigmaScale = 1.0;

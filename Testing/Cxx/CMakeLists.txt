@@ -17,7 +17,8 @@ set(rbfknn_cxx_tests
   TestGridDecimateDegenerate
   TestGridDecimateProperties
   TestGridDecimateAttributes
-  TestRBFKNNComposite)
+  TestRBFKNNComposite
+  TestRBFKNNLocators)
 set(rbfknn_image_tests
   TestRBFKNNSmoothImage
   TestGridDecimateImage)

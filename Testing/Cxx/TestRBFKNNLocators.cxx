@@ -1,0 +1,129 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The output does not depend on how neighbours are found: both filters give the same
+// bits with VTK's kd-tree, static, octree and bucket locators, and the decimation's
+// own binning path (no locator set) equals its locator path, point data included.
+#include "vtkGridDecimatePoints.h"
+#include "vtkRBFKNNSmoothFilter.h"
+
+#include "rbfknnTestHelpers.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkKdTreePointLocator.h"
+#include "vtkOctreePointLocator.h"
+#include "vtkPointData.h"
+#include "vtkPointLocator.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace
+{
+/// Points, then every point-data array, as raw doubles.
+std::vector<double> Bits(vtkPolyData* out)
+{
+  std::vector<double> v;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    v.insert(v.end(), p, p + 3);
+  }
+  vtkPointData* pd = out->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      {
+        v.push_back(array->GetComponent(t, c));
+      }
+    }
+  }
+  return v;
+}
+
+bool Same(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+} // namespace
+
+int TestRBFKNNLocators(int, char*[])
+{
+  auto pts = rbfknn_test::NoisySphere(6000, 1.0, 0.02, 121);
+  auto halo = rbfknn_test::UniformBox(60, -2.0, 2.0, 122);
+  pts.insert(pts.end(), halo.begin(), halo.end());
+  for (int d = 0; d < 30; ++d)
+  {
+    pts.push_back(pts[d]); // duplicates: ties broken by id
+  }
+  auto cloud = rbfknn_test::MakeCloud(pts);
+  vtkNew<vtkFloatArray> value;
+  value->SetName("Value");
+  vtkNew<vtkIntArray> label;
+  label->SetName("Label");
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("RGB");
+  rgb->SetNumberOfComponents(3);
+  for (size_t i = 0; i < pts.size(); ++i)
+  {
+    value->InsertNextValue(static_cast<float>(pts[i][2]));
+    label->InsertNextValue(pts[i][0] > 0 ? 1 : 2);
+    rgb->InsertNextTuple3(i % 256, (3 * i) % 256, 7);
+  }
+  cloud->GetPointData()->AddArray(value);
+  cloud->GetPointData()->AddArray(label);
+  cloud->GetPointData()->SetScalars(rgb);
+
+  vtkSmartPointer<vtkAbstractPointLocator> locators[] = {
+    vtkSmartPointer<vtkKdTreePointLocator>::New(), vtkSmartPointer<vtkStaticPointLocator>::New(),
+    vtkSmartPointer<vtkOctreePointLocator>::New(), vtkSmartPointer<vtkPointLocator>::New()
+  };
+
+  vtkNew<vtkRBFKNNSmoothFilter> smooth;
+  smooth->SetNumberOfIterations(2);
+  const auto smoothDefault = Bits(rbfknn_test::Run(smooth, cloud));
+  for (auto& locator : locators)
+  {
+    smooth->SetLocator(locator);
+    const bool same = Same(Bits(rbfknn_test::Run(smooth, cloud)), smoothDefault);
+    std::printf(
+      "smoothing with %-22s: %s\n", locator->GetClassName(), same ? "identical" : "DIFFERENT");
+    RBFKNN_CHECK(same);
+  }
+
+  for (int resolution : { 1, 7, 40, 200 })
+  {
+    for (double radius : { 0.0, 0.04 })
+    {
+      vtkNew<vtkGridDecimatePoints> decimate;
+      decimate->SetGridResolution(resolution, resolution + 1, resolution);
+      decimate->SetRadius(radius);
+      decimate->SetMinimumSupport(radius > 0 ? 3 : 1);
+      const auto binning = Bits(rbfknn_test::Run(decimate, cloud)); // no locator set
+      for (auto& locator : locators)
+      {
+        decimate->SetLocator(locator);
+        const bool same = Same(Bits(rbfknn_test::Run(decimate, cloud)), binning);
+        if (!same)
+        {
+          std::printf("decimation %d^3, r %g, %s: DIFFERENT from the binning path\n", resolution,
+            radius, locator->GetClassName());
+        }
+        RBFKNN_CHECK(same);
+      }
+      decimate->SetLocator(nullptr);
+      RBFKNN_CHECK(Same(Bits(rbfknn_test::Run(decimate, cloud)), binning));
+      std::printf("decimation %d^3, radius %g: binning path = 4 locators (%zu values)\n",
+        resolution, radius, binning.size());
+    }
+  }
+  return EXIT_SUCCESS;
+}
