@@ -59,5 +59,6 @@ foreach (test IN LISTS rbfknn_image_tests)
   set_tests_properties("RBFKNN::${test}" PROPERTIES
     LABELS "RBFKNN;cxx;rendering"
     ENVIRONMENT "VTK_TESTING=1"
-    SKIP_RETURN_CODE 125)
+    SKIP_RETURN_CODE 125
+    RESOURCE_LOCK x_display) # one rendering test at a time on the X server
 endforeach ()

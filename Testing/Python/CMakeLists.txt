@@ -48,7 +48,7 @@ if (RBFKNN_PVBATCH)
     "${PROJECT_SOURCE_DIR}/Examples/render_clouds.py" "${sample}"
     "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_decimated.vtp"
     --output "${temp_dir}/demo/scan_three_clouds.png"
-    LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
+    LABELS rendering PROPERTIES FIXTURES_REQUIRED demo RESOURCE_LOCK x_display)
 endif ()
 
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
@@ -64,7 +64,7 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     rbfknn_add_python_test(PluginImage COMMAND "${RBFKNN_PVBATCH}"
       "${here}/TestRBFKNNPluginImage.py" --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
       -V "${baseline_dir}/TestRBFKNNPluginImage.png" -T "${temp_dir}"
-      LABELS plugin rendering)
+      LABELS plugin rendering PROPERTIES RESOURCE_LOCK x_display)
   endif ()
   if (RBFKNN_PARAVIEW)
     add_test(NAME "RBFKNN::PluginGui"
@@ -74,6 +74,7 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     file(MAKE_DIRECTORY "${temp_dir}/gui")
     set_tests_properties("RBFKNN::PluginGui" PROPERTIES
       LABELS "RBFKNN;plugin;rendering"
+      RESOURCE_LOCK x_display
       ENVIRONMENT "RBFKNN_PLUGIN=${RBFKNN_PLUGIN_FILE};RBFKNN_DATA=${sample};RBFKNN_RESULT=${temp_dir}/gui/result.txt")
   endif ()
 endif ()
