@@ -16,6 +16,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <atomic>
@@ -112,37 +114,75 @@ void AddFieldArray(vtkFieldData* fieldData, const char* name, const double* valu
   fieldData->AddArray(array);
 }
 
+namespace
+{
+/// The sum over points of f(i) (3 values), in fixed chunks added in chunk order, so the
+/// result does not depend on the thread count.
+template <typename F>
+void ChunkedSum(vtkIdType n, F&& f, double sum[3])
+{
+  constexpr vtkIdType chunk = 8192;
+  const vtkIdType chunks = (n + chunk - 1) / chunk;
+  std::vector<double> partial(3 * chunks, 0.0);
+  vtkSMPTools::For(0, chunks, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        double* s = &partial[3 * c];
+        for (vtkIdType i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i)
+        {
+          f(i, s);
+        }
+      }
+    });
+  sum[0] = sum[1] = sum[2] = 0.0;
+  for (vtkIdType c = 0; c < chunks; ++c)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      sum[a] += partial[3 * c + a];
+    }
+  }
+}
+} // namespace
+
 Frame ComputeFrame(const Coordinates& xyz)
 {
   Frame frame;
-  const size_t n = xyz.size() / 3;
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   if (n == 0)
   {
     return frame;
   }
-  double sum[3] = { 0.0, 0.0, 0.0 };
-  for (size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
+  double sum[3];
+  ChunkedSum(
+    n,
+    [&](vtkIdType i, double* s)
     {
-      sum[c] += xyz[3 * i + c];
-    }
-  }
+      s[0] += xyz[3 * i];
+      s[1] += xyz[3 * i + 1];
+      s[2] += xyz[3 * i + 2];
+    },
+    sum);
   for (int c = 0; c < 3; ++c)
   {
     frame.Center[c] = sum[c] / static_cast<double>(n);
   }
   // Second pass on the centred values: no cancellation far from the origin.
-  double var = 0.0;
-  for (size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
+  double var[3];
+  ChunkedSum(
+    n,
+    [&](vtkIdType i, double* s)
     {
-      const double d = xyz[3 * i + c] - frame.Center[c];
-      var += d * d;
-    }
-  }
-  frame.Scale = std::sqrt(var / (3.0 * static_cast<double>(n)));
+      for (int c = 0; c < 3; ++c)
+      {
+        const double d = xyz[3 * i + c] - frame.Center[c];
+        s[c] += d * d;
+      }
+    },
+    var);
+  frame.Scale = std::sqrt((var[0] + var[1] + var[2]) / (3.0 * static_cast<double>(n)));
   return frame;
 }
 
@@ -269,22 +309,46 @@ double EstimateDensityRadius(
     const double dz = xyz[3 * i + 2] - x[2];
     return dx * dx + dy * dy + dz * dz;
   };
-  size_t seed = 0;
-  double best = dist2(0, center);
-  for (size_t i = 1; i < n; ++i)
-  {
-    const double d2 = dist2(i, center);
-    if (d2 < best)
+  // The seed: the smallest index among the nearest, by chunks combined in order.
+  constexpr size_t chunk = 8192;
+  const size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::pair<double, size_t>> nearest(chunks);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1,
+    [&](vtkIdType b, vtkIdType e)
     {
-      best = d2;
-      seed = i;
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        std::pair<double, size_t> best{ HUGE_VAL, 0 };
+        for (size_t i = c * chunk; i < std::min<size_t>(n, (c + 1) * chunk); ++i)
+        {
+          const double d2 = dist2(i, center);
+          if (d2 < best.first)
+          {
+            best = { d2, i };
+          }
+        }
+        nearest[c] = best;
+      }
+    });
+  size_t seed = nearest[0].second;
+  double best = nearest[0].first;
+  for (size_t c = 1; c < chunks; ++c)
+  {
+    if (nearest[c].first < best)
+    {
+      best = nearest[c].first;
+      seed = nearest[c].second;
     }
   }
   std::vector<double> d2s(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    d2s[i] = dist2(i, &xyz[3 * seed]);
-  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        d2s[i] = dist2(i, &xyz[3 * seed]);
+      }
+    });
   // The seed is its own first neighbour, so the k-th nearest is index k-1.
   const size_t kth = std::min(static_cast<size_t>(std::max(k, 1)), n) - 1;
   std::nth_element(d2s.begin(), d2s.begin() + kth, d2s.end());
@@ -328,23 +392,41 @@ vtkSmartPointer<vtkAbstractPointLocator> NewLocatorLike(vtkAbstractPointLocator*
   return locator;
 }
 
-vtkSmartPointer<vtkCellArray> MakeVertexCells(vtkIdType n)
+namespace
 {
-  vtkNew<vtkIdTypeArray> offsets;
-  vtkNew<vtkIdTypeArray> connectivity;
+template <typename ArrayT>
+vtkSmartPointer<vtkCellArray> VertexCells(vtkIdType n)
+{
+  using ValueT = typename ArrayT::ValueType;
+  vtkNew<ArrayT> offsets;
+  vtkNew<ArrayT> connectivity;
   offsets->SetNumberOfValues(n + 1);
   connectivity->SetNumberOfValues(n);
-  vtkIdType* o = offsets->GetPointer(0);
-  vtkIdType* c = connectivity->GetPointer(0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    o[i] = i;
-    c[i] = i;
-  }
-  o[n] = n;
+  ValueT* o = offsets->GetPointer(0);
+  ValueT* c = connectivity->GetPointer(0);
+  vtkSMPTools::For(0, n + 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        o[i] = static_cast<ValueT>(i);
+        if (i < n)
+        {
+          c[i] = static_cast<ValueT>(i);
+        }
+      }
+    });
   auto verts = vtkSmartPointer<vtkCellArray>::New();
   verts->SetData(offsets, connectivity);
   return verts;
+}
+} // namespace
+
+vtkSmartPointer<vtkCellArray> MakeVertexCells(vtkIdType n)
+{
+  // 32-bit storage while the ids fit: half the memory of vtkIdType.
+  return n < VTK_TYPE_INT32_MAX ? VertexCells<vtkTypeInt32Array>(n)
+                                : VertexCells<vtkTypeInt64Array>(n);
 }
 
 int OutputPointsType(int precision, vtkPoints* inputPoints)

@@ -22,14 +22,15 @@ namespace
 
 /// sum <- the component-wise sum of the tuples of `in` at the support ids.
 template <typename ArrayT>
-void SumTuples(ArrayT* in, const Neighbor* support, int count, std::vector<double>& sum)
+void SumTuples(const ArrayReducer& reducer, ArrayT* in, const Neighbor* support, int count,
+  std::vector<double>& sum)
 {
   const int components = in->GetNumberOfComponents();
   sum.assign(components, 0.0);
   const auto tuples = vtk::DataArrayTupleRange(in);
   for (int s = 0; s < count; ++s)
   {
-    const auto tuple = tuples[support[s].Id];
+    const auto tuple = tuples[reducer.Tuple(support[s])];
     for (int c = 0; c < components; ++c)
     {
       sum[c] += static_cast<double>(tuple[c]);
@@ -53,7 +54,7 @@ public:
   void Reduce(const Neighbor* support, int count, vtkIdType outId) override
   {
     std::vector<double>& sum = this->Sum.Local();
-    SumTuples(this->In, support, count, sum);
+    SumTuples(*this, this->In, support, count, sum);
     auto out = vtk::DataArrayTupleRange(this->Out)[outId];
     if (!this->Normalize)
     {
@@ -98,7 +99,7 @@ public:
   void Reduce(const Neighbor* support, int count, vtkIdType outId) override
   {
     std::vector<double>& sum = this->Sum.Local();
-    SumTuples(this->In, support, count, sum);
+    SumTuples(*this, this->In, support, count, sum);
     auto out = vtk::DataArrayTupleRange(this->Out)[outId];
     for (int c = 0; c < this->Components; ++c)
     {
@@ -134,7 +135,7 @@ public:
     const auto in = vtk::DataArrayValueRange<1>(this->In);
     for (int s = 0; s < count; ++s)
     {
-      values[s] = in[support[s].Id];
+      values[s] = in[this->Tuple(support[s])];
     }
     std::sort(values.begin(), values.end());
     ValueT best = values[0];
@@ -176,7 +177,7 @@ public:
   }
   void Reduce(const Neighbor* support, int, vtkIdType outId) override
   {
-    this->Source[outId] = support[0].Id;
+    this->Source[outId] = this->Tuple(support[0]);
   }
   void Finish() override
   {
@@ -222,8 +223,8 @@ struct MakeReducer
 
 } // namespace
 
-PointDataReduction::PointDataReduction(
-  vtkPointData* input, vtkPointData* output, vtkIdType numberOfOutputPoints)
+PointDataReduction::PointDataReduction(vtkPointData* input, vtkPointData* output,
+  vtkIdType numberOfOutputPoints, const vtkIdType* inputIds)
 {
   for (int a = 0; a < input->GetNumberOfArrays(); ++a)
   {
@@ -259,6 +260,7 @@ PointDataReduction::PointDataReduction(
     {
       reducer.reset(new NearestReducer(in, out));
     }
+    reducer->InputIds = inputIds;
     this->Reducers.push_back(std::move(reducer));
   }
 }

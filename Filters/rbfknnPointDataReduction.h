@@ -28,11 +28,14 @@ namespace detail
 {
 
 /// One array's reduction; Reduce() is safe to call from several threads at once
-/// for different output ids.
+/// for different output ids. Support ids are mapped to input tuples through InputIds
+/// (null: the identity).
 class ArrayReducer
 {
 public:
   virtual ~ArrayReducer() = default;
+  const vtkIdType* InputIds = nullptr;
+  vtkIdType Tuple(const Neighbor& nb) const { return this->InputIds ? this->InputIds[nb.Id] : nb.Id; }
   virtual void Reduce(const Neighbor* support, int count, vtkIdType outId) = 0;
   /// Serial work after all Reduce() calls.
   virtual void Finish() {}
@@ -43,10 +46,13 @@ class PointDataReduction
 public:
   /**
    * Add to `output` one array per array of `input` (same name, type, components
-   * and attribute role) with `numberOfOutputPoints` tuples. Create it inside the
-   * vtkSMPTools scope that calls Reduce(): the reducers keep thread-local scratch.
+   * and attribute role) with `numberOfOutputPoints` tuples. A support point's id j
+   * reads input tuple inputIds[j] (null: j), so clouds that skipped points still read
+   * the right tuples. Create it inside the vtkSMPTools scope that calls Reduce(): the
+   * reducers keep thread-local scratch.
    */
-  PointDataReduction(vtkPointData* input, vtkPointData* output, vtkIdType numberOfOutputPoints);
+  PointDataReduction(vtkPointData* input, vtkPointData* output, vtkIdType numberOfOutputPoints,
+    const vtkIdType* inputIds);
   ~PointDataReduction();
 
   bool IsEmpty() const { return this->Reducers.empty(); }

@@ -116,6 +116,7 @@ struct NodeStage
   int MinimumSupport;
   vtkPointData* InPD;
   vtkPointData* OutPD;
+  const vtkIdType* InputIds; // the input id of each point of Q
 
   /**
    * offsets[i + 1] - offsets[i] = the number of nodes in point i's box, or, with
@@ -313,7 +314,7 @@ struct NodeStage
     const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
     if (withArrays && kept > 0)
     {
-      rbfknn::detail::PointDataReduction reduction(this->InPD, this->OutPD, kept);
+      rbfknn::detail::PointDataReduction reduction(this->InPD, this->OutPD, kept, this->InputIds);
       forEachSupport(
         0.6, 0.4, [&](vtkIdType c) { return outputIds[c] >= 0; },
         [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
@@ -393,7 +394,8 @@ struct NodeStage
     std::unique_ptr<rbfknn::detail::PointDataReduction> reduction;
     if (withArrays)
     {
-      reduction.reset(new rbfknn::detail::PointDataReduction(this->InPD, this->OutPD, kept));
+      reduction.reset(
+        new rbfknn::detail::PointDataReduction(this->InPD, this->OutPD, kept, this->InputIds));
     }
     vtkSMPThreadLocal<std::vector<rbfknn::detail::Neighbor>> scratch;
     rbfknn::detail::PassProgress progress(this->Filter, kept, 0.0, 1.0);
@@ -581,7 +583,8 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   if (n > 0)
   {
     rbfknn::detail::ToFrame(local, cloud.XYZ);
-    NodeStage stage{ this, grid, cloud.XYZ, k, this->MinimumSupport, input->GetPointData(), outPD };
+    NodeStage stage{ this, grid, cloud.XYZ, k, this->MinimumSupport, input->GetPointData(), outPD,
+      cloud.Ids.data() };
     rbfknn::detail::Buffer<std::int64_t> offsets;
     const bool ownLocator = !this->Locator || this->Locator == this->DefaultLocator;
     if (!stage.CountPairs(offsets, ownLocator))
@@ -610,16 +613,20 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   vtkNew<vtkIntArray> supportArray;
   supportArray->SetName("SupportCount");
   supportArray->SetNumberOfValues(kept);
-  for (vtkIdType o = 0; o < kept; ++o)
-  {
-    double x[3];
-    for (int a = 0; a < 3; ++a)
+  vtkSMPTools::For(0, kept,
+    [&](vtkIdType b, vtkIdType e)
     {
-      x[a] = local.Center[a] + result.Means[3 * o + a];
-    }
-    pointData->SetTuple(o, x);
-    supportArray->SetValue(o, result.Support[o]);
-  }
+      for (vtkIdType o = b; o < e; ++o)
+      {
+        double x[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          x[a] = local.Center[a] + result.Means[3 * o + a];
+        }
+        pointData->SetTuple(o, x);
+        supportArray->SetValue(o, result.Support[o]);
+      }
+    });
   output->SetPoints(points);
   output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
   output->GetPointData()->ShallowCopy(outPD);

@@ -334,17 +334,23 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   points->SetNumberOfPoints(kept);
   vtkDataArray* pointData = points->GetData();
   vtkPoints* inPoints = input->GetPoints();
-  for (vtkIdType i = 0; i < kept; ++i)
-  {
-    if (moved[i])
+  vtkSMPTools::For(0, kept,
+    [&](vtkIdType b, vtkIdType e)
     {
-      pointData->SetTuple(i, &cloud.XYZ[3 * i]);
-    }
-    else
-    {
-      pointData->SetTuple(i, inPoints->GetPoint(cloud.Ids[i]));
-    }
-  }
+      double x[3];
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        if (moved[i])
+        {
+          pointData->SetTuple(i, &cloud.XYZ[3 * i]);
+        }
+        else
+        {
+          inPoints->GetPoint(cloud.Ids[i], x);
+          pointData->SetTuple(i, x);
+        }
+      }
+    });
   output->SetPoints(points);
   output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
 

@@ -13,7 +13,8 @@
  * same thread count (vtkSMPTools' STDThread backend, every core; our filters also on 1
  * thread), and, when nanoflann is available, a pure k-nearest-neighbour pass (k = 25,
  * spatially sorted queries, index build included): the floor of any k-NN method.
- * Peak memory is the largest resident-set growth seen during the runs of a case.
+ * Each case runs in a process of its own (the program calls itself with --case), and
+ * its peak memory is the growth of its resident high-water mark over the loaded cloud.
  * Slow VTK cases are skipped unless --full: vtkPointSmoothingFilter beyond 500,000
  * points and vtkVoxelGrid beyond 1e8 bins (it allocates every bin).
  */
@@ -28,6 +29,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkVersion.h"
 #include "vtkVoxelGrid.h"
 
 #if RBFKNN_HAVE_NANOFLANN
@@ -43,9 +45,11 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <thread>
 #include <unistd.h>
 #include <vector>
@@ -54,55 +58,27 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/// Resident set size of this process in bytes.
-double ResidentBytes()
+/// Resident set size of this process in MiB.
+double ResidentMiB()
 {
   std::ifstream statm("/proc/self/statm");
   long pages = 0, resident = 0;
   statm >> pages >> resident;
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
 }
 
-/// Samples the resident set every millisecond while alive; Peak() is the growth.
-class MemoryWatch
+/// This process's resident high-water mark in MiB.
+double PeakResidentMiB()
 {
-public:
-  MemoryWatch()
-    : Base(ResidentBytes())
-    , Max(Base)
-    , Thread(
-        [this]()
-        {
-          while (!this->Stop)
-          {
-            const double now = ResidentBytes();
-            double seen = this->Max.load();
-            while (now > seen && !this->Max.compare_exchange_weak(seen, now))
-            {
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-          }
-        })
-  {
-  }
-  ~MemoryWatch()
-  {
-    this->Stop = true;
-    this->Thread.join();
-  }
-  double PeakMiB() const { return (this->Max.load() - this->Base) / (1024.0 * 1024.0); }
-
-private:
-  double Base;
-  std::atomic<double> Max;
-  std::atomic<bool> Stop{ false };
-  std::thread Thread;
-};
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
 
 struct Timing
 {
   double Seconds = -1.0; // median; < 0: not run
-  double PeakMiB = 0.0;
+  double PeakMiB = 0.0;  // the resident set's growth over the cloud's own footprint
   vtkIdType Output = 0;
 };
 
@@ -111,7 +87,7 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work)
 {
   Timing timing;
   std::vector<double> times;
-  MemoryWatch watch;
+  const double before = ResidentMiB();
   for (int r = 0; r < repeats; ++r)
   {
     const auto start = Clock::now();
@@ -124,7 +100,7 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work)
   }
   std::sort(times.begin(), times.end());
   timing.Seconds = times[times.size() / 2];
-  timing.PeakMiB = watch.PeakMiB();
+  timing.PeakMiB = PeakResidentMiB() - before;
   return timing;
 }
 
@@ -204,11 +180,136 @@ vtkIdType NanoflannPass(vtkPolyData* cloud, int k)
 }
 #endif
 
-struct Cloud
+/// "surface:N" (a generated sample of N points) or a PLY file: its points, in double.
+vtkSmartPointer<vtkPolyData> LoadCloud(const std::string& spec)
 {
-  std::string Name;
-  vtkSmartPointer<vtkPolyData> Data;
-};
+  if (spec.rfind("surface:", 0) == 0)
+  {
+    return NoisySurface(std::atoll(spec.c_str() + 8), 7);
+  }
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(spec.c_str());
+  reader->Update();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  if (reader->GetOutput()->GetPoints())
+  {
+    points->DeepCopy(reader->GetOutput()->GetPoints());
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  return cloud;
+}
+
+void SetThreads(int threads)
+{
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(threads);
+}
+
+/**
+ * Child mode: time one work on one cloud and print "RESULT seconds output peak". Each
+ * case runs in a process of its own so that its peak memory is its own.
+ */
+int RunCase(const std::string& work, const std::string& spec, int threads, int repeats, int d)
+{
+  auto cloud = LoadCloud(spec);
+  SetThreads(threads);
+  Timing timing;
+  if (work == "smooth")
+  {
+    vtkNew<vtkRBFKNNSmoothFilter> f;
+    f->SetInputData(cloud);
+    timing = Measure(repeats,
+      [&]()
+      {
+        f->Modified();
+        f->Update();
+        return f->GetOutput()->GetNumberOfPoints();
+      });
+  }
+  else if (work == "vtk-smooth")
+  {
+    vtkNew<vtkPointSmoothingFilter> f;
+    f->SetInputData(cloud);
+    f->SetNeighborhoodSize(25);
+    f->SetNumberOfIterations(1);
+    timing = Measure(repeats,
+      [&]()
+      {
+        f->Modified();
+        f->Update();
+        return f->GetOutput()->GetNumberOfPoints();
+      });
+  }
+  else if (work == "decimate")
+  {
+    vtkNew<vtkGridDecimatePoints> f;
+    f->SetInputData(cloud);
+    f->SetGridResolution(d, d, d);
+    timing = Measure(repeats,
+      [&]()
+      {
+        f->Modified();
+        f->Update();
+        return f->GetOutput()->GetNumberOfPoints();
+      });
+  }
+  else if (work == "vtk-voxel")
+  {
+    vtkNew<vtkVoxelGrid> f;
+    f->SetInputData(cloud);
+    f->SetConfigurationStyleToManual();
+    f->SetDivisions(d, d, d);
+    timing = Measure(repeats,
+      [&]()
+      {
+        f->Modified();
+        f->Update();
+        return f->GetOutput()->GetNumberOfPoints();
+      });
+  }
+#if RBFKNN_HAVE_NANOFLANN
+  else if (work == "floor")
+  {
+    timing = Measure(repeats, [&]() { return NanoflannPass(cloud, 25); });
+  }
+#endif
+  else
+  {
+    std::fprintf(stderr, "unknown work %s\n", work.c_str());
+    return EXIT_FAILURE;
+  }
+  std::printf("RESULT %.9g %lld %.3f %lld\n", timing.Seconds, static_cast<long long>(timing.Output),
+    timing.PeakMiB, static_cast<long long>(cloud->GetNumberOfPoints()));
+  return EXIT_SUCCESS;
+}
+
+/// Parent mode: run one case in a child process.
+Timing Spawn(const std::string& self, const std::string& work, const std::string& spec, int threads,
+  int repeats, int d, vtkIdType* points = nullptr)
+{
+  std::string command = "'" + self + "' --case " + work + " --cloud '" + spec + "' --threads " +
+    std::to_string(threads) + " --repeats " + std::to_string(repeats) + " --grid " +
+    std::to_string(d);
+  Timing timing;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  char line[512];
+  while (pipe && std::fgets(line, sizeof(line), pipe.get()))
+  {
+    long long output = 0, n = 0;
+    if (std::sscanf(
+          line, "RESULT %lf %lld %lf %lld", &timing.Seconds, &output, &timing.PeakMiB, &n) == 4)
+    {
+      timing.Output = output;
+      if (points)
+      {
+        *points = n;
+      }
+    }
+  }
+  return timing;
+}
 
 std::string Seconds(double s)
 {
@@ -250,10 +351,15 @@ std::string Rate(vtkIdType n, double s)
   return text;
 }
 
-void SetThreads(int threads)
+std::string Memory(const Timing& t)
 {
-  vtkSMPTools::SetBackend("STDThread");
-  vtkSMPTools::Initialize(threads);
+  if (t.Seconds < 0)
+  {
+    return "-";
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.0f MiB", t.PeakMiB);
+  return text;
 }
 } // namespace
 
@@ -265,6 +371,8 @@ int main(int argc, char* argv[])
   bool oursOnly = false; // for profiling: no VTK filters, no floor
   std::string only;      // "smooth" or "decimate": that work alone
   std::vector<std::string> files;
+  std::string caseWork, caseCloud;
+  int caseThreads = 1, caseGrid = 50;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -293,6 +401,22 @@ int main(int argc, char* argv[])
     {
       only = argv[++a];
     }
+    else if (arg == "--case" && a + 1 < argc)
+    {
+      caseWork = argv[++a];
+    }
+    else if (arg == "--cloud" && a + 1 < argc)
+    {
+      caseCloud = argv[++a];
+    }
+    else if (arg == "--threads" && a + 1 < argc)
+    {
+      caseThreads = std::atoi(argv[++a]);
+    }
+    else if (arg == "--grid" && a + 1 < argc)
+    {
+      caseGrid = std::atoi(argv[++a]);
+    }
     else if (arg == "-h" || arg == "--help")
     {
       std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--full] [--only smooth|decimate] "
@@ -305,35 +429,40 @@ int main(int argc, char* argv[])
       files.push_back(arg);
     }
   }
+  if (!caseWork.empty())
+  {
+    return RunCase(caseWork, caseCloud, caseThreads, repeats, caseGrid);
+  }
 
-  std::vector<Cloud> clouds;
+  std::vector<std::pair<std::string, std::string>> clouds; // name, spec
   for (vtkIdType n : sizes)
   {
-    clouds.push_back({ "noisy surface " + std::to_string(n / 1000) + "K", NoisySurface(n, 7) });
+    clouds.emplace_back(
+      "noisy surface " + std::to_string(n / 1000) + "K", "surface:" + std::to_string(n));
   }
   for (const auto& file : files)
   {
-    vtkNew<vtkPLYReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    if (reader->GetOutput()->GetNumberOfPoints() == 0)
-    {
-      std::fprintf(stderr, "%s: no points, skipped\n", file.c_str());
-      continue;
-    }
-    // The points alone, in double, as a scan's cloud.
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->DeepCopy(reader->GetOutput()->GetPoints());
-    auto cloud = vtkSmartPointer<vtkPolyData>::New();
-    cloud->SetPoints(points);
-    clouds.push_back({ file.substr(file.find_last_of('/') + 1), cloud });
+    clouds.emplace_back(file.substr(file.find_last_of('/') + 1), file);
   }
 
+  const std::string self = argv[0];
   const int threads = static_cast<int>(std::thread::hardware_concurrency());
-  std::printf("RBFKNN benchmark: %d thread(s) (vtkSMPTools STDThread) unless noted, "
-              "median of %d runs (1 when a run takes over 10 s)%s\n\n",
-    threads, repeats,
+  std::string cpu = "unknown CPU";
+  {
+    std::ifstream info("/proc/cpuinfo");
+    for (std::string line; std::getline(info, line);)
+    {
+      if (line.rfind("model name", 0) == 0)
+      {
+        cpu = line.substr(line.find(':') + 2);
+        break;
+      }
+    }
+  }
+  std::printf("RBFKNN benchmark on %s, %d thread(s) (vtkSMPTools STDThread) unless noted, VTK %s; "
+              "median of %d runs (1 when a run takes over 10 s); each case in its own process, "
+              "peak memory = its resident-set growth over the loaded cloud%s\n\n",
+    cpu.c_str(), threads, vtkVersion::GetVTKVersion(), repeats,
 #if RBFKNN_HAVE_NANOFLANN
     ""
 #else
@@ -348,105 +477,58 @@ int main(int argc, char* argv[])
 
   for (const auto& cloud : clouds)
   {
-    const vtkIdType n = cloud.Data->GetNumberOfPoints();
-    const double inputMiB = 3.0 * 8.0 * n / (1024.0 * 1024.0);
-    // Smoothing.
     if (only.empty() || only == "smooth")
     {
-      vtkNew<vtkRBFKNNSmoothFilter> smooth;
-      smooth->SetInputData(cloud.Data);
-      auto ours = [&]()
-      {
-        smooth->Modified();
-        smooth->Update();
-        return smooth->GetOutput()->GetNumberOfPoints();
-      };
-      SetThreads(1);
-      const Timing ours1 = Measure(repeats, ours);
-      SetThreads(threads);
-      const Timing oursN = Measure(repeats, ours);
-      Timing theirs;
+      vtkIdType n = 0;
+      const Timing ours1 = Spawn(self, "smooth", cloud.second, 1, repeats, 0, &n);
+      const Timing oursN = Spawn(self, "smooth", cloud.second, threads, repeats, 0);
+      Timing theirs, floor;
       if (!oursOnly && (full || n <= 500000))
       {
-        vtkNew<vtkPointSmoothingFilter> vtkSmooth;
-        vtkSmooth->SetInputData(cloud.Data);
-        vtkSmooth->SetNeighborhoodSize(25);
-        vtkSmooth->SetNumberOfIterations(1);
-        theirs = Measure(repeats,
-          [&]()
-          {
-            vtkSmooth->Modified();
-            vtkSmooth->Update();
-            return vtkSmooth->GetOutput()->GetNumberOfPoints();
-          });
+        theirs = Spawn(self, "vtk-smooth", cloud.second, threads, repeats, 0);
       }
-      Timing floor;
 #if RBFKNN_HAVE_NANOFLANN
       if (!oursOnly)
       {
-        floor = Measure(repeats, [&]() { return NanoflannPass(cloud.Data, 25); });
+        floor = Spawn(self, "floor", cloud.second, threads, repeats, 0);
       }
 #endif
-      std::printf("| %s | %lld | smooth k=25, 1 it. | %s | %s | %s | %s | %s | %s | %s | %s | "
-                  "%.0f MiB (input %.0f MiB) | %s |\n",
-        cloud.Name.c_str(), static_cast<long long>(n), Seconds(ours1.Seconds).c_str(),
+      std::printf("| %s | %lld | smooth k=25, 1 it. | %s | %s | %s | %s | %s | %s | %s | %s | %s "
+                  "(input %.0f MiB) | %s |\n",
+        cloud.first.c_str(), static_cast<long long>(n), Seconds(ours1.Seconds).c_str(),
         Seconds(oursN.Seconds).c_str(), Ratio(ours1.Seconds, oursN.Seconds).c_str(),
         Rate(n, oursN.Seconds).c_str(), Seconds(theirs.Seconds).c_str(),
         Ratio(theirs.Seconds, oursN.Seconds).c_str(), Seconds(floor.Seconds).c_str(),
-        Ratio(oursN.Seconds, floor.Seconds).c_str(), oursN.PeakMiB, inputMiB,
-        theirs.Seconds < 0 ? "-"
-                           : (std::to_string(static_cast<int>(theirs.PeakMiB)) + " MiB").c_str());
+        Ratio(oursN.Seconds, floor.Seconds).c_str(), Memory(oursN).c_str(),
+        3.0 * 8.0 * n / 1048576.0, Memory(theirs).c_str());
       std::fflush(stdout);
     }
-
-    // Decimation.
-    for (int d : { 50, 400, 1000 })
+    if (only.empty() || only == "decimate")
     {
-      if (!only.empty() && only != "decimate")
+      for (int d : { 50, 400, 1000 })
       {
-        break;
+        vtkIdType n = 0;
+        const Timing dec1 = Spawn(self, "decimate", cloud.second, 1, repeats, d, &n);
+        const Timing decN = Spawn(self, "decimate", cloud.second, threads, repeats, d);
+        Timing voxel;
+        if (!oursOnly && (full || static_cast<double>(d) * d * d <= 1e8))
+        {
+          voxel = Spawn(self, "vtk-voxel", cloud.second, threads, repeats, d);
+        }
+        std::printf("| %s | %lld | decimate %d^3 (%lld out) | %s | %s | %s | %s | %s | %s | - | "
+                    "- | %s | %s |\n",
+          cloud.first.c_str(), static_cast<long long>(n), d, static_cast<long long>(decN.Output),
+          Seconds(dec1.Seconds).c_str(), Seconds(decN.Seconds).c_str(),
+          Ratio(dec1.Seconds, decN.Seconds).c_str(), Rate(n, decN.Seconds).c_str(),
+          Seconds(voxel.Seconds).c_str(), Ratio(voxel.Seconds, decN.Seconds).c_str(),
+          Memory(decN).c_str(), Memory(voxel).c_str());
+        std::fflush(stdout);
       }
-      vtkNew<vtkGridDecimatePoints> decimate;
-      decimate->SetInputData(cloud.Data);
-      decimate->SetGridResolution(d, d, d);
-      auto oursDecimate = [&]()
-      {
-        decimate->Modified();
-        decimate->Update();
-        return decimate->GetOutput()->GetNumberOfPoints();
-      };
-      SetThreads(1);
-      const Timing dec1 = Measure(repeats, oursDecimate);
-      SetThreads(threads);
-      const Timing decN = Measure(repeats, oursDecimate);
-      Timing voxel;
-      if (!oursOnly && (full || static_cast<double>(d) * d * d <= 1e8))
-      {
-        vtkNew<vtkVoxelGrid> grid;
-        grid->SetInputData(cloud.Data);
-        grid->SetConfigurationStyleToManual();
-        grid->SetDivisions(d, d, d);
-        voxel = Measure(repeats,
-          [&]()
-          {
-            grid->Modified();
-            grid->Update();
-            return grid->GetOutput()->GetNumberOfPoints();
-          });
-      }
-      std::printf("| %s | %lld | decimate %d^3 (%lld out) | %s | %s | %s | %s | %s | %s | - | - | "
-                  "%.0f MiB | %s |\n",
-        cloud.Name.c_str(), static_cast<long long>(n), d, static_cast<long long>(decN.Output),
-        Seconds(dec1.Seconds).c_str(), Seconds(decN.Seconds).c_str(),
-        Ratio(dec1.Seconds, decN.Seconds).c_str(), Rate(n, decN.Seconds).c_str(),
-        Seconds(voxel.Seconds).c_str(), Ratio(voxel.Seconds, decN.Seconds).c_str(), decN.PeakMiB,
-        voxel.Seconds < 0 ? "-"
-                          : (std::to_string(static_cast<int>(voxel.PeakMiB)) + " MiB").c_str());
-      std::fflush(stdout);
     }
   }
   std::printf("\nVTK filter: vtkPointSmoothingFilter (NeighborhoodSize 25, 1 iteration) for "
-              "smoothing, vtkVoxelGrid (manual divisions) for decimation; \"skipped\": pass "
-              "--full.\n");
+              "smoothing, vtkVoxelGrid (manual divisions) for decimation. \"skipped\": "
+              "vtkPointSmoothingFilter beyond 500,000 points and vtkVoxelGrid beyond 1e8 bins, "
+              "unless --full.\n");
   return EXIT_SUCCESS;
 }

@@ -109,6 +109,46 @@ int TestGridDecimateAttributes(int, char*[])
 
   auto* support = vtkIntArray::SafeDownCast(pd->GetArray("SupportCount"));
   RBFKNN_CHECK(support && support->GetValue(0) == 4 && support->GetValue(1) == 3);
+  // Points skipped for a NaN coordinate take their attributes with them: a cloud with
+  // NaN points decimates exactly like the same cloud without them.
+  {
+    auto sphere = rbfknn_test::NoisySphere(3000, 1.0, 0.02, 131);
+    std::vector<Point> withNaN;
+    vtkNew<vtkDoubleArray> valueWith, valueWithout;
+    valueWith->SetName("Value");
+    valueWithout->SetName("Value");
+    for (size_t i = 0; i < sphere.size(); ++i)
+    {
+      if (i % 97 == 5)
+      {
+        withNaN.push_back({ std::nan(""), 0.0, 0.0 });
+        valueWith->InsertNextValue(1e9);
+      }
+      withNaN.push_back(sphere[i]);
+      valueWith->InsertNextValue(sphere[i][0] * 10.0 + static_cast<double>(i));
+      valueWithout->InsertNextValue(sphere[i][0] * 10.0 + static_cast<double>(i));
+    }
+    auto a = rbfknn_test::MakeCloud(withNaN);
+    a->GetPointData()->AddArray(valueWith);
+    auto b = rbfknn_test::MakeCloud(sphere);
+    b->GetPointData()->AddArray(valueWithout);
+    vtkNew<vtkGridDecimatePoints> grid;
+    grid->SetGridResolution(12, 12, 12);
+    grid->SetGlobalWarningDisplay(0);
+    auto outA = rbfknn_test::Run(grid, a);
+    auto outB = rbfknn_test::Run(grid, b);
+    auto* va = vtkDoubleArray::SafeDownCast(outA->GetPointData()->GetArray("Value"));
+    auto* vb = vtkDoubleArray::SafeDownCast(outB->GetPointData()->GetArray("Value"));
+    RBFKNN_CHECK(va && vb && va->GetNumberOfValues() == vb->GetNumberOfValues());
+    RBFKNN_CHECK(rbfknn_test::GetPoints(outA) == rbfknn_test::GetPoints(outB));
+    for (vtkIdType i = 0; i < va->GetNumberOfValues(); ++i)
+    {
+      RBFKNN_CHECK(va->GetValue(i) == vb->GetValue(i));
+    }
+    std::printf("with and without NaN points: %lld identical points and values\n",
+      static_cast<long long>(va->GetNumberOfValues()));
+  }
+
   std::printf("mean %g, normal (%g %g %g), label %d, colour (%d %d %d), name %s\n", t->GetValue(0),
     nn->GetComponent(0, 0), nn->GetComponent(0, 1), nn->GetComponent(0, 2), l->GetValue(0),
     col->GetTypedComponent(0, 0), col->GetTypedComponent(0, 1), col->GetTypedComponent(0, 2),
