@@ -45,6 +45,19 @@ else ()
 endif ()
 
 option(RBFKNN_WRAP_PYTHON "Build the rbfknn Python package" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything this project builds
+# (Scripts/run-sanitizers.sh: the C++ tests; VTK itself is not instrumented).
+option(RBFKNN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer (clang): coverage on the module, the fuzz target in Testing/Fuzz.
+option(RBFKNN_FUZZ "Build the libFuzzer target (clang only)" OFF)
+if (RBFKNN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+elseif (RBFKNN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 include(CMakeDependentOption)
 cmake_dependent_option(RBFKNN_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" ON
   "ParaView_FOUND" OFF)

@@ -35,7 +35,10 @@ class ArrayReducer
 public:
   virtual ~ArrayReducer() = default;
   const vtkIdType* InputIds = nullptr;
-  vtkIdType Tuple(const Neighbor& nb) const { return this->InputIds ? this->InputIds[nb.Id] : nb.Id; }
+  vtkIdType Tuple(const Neighbor& nb) const
+  {
+    return this->InputIds ? this->InputIds[nb.Id] : nb.Id;
+  }
   virtual void Reduce(const Neighbor* support, int count, vtkIdType outId) = 0;
   /// Serial work after all Reduce() calls.
   virtual void Finish() {}

@@ -530,9 +530,11 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     {
       local.Center[a] = lo[a];
       const double range = hi[a] - lo[a];
-      if (!std::isfinite(range))
+      // Squared distances across the box must stay finite (range < 1.3e154).
+      if (!std::isfinite(range * range * 3.0))
       {
-        vtkErrorMacro("The bounding box of the points overflows a double.");
+        vtkErrorMacro("The bounding box of the points is too large: squared distances across "
+                      "it overflow a double.");
         return 0;
       }
       if (range > 0.0)

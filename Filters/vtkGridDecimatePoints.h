@@ -42,7 +42,11 @@
  * "GridDecimateRadius" (r in data units) and "GridSpacing" (h, 3 components).
  *
  * Input: any vtkPointSet; points with a NaN or infinite coordinate are skipped with
- * a warning. Output: vtkPolyData with one vertex cell per point; points float or
+ * a warning (their point data stays with them). Errors, with an empty output: a node
+ * count that overflows 64 bits, a box whose squared extent overflows a double
+ * (coordinates beyond about 1e154), a radius whose boxes would hold more than 2^27
+ * point-node pairs. An abort request stops the node pass within one chunk and leaves
+ * an empty output. Output: vtkPolyData with one vertex cell per point; points float or
  * double as OutputPointsPrecision says (DEFAULT_PRECISION: float for float input,
  * double otherwise). Distances and means are computed in double, relative to p_min.
  *

@@ -58,7 +58,10 @@
  * Input: any vtkPointSet. Points with a NaN or infinite coordinate are skipped with
  * a warning: they take no part in any step and are left out of the output, like
  * removed outliers. An input that is not a vtkPointSet is refused by the pipeline
- * with an error.
+ * with an error; so is (by this filter, with an empty output) a cloud whose variance
+ * overflows a double (coordinates beyond about 1e154). An empty input gives an empty
+ * output. An abort request (vtkAlgorithm::SetAbortExecute, e.g. from a progress
+ * observer) stops the pass within one chunk of points and leaves an empty output.
  *
  * Output (vtkPolyData): the smoothed points in input order, removed points left
  * out, one vertex cell per point. When the input is a vtkPolyData with lines, polys

@@ -11,12 +11,14 @@ top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${RBFKNN_BUILD_DIR:-"$top/build"}
 
 # ParaView 5.11 and the development packages its CMake package looks for with the
-# components RBFKNN uses; Xvfb and Mesa for the rendering tests.
+# components RBFKNN uses; Xvfb and Mesa for the rendering tests; clang and its
+# sanitizer runtimes for the fuzz stage (Scripts/run-fuzz.sh).
 packages=(
   cmake ninja-build g++
   paraview paraview-dev python3-paraview
   mpi-default-dev libdouble-conversion-dev liblz4-dev libglew-dev
   xvfb xauth libgl1-mesa-dri
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -18,7 +18,8 @@ set(rbfknn_cxx_tests
   TestGridDecimateProperties
   TestGridDecimateAttributes
   TestRBFKNNComposite
-  TestRBFKNNLocators)
+  TestRBFKNNLocators
+  TestRBFKNNRobustness)
 set(rbfknn_image_tests
   TestRBFKNNSmoothImage
   TestGridDecimateImage)

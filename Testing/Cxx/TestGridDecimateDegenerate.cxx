@@ -130,6 +130,16 @@ int TestGridDecimateDegenerate(int, char*[])
     RBFKNN_CHECK(observer->GetError() && out->GetNumberOfPoints() == 0);
     observer->Clear();
   }
+  // A box whose squared extent overflows a double: an error, not nodes at infinity.
+  {
+    vtkNew<vtkGridDecimatePoints> filter;
+    filter->AddObserver(vtkCommand::ErrorEvent, observer);
+    filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+    auto out = rbfknn_test::Run(
+      filter, rbfknn_test::MakeCloud(rbfknn_test::UniformBox(50, -1e200, 1e200, 95)));
+    RBFKNN_CHECK(observer->GetError() && out->GetNumberOfPoints() == 0);
+    observer->Clear();
+  }
   // NaN coordinates are skipped with a warning.
   {
     auto pts = rbfknn_test::UniformBox(200, 0.0, 1.0, 94);
