@@ -2,6 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkGridDecimatePoints
+  vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
 set(sources

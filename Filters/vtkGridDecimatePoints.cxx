@@ -9,10 +9,7 @@
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -31,7 +28,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkGridDecimatePoints);
-vtkCxxSetObjectMacro(vtkGridDecimatePoints, Locator, vtkAbstractPointLocator);
 
 namespace
 {
@@ -436,18 +432,10 @@ struct NodeStage
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkGridDecimatePoints::vtkGridDecimatePoints()
-{
-  this->DefaultLocator = vtkKdTreePointLocator::New();
-  this->SetLocator(this->DefaultLocator);
-}
+vtkGridDecimatePoints::vtkGridDecimatePoints() = default;
 
 //------------------------------------------------------------------------------
-vtkGridDecimatePoints::~vtkGridDecimatePoints()
-{
-  this->SetLocator(nullptr);
-  this->DefaultLocator->Delete();
-}
+vtkGridDecimatePoints::~vtkGridDecimatePoints() = default;
 
 //------------------------------------------------------------------------------
 void vtkGridDecimatePoints::SetGridResolution(int u, int v, int w)
@@ -459,41 +447,6 @@ void vtkGridDecimatePoints::SetGridResolution(int u, int v, int w)
     std::copy_n(resolution, 3, this->GridResolution);
     this->Modified();
   }
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkGridDecimatePoints::GetMTime()
-{
-  vtkMTimeType mtime = this->Superclass::GetMTime();
-  if (this->Locator)
-  {
-    mtime = std::max(mtime, this->Locator->GetMTime());
-  }
-  return mtime;
-}
-
-//------------------------------------------------------------------------------
-int vtkGridDecimatePoints::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkGridDecimatePoints::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("The input must be a vtkPointSet.");
-    return 0;
-  }
-  // All the work, serial parts included, on a parallel vtkSMPTools backend.
-  int status = 0;
-  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
-  return status;
 }
 
 //------------------------------------------------------------------------------
@@ -588,7 +541,7 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     NodeStage stage{ this, grid, cloud.XYZ, k, this->MinimumSupport, input->GetPointData(), outPD,
       cloud.Ids.data() };
     rbfknn::detail::Buffer<std::int64_t> offsets;
-    const bool ownLocator = !this->Locator || this->Locator == this->DefaultLocator;
+    const bool ownLocator = this->HasDefaultLocator();
     if (!stage.CountPairs(offsets, ownLocator))
     {
       vtkErrorMacro("The support radius " << grid.Radius << " covers too many grid nodes (over "
@@ -597,7 +550,7 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
       output->Initialize();
       return 0;
     }
-    result = ownLocator ? stage.ByBinning(offsets) : stage.ByLocator(offsets, this->Locator);
+    result = ownLocator ? stage.ByBinning(offsets) : stage.ByLocator(offsets, this->GetLocator());
   }
   if (this->GetAbortOutput())
   {
@@ -609,7 +562,7 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
   vtkNew<vtkPoints> points;
   points->SetDataType(
-    rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
+    rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()));
   points->SetNumberOfPoints(kept);
   vtkDataArray* pointData = points->GetData();
   vtkNew<vtkIntArray> supportArray;
@@ -655,8 +608,6 @@ void vtkGridDecimatePoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InitialRadius: " << this->InitialRadius << "\n";
   os << indent << "RadiusStep: " << this->RadiusStep << "\n";
   os << indent << "MinimumSupport: " << this->MinimumSupport << "\n";
-  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
-  os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
   os << indent << "ComputedSpacing: " << this->ComputedSpacing[0] << " " << this->ComputedSpacing[1]
      << " " << this->ComputedSpacing[2] << "\n";

@@ -72,15 +72,13 @@
 #define vtkGridDecimatePoints_h
 
 #include "RBFKNNFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkRBFKNNPointCloudAlgorithm.h"
 
-class vtkAbstractPointLocator;
-
-class RBFKNNFILTERS_EXPORT vtkGridDecimatePoints : public vtkPolyDataAlgorithm
+class RBFKNNFILTERS_EXPORT vtkGridDecimatePoints : public vtkRBFKNNPointCloudAlgorithm
 {
 public:
   static vtkGridDecimatePoints* New();
-  vtkTypeMacro(vtkGridDecimatePoints, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkGridDecimatePoints, vtkRBFKNNPointCloudAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -153,27 +151,6 @@ public:
   vtkGetMacro(MinimumSupport, int);
   ///@}
 
-  ///@{
-  /**
-   * The output points' precision: vtkAlgorithm::SINGLE_PRECISION,
-   * DOUBLE_PRECISION or DEFAULT_PRECISION (the default: float for float input,
-   * double otherwise).
-   */
-  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
-  vtkGetMacro(OutputPointsPrecision, int);
-  ///@}
-
-  ///@{
-  /**
-   * The locator whose class answers the support queries. By default the filter's own
-   * vtkKdTreePointLocator, with which (or with null) it takes its exact binning path
-   * instead of queries; any other locator is used for the queries, through an
-   * instance of its class that the filter builds.
-   */
-  void SetLocator(vtkAbstractPointLocator* locator);
-  vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
-  ///@}
-
   /// The support radius of the last execution in data units (0 before any).
   double GetComputedRadius() const { return this->ComputedRadius; }
 
@@ -182,21 +159,15 @@ public:
   vtkGetVector3Macro(ComputedSpacing, double);
   ///@}
 
-  vtkMTimeType GetMTime() override;
-
 protected:
   vtkGridDecimatePoints();
   ~vtkGridDecimatePoints() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkPointSet* input, vtkPolyData* output) override;
 
 private:
   vtkGridDecimatePoints(const vtkGridDecimatePoints&) = delete;
   void operator=(const vtkGridDecimatePoints&) = delete;
-
-  /// RequestData's work, run on a parallel vtkSMPTools backend.
-  int Execute(vtkPointSet* input, vtkPolyData* output);
 
   int GridResolution[3] = { 50, 50, 50 };
   int NumberOfNeighbors = 25;
@@ -205,9 +176,6 @@ private:
   double InitialRadius = 1e-6;
   double RadiusStep = 0.1;
   int MinimumSupport = 1;
-  int OutputPointsPrecision = DEFAULT_PRECISION;
-  vtkAbstractPointLocator* Locator = nullptr;
-  vtkAbstractPointLocator* DefaultLocator = nullptr; // the binning path's marker
 
   double ComputedRadius = 0.0;
   double ComputedSpacing[3] = { 0.0, 0.0, 0.0 };

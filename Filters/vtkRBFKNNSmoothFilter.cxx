@@ -10,10 +10,7 @@
 #include "vtkAbstractPointLocator.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -28,7 +25,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkRBFKNNSmoothFilter);
-vtkCxxSetObjectMacro(vtkRBFKNNSmoothFilter, Locator, vtkAbstractPointLocator);
 
 namespace
 {
@@ -158,57 +154,15 @@ void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::Coordinates
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkRBFKNNSmoothFilter::vtkRBFKNNSmoothFilter()
-{
-  vtkNew<vtkKdTreePointLocator> locator;
-  this->SetLocator(locator);
-}
+vtkRBFKNNSmoothFilter::vtkRBFKNNSmoothFilter() = default;
 
 //------------------------------------------------------------------------------
-vtkRBFKNNSmoothFilter::~vtkRBFKNNSmoothFilter()
-{
-  this->SetLocator(nullptr);
-}
+vtkRBFKNNSmoothFilter::~vtkRBFKNNSmoothFilter() = default;
 
 //------------------------------------------------------------------------------
 int vtkRBFKNNSmoothFilter::GetMappingMatrixSide(int numberOfNeighbors)
 {
   return SpiralKernel::MatrixSide(numberOfNeighbors);
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkRBFKNNSmoothFilter::GetMTime()
-{
-  vtkMTimeType mtime = this->Superclass::GetMTime();
-  if (this->Locator)
-  {
-    mtime = std::max(mtime, this->Locator->GetMTime());
-  }
-  return mtime;
-}
-
-//------------------------------------------------------------------------------
-int vtkRBFKNNSmoothFilter::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkRBFKNNSmoothFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("The input must be a vtkPointSet.");
-    return 0;
-  }
-  // All the work, serial parts included, on a parallel vtkSMPTools backend.
-  int status = 0;
-  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
-  return status;
 }
 
 //------------------------------------------------------------------------------
@@ -269,7 +223,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       // The pass reads the points from a copy sorted for locality and writes the
       // new positions over q.
       rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(q);
-      auto locator = rbfknn::detail::NewLocatorLike(this->Locator);
+      auto locator = rbfknn::detail::NewLocatorLike(this->GetLocator());
       auto dataSet = rbfknn::detail::BuildLocator(locator, sorted.XYZ);
       const NeighborSearch search(locator, sorted.XYZ.data(), sorted.Order.data(), radius, k,
         rbfknn::detail::MaxAbsCoordinate(sorted.XYZ));
@@ -330,7 +284,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   const vtkIdType kept = cloud.Size();
   vtkNew<vtkPoints> points;
   points->SetDataType(
-    rbfknn::detail::OutputPointsType(this->OutputPointsPrecision, input->GetPoints()));
+    rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()));
   points->SetNumberOfPoints(kept);
   vtkDataArray* pointData = points->GetData();
   vtkPoints* inPoints = input->GetPoints();
@@ -404,7 +358,5 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";
   os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
-  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
-  os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
 }

@@ -100,15 +100,13 @@
 #define vtkRBFKNNSmoothFilter_h
 
 #include "RBFKNNFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkRBFKNNPointCloudAlgorithm.h"
 
-class vtkAbstractPointLocator;
-
-class RBFKNNFILTERS_EXPORT vtkRBFKNNSmoothFilter : public vtkPolyDataAlgorithm
+class RBFKNNFILTERS_EXPORT vtkRBFKNNSmoothFilter : public vtkRBFKNNPointCloudAlgorithm
 {
 public:
   static vtkRBFKNNSmoothFilter* New();
-  vtkTypeMacro(vtkRBFKNNSmoothFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkRBFKNNSmoothFilter, vtkRBFKNNPointCloudAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -194,26 +192,6 @@ public:
   vtkGetMacro(NumberOfIterations, int);
   ///@}
 
-  ///@{
-  /**
-   * The output points' precision: vtkAlgorithm::SINGLE_PRECISION,
-   * DOUBLE_PRECISION or DEFAULT_PRECISION (the default: float for float input,
-   * double otherwise).
-   */
-  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
-  vtkGetMacro(OutputPointsPrecision, int);
-  ///@}
-
-  ///@{
-  /**
-   * The locator whose class answers the neighbour queries. Default a
-   * vtkKdTreePointLocator. The filter builds its own instance of this class on
-   * its normalized points and leaves the one given here untouched.
-   */
-  void SetLocator(vtkAbstractPointLocator* locator);
-  vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
-  ///@}
-
   /**
    * The search radius of the last execution, in data units (also in the output's
    * field data "RBFKNNRadius"). 0 before the first execution.
@@ -226,21 +204,15 @@ public:
    */
   static int GetMappingMatrixSide(int numberOfNeighbors);
 
-  vtkMTimeType GetMTime() override;
-
 protected:
   vtkRBFKNNSmoothFilter();
   ~vtkRBFKNNSmoothFilter() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkPointSet* input, vtkPolyData* output) override;
 
 private:
   vtkRBFKNNSmoothFilter(const vtkRBFKNNSmoothFilter&) = delete;
   void operator=(const vtkRBFKNNSmoothFilter&) = delete;
-
-  /// RequestData's work, run on a parallel vtkSMPTools backend.
-  int Execute(vtkPointSet* input, vtkPolyData* output);
 
   int NumberOfNeighbors = 25;
   int KernelSize = 5;
@@ -251,8 +223,6 @@ private:
   int OutlierThreshold = 3;
   bool RemoveOutliers = true;
   int NumberOfIterations = 1;
-  int OutputPointsPrecision = DEFAULT_PRECISION;
-  vtkAbstractPointLocator* Locator = nullptr;
 
   double ComputedRadius = 0.0;
 };

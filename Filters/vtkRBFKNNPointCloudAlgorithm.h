@@ -1,0 +1,80 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkRBFKNNPointCloudAlgorithm
+ * @brief   what vtkRBFKNNSmoothFilter and vtkGridDecimatePoints share
+ *
+ * An abstract vtkPolyDataAlgorithm (in the way of VTK's vtkPointCloudFilter) that
+ * takes any vtkPointSet, holds the settable locator (a vtkKdTreePointLocator by
+ * default, used by the subclasses as a prototype and never reconfigured) and the
+ * OutputPointsPrecision, and runs the subclass's Execute() on a parallel vtkSMPTools
+ * backend: when VTK's active backend is the default Sequential and
+ * VTK_SMP_BACKEND_IN_USE is unset, the first of TBB, OpenMP and STDThread that VTK
+ * has, on all cores or VTK_SMP_MAX_THREADS of them; a backend chosen through the
+ * environment or vtkSMPTools::SetBackend() is used as is.
+ *
+ * @sa
+ * vtkRBFKNNSmoothFilter vtkGridDecimatePoints
+ */
+#ifndef vtkRBFKNNPointCloudAlgorithm_h
+#define vtkRBFKNNPointCloudAlgorithm_h
+
+#include "RBFKNNFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkAbstractPointLocator;
+class vtkPointSet;
+
+class RBFKNNFILTERS_EXPORT vtkRBFKNNPointCloudAlgorithm : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkRBFKNNPointCloudAlgorithm, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The output points' precision: vtkAlgorithm::SINGLE_PRECISION,
+   * DOUBLE_PRECISION or DEFAULT_PRECISION (the default: float for float input,
+   * double otherwise).
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * The locator whose class answers the neighbour queries. Default a
+   * vtkKdTreePointLocator. The filter builds its own instance of this class on its
+   * own copy of the points and leaves the one given here untouched.
+   */
+  void SetLocator(vtkAbstractPointLocator* locator);
+  vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
+  ///@}
+
+  /// Includes the locator's modification time.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkRBFKNNPointCloudAlgorithm();
+  ~vtkRBFKNNPointCloudAlgorithm() override;
+
+  /// True while the locator is the filter's own default (or null).
+  bool HasDefaultLocator() const { return !this->Locator || this->Locator == this->DefaultLocator; }
+
+  /// The work of RequestData, run on a parallel vtkSMPTools backend; input and
+  /// output are never null.
+  virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkRBFKNNPointCloudAlgorithm(const vtkRBFKNNPointCloudAlgorithm&) = delete;
+  void operator=(const vtkRBFKNNPointCloudAlgorithm&) = delete;
+
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+  vtkAbstractPointLocator* Locator = nullptr;
+  vtkAbstractPointLocator* DefaultLocator = nullptr;
+};
+
+#endif
