@@ -39,7 +39,6 @@ struct GatherWorker
     const auto tuples = vtk::DataArrayTupleRange<3>(array);
     const vtkIdType n = tuples.size();
     buffer.XYZ.resize(3 * n);
-    buffer.Ids.resize(n);
     // Copy in parallel; the (rare) non-finite points are dropped afterwards.
     std::atomic<vtkIdType> nonFinite{ 0 };
     vtkSMPTools::For(0, n,
@@ -53,7 +52,6 @@ struct GatherWorker
           p[0] = static_cast<double>(tuple[0]);
           p[1] = static_cast<double>(tuple[1]);
           p[2] = static_cast<double>(tuple[2]);
-          buffer.Ids[i] = i;
           bad += (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) ? 0 : 1;
         }
         nonFinite += bad;
@@ -63,6 +61,7 @@ struct GatherWorker
     {
       return;
     }
+    buffer.Ids.resize(n - buffer.NumberOfNonFinite);
     vtkIdType kept = 0;
     for (vtkIdType i = 0; i < n; ++i)
     {
@@ -74,7 +73,6 @@ struct GatherWorker
       }
     }
     buffer.XYZ.resize(3 * kept);
-    buffer.Ids.resize(kept);
   }
 };
 } // namespace

@@ -69,10 +69,25 @@ using Coordinates = Buffer<double>;
 struct PointBuffer
 {
   Coordinates XYZ;                 ///< 3 values a point
-  Buffer<vtkIdType> Ids;           ///< input point id of each point
+  Buffer<vtkIdType> Ids;           ///< input point id of each point; empty: the identity
   vtkIdType NumberOfNonFinite = 0; ///< input points skipped for a NaN or Inf coordinate
 
-  vtkIdType Size() const { return static_cast<vtkIdType>(this->Ids.size()); }
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->XYZ.size() / 3); }
+  vtkIdType InputId(vtkIdType i) const { return this->Ids.empty() ? i : this->Ids[i]; }
+  /// The input ids as an array, or null for the identity.
+  const vtkIdType* IdMap() const { return this->Ids.empty() ? nullptr : this->Ids.data(); }
+  /// Store the identity explicitly, before points are dropped.
+  void MaterializeIds()
+  {
+    if (this->Ids.empty())
+    {
+      this->Ids.resize(this->Size());
+      for (vtkIdType i = 0; i < this->Size(); ++i)
+      {
+        this->Ids[i] = i;
+      }
+    }
+  }
 };
 
 /// Copy the points of `points` whose three coordinates are finite into `buffer`.

@@ -539,7 +539,7 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   {
     rbfknn::detail::ToFrame(local, cloud.XYZ);
     NodeStage stage{ this, grid, cloud.XYZ, k, this->MinimumSupport, input->GetPointData(), outPD,
-      cloud.Ids.data() };
+      cloud.IdMap() };
     rbfknn::detail::Buffer<std::int64_t> offsets;
     const bool ownLocator = this->HasDefaultLocator();
     if (!stage.CountPairs(offsets, ownLocator))

@@ -129,10 +129,16 @@ private:
 };
 
 /// Drop the points whose flag is set from the arrays that follow the points.
-void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::Coordinates& q,
-  rbfknn::detail::Buffer<vtkIdType>& ids, std::vector<int>& counts,
-  std::vector<unsigned char>& moved)
+void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer& cloud,
+  std::vector<int>& counts, std::vector<unsigned char>& moved)
 {
+  if (std::find(drop.begin(), drop.end(), 1) == drop.end())
+  {
+    return;
+  }
+  cloud.MaterializeIds();
+  rbfknn::detail::Coordinates& q = cloud.XYZ;
+  rbfknn::detail::Buffer<vtkIdType>& ids = cloud.Ids;
   size_t kept = 0;
   for (size_t i = 0; i < ids.size(); ++i)
   {
@@ -252,7 +258,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       }
       if (work.Move && this->RemoveOutliers)
       {
-        Compact(outlier, q, cloud.Ids, counts, moved);
+        Compact(outlier, cloud, counts, moved);
       }
     }
     // Back to data units.
@@ -300,7 +306,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
         }
         else
         {
-          inPoints->GetPoint(cloud.Ids[i], x);
+          inPoints->GetPoint(cloud.InputId(i), x);
           pointData->SetTuple(i, x);
         }
       }
@@ -315,7 +321,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
     std::vector<vtkIdType> inputToOutput(numberOfInputPoints, -1);
     for (vtkIdType i = 0; i < kept; ++i)
     {
-      inputToOutput[cloud.Ids[i]] = i;
+      inputToOutput[cloud.InputId(i)] = i;
     }
     rbfknn::detail::CopyKeptCells(polyInput, inputToOutput, removed, output);
   }
@@ -330,7 +336,10 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   {
     vtkNew<vtkIdList> sourceIds;
     sourceIds->SetNumberOfIds(kept);
-    std::copy(cloud.Ids.begin(), cloud.Ids.end(), sourceIds->GetPointer(0));
+    for (vtkIdType i = 0; i < kept; ++i)
+    {
+      sourceIds->SetId(i, cloud.InputId(i));
+    }
     outPD->CopyAllocate(inPD, kept);
     outPD->CopyData(inPD, sourceIds, static_cast<vtkIdType>(0));
   }

@@ -19,9 +19,12 @@ function (rbfknn_add_python_test name)
     set(arg_PYTHONPATH "${rbfknn_python_path}")
   endif ()
   add_test(NAME "RBFKNN::${name}" COMMAND ${arg_COMMAND})
+  # ParaView's interpreters open the X display even when they do not render: one at
+  # a time with the rendering tests (ctest -j2 made the pvbatch image test abort).
   set_tests_properties("RBFKNN::${name}" PROPERTIES
     LABELS "RBFKNN;python;${arg_LABELS}"
     ENVIRONMENT "PYTHONPATH=${arg_PYTHONPATH};VTK_TESTING=1"
+    RESOURCE_LOCK x_display
     ${arg_PROPERTIES})
 endfunction ()
 
@@ -48,7 +51,7 @@ if (RBFKNN_PVBATCH)
     "${PROJECT_SOURCE_DIR}/Examples/render_clouds.py" "${sample}"
     "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_decimated.vtp"
     --output "${temp_dir}/demo/scan_three_clouds.png"
-    LABELS rendering PROPERTIES FIXTURES_REQUIRED demo RESOURCE_LOCK x_display)
+    LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
 endif ()
 
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
@@ -64,7 +67,7 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     rbfknn_add_python_test(PluginImage COMMAND "${RBFKNN_PVBATCH}"
       "${here}/TestRBFKNNPluginImage.py" --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
       -V "${baseline_dir}/TestRBFKNNPluginImage.png" -T "${temp_dir}"
-      LABELS plugin rendering PROPERTIES RESOURCE_LOCK x_display)
+      LABELS plugin rendering)
   endif ()
   if (RBFKNN_PARAVIEW)
     add_test(NAME "RBFKNN::PluginGui"
