@@ -25,6 +25,7 @@
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPointSmoothingFilter.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -207,6 +208,24 @@ void SetThreads(int threads)
   vtkSMPTools::Initialize(threads);
 }
 
+/// Median time of `repeats` updates of a filter of class F set up by `setup`.
+template <typename F, typename Setup>
+Timing TimeFilter(vtkPolyData* cloud, int repeats, Setup&& setup)
+{
+  vtkNew<F> filter;
+  filter->SetInputData(cloud);
+  setup(filter.GetPointer());
+  return Measure(repeats,
+    [&]()
+    {
+      filter->Modified();
+      filter->Update();
+      return filter->GetOutputDataObject(0)
+        ? vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfPoints()
+        : 0;
+    });
+}
+
 /**
  * Child mode: time one work on one cloud and print "RESULT seconds output peak". Each
  * case runs in a process of its own so that its peak memory is its own.
@@ -218,55 +237,29 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   Timing timing;
   if (work == "smooth")
   {
-    vtkNew<vtkRBFKNNSmoothFilter> f;
-    f->SetInputData(cloud);
-    timing = Measure(repeats,
-      [&]()
-      {
-        f->Modified();
-        f->Update();
-        return f->GetOutput()->GetNumberOfPoints();
-      });
+    timing = TimeFilter<vtkRBFKNNSmoothFilter>(cloud, repeats, [](vtkRBFKNNSmoothFilter*) {});
   }
   else if (work == "vtk-smooth")
   {
-    vtkNew<vtkPointSmoothingFilter> f;
-    f->SetInputData(cloud);
-    f->SetNeighborhoodSize(25);
-    f->SetNumberOfIterations(1);
-    timing = Measure(repeats,
-      [&]()
+    timing = TimeFilter<vtkPointSmoothingFilter>(cloud, repeats,
+      [](vtkPointSmoothingFilter* f)
       {
-        f->Modified();
-        f->Update();
-        return f->GetOutput()->GetNumberOfPoints();
+        f->SetNeighborhoodSize(25);
+        f->SetNumberOfIterations(1);
       });
   }
   else if (work == "decimate")
   {
-    vtkNew<vtkGridDecimatePoints> f;
-    f->SetInputData(cloud);
-    f->SetGridResolution(d, d, d);
-    timing = Measure(repeats,
-      [&]()
-      {
-        f->Modified();
-        f->Update();
-        return f->GetOutput()->GetNumberOfPoints();
-      });
+    timing = TimeFilter<vtkGridDecimatePoints>(
+      cloud, repeats, [d](vtkGridDecimatePoints* f) { f->SetGridResolution(d, d, d); });
   }
   else if (work == "vtk-voxel")
   {
-    vtkNew<vtkVoxelGrid> f;
-    f->SetInputData(cloud);
-    f->SetConfigurationStyleToManual();
-    f->SetDivisions(d, d, d);
-    timing = Measure(repeats,
-      [&]()
+    timing = TimeFilter<vtkVoxelGrid>(cloud, repeats,
+      [d](vtkVoxelGrid* f)
       {
-        f->Modified();
-        f->Update();
-        return f->GetOutput()->GetNumberOfPoints();
+        f->SetConfigurationStyleToManual();
+        f->SetDivisions(d, d, d);
       });
   }
 #if RBFKNN_HAVE_NANOFLANN

@@ -41,11 +41,7 @@ struct Result
   double Radius = 0;
 };
 
-double Dist2(const Point& a, const Point& b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return dx * dx + dy * dy + dz * dz;
-}
+using rbfknn_test::Dist2;
 
 Result Reference(const std::vector<Point>& pts, const Params& prm, double densityRadius)
 {

@@ -98,6 +98,13 @@ inline std::vector<Point> UniformBox(int n, double lo, double hi, unsigned seed)
   return pts;
 }
 
+/// Squared distance between two points.
+inline double Dist2(const Point& a, const Point& b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
 /// Largest coordinate difference between two equally long point lists, or +inf.
 inline double MaxDifference(const std::vector<Point>& a, const std::vector<Point>& b)
 {
