@@ -201,7 +201,7 @@ public:
         if (d2 <= g2)
         {
           const vtkIdType slot = static_cast<vtkIdType>(p[3]);
-          neighbors.push_back(Neighbor{ d2, this->SlotIds ? this->SlotIds[slot] : slot, slot });
+          neighbors.push_back(this->MakeNeighbor(d2, slot));
         }
       }
       if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
@@ -217,6 +217,12 @@ public:
   }
 
 private:
+  /// The neighbour in `slot`, with the point id that breaks ties.
+  Neighbor MakeNeighbor(double d2, vtkIdType slot) const
+  {
+    return Neighbor{ d2, this->SlotIds ? this->SlotIds[slot] : slot, slot };
+  }
+
   /// Keep the K nearest of `neighbors`, sorted, and update the guess.
   void Select(std::vector<Neighbor>& neighbors, NeighborScratch& scratch) const
   {
@@ -251,7 +257,7 @@ private:
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 <= g2)
       {
-        neighbors.push_back(Neighbor{ d2, this->SlotIds ? this->SlotIds[ids[c]] : ids[c], ids[c] });
+        neighbors.push_back(this->MakeNeighbor(d2, ids[c]));
       }
     }
   }

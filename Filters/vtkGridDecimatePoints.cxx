@@ -79,12 +79,6 @@ std::int64_t CheckedProduct(std::int64_t a, std::int64_t b)
   return a > std::numeric_limits<std::int64_t>::max() / b ? -1 : a * b;
 }
 
-/// Per-thread scratch of the node passes.
-struct NodeScratch
-{
-  NeighborScratch Neighbors;
-};
-
 /// What the node stage yields: per kept node, in node order, |L| and the mean of L
 /// (relative to p_min).
 struct Decimation
@@ -249,7 +243,7 @@ struct NodeStage
     const NeighborSearch search(
       locator, sorted.XYZ.data(), sorted.Order.data(), this->G.Radius, this->K, extent);
     const bool withArrays = this->InPD->GetNumberOfArrays() > 0;
-    vtkSMPThreadLocal<NodeScratch> scratch;
+    vtkSMPThreadLocal<NeighborScratch> scratch;
 
     // The support set of every candidate that `wanted` accepts, handed to `visit`, on
     // all threads, with progress over [begin, begin + span].
@@ -263,7 +257,7 @@ struct NodeStage
           {
             return;
           }
-          auto& neighbors = scratch.Local().Neighbors;
+          NeighborScratch& neighbors = scratch.Local();
           for (vtkIdType c = b; c < e; ++c)
           {
             if (wanted(c))
