@@ -26,7 +26,7 @@ set(BUILD_SHARED_LIBS ON)
 # for the third-party packages of those alone.
 set(RBFKNN_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  FiltersCore FiltersGeneral FiltersPoints FiltersSources
+  FiltersCore FiltersGeneral FiltersModeling FiltersPoints FiltersSources
   IOCore IOLegacy IOPLY IOXML
   ImagingCore
   InteractionStyle RenderingCore RenderingOpenGL2

@@ -6,6 +6,7 @@
 #include "rbfknnPointCloud.h"
 #include "rbfknnSMPScope.h"
 #include "rbfknnSpiralKernel.h"
+#include "rbfknnTangentFrame.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkFieldData.h"
@@ -32,7 +33,8 @@ using rbfknn::detail::NeighborScratch;
 using rbfknn::detail::NeighborSearch;
 using rbfknn::detail::SpiralKernel;
 
-/// One smoothing pass (ALGORITHM.md steps 3-5) over n points, threaded.
+/// One smoothing pass (ALGORITHM.md steps 3-5, and the class header's options) over
+/// n points, threaded.
 class SmoothPass
 {
 public:
@@ -41,10 +43,16 @@ public:
   double* Out = nullptr;            // the smoothed positions, by point
   int* Counts = nullptr;            // k'_i
   unsigned char* Outlier = nullptr;
-  unsigned char* Moved = nullptr; // set for each point this pass moves
+  unsigned char* MovedNow = nullptr; // set for each point this pass moves
+  double* MeanDistance = nullptr;    // d_i, STATISTICAL outlier mode only
   const NeighborSearch* Search = nullptr;
   const SpiralKernel* Kernel = nullptr;
   int OutlierThreshold = 0;
+  bool CountRule = true;         // NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
+  bool TangentPlane = false;
+  double Radius = 0.0;     // r, normalized
+  int MatrixSide = 1;      // m
+  int KEffective = 1;      // min(k, n), STATISTICAL only
   bool Move = true;
   rbfknn::detail::PassProgress* Progress = nullptr;
 
@@ -52,6 +60,9 @@ public:
   {
     NeighborScratch Neighbors;
     rbfknn::detail::RankWeights Weights;
+    std::vector<double> Offsets; // n_j - p_i
+    std::vector<double> CellSum; // the heights in each mask cell
+    std::vector<int> CellCount;
   };
 
   void Run(vtkIdType begin, vtkIdType end)
@@ -68,33 +79,40 @@ public:
       const int count = static_cast<int>(std::min(group, end - o));
       this->Search->FindGroup(this->Sorted + 3 * o, count, scratch.Neighbors,
         [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
-        { this->Smooth(o + j, neighbors, scratch.Weights); });
+        { this->Smooth(o + j, neighbors, scratch); });
     }
     this->Progress->Finished(end - begin);
   }
 
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
-  void Smooth(vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors,
-    rbfknn::detail::RankWeights& weights)
+  void Smooth(vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors, Scratch& scratch)
   {
-    const int window = this->Kernel->GetNumberOfCells();
     const vtkIdType i = this->Order[o];
     const double* x = this->Sorted + 3 * o;
     double* y = this->Out + 3 * i;
     const int kPrime = static_cast<int>(neighbors.size());
     this->Counts[i] = kPrime;
-    const bool outlier = kPrime < this->OutlierThreshold;
+    if (this->MeanDistance)
+    {
+      this->MeanDistance[i] = this->CensoredMeanDistance(neighbors);
+    }
+    const bool outlier = this->CountRule && kPrime < this->OutlierThreshold;
     this->Outlier[i] = outlier ? 1 : 0;
+    y[0] = x[0];
+    y[1] = x[1];
+    y[2] = x[2];
     if (outlier || !this->Move)
     {
-      y[0] = x[0];
-      y[1] = x[1];
-      y[2] = x[2];
       return;
     }
-    this->Moved[i] = 1;
-    const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, weights);
-    const int ranked = std::min(kPrime, window);
+    if (this->TangentPlane)
+    {
+      this->MovedNow[i] = this->AlongNormal(x, neighbors, scratch, y) ? 1 : 0;
+      return;
+    }
+    const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, scratch.Weights);
+    this->MovedNow[i] = 1;
+    const int ranked = std::min(kPrime, this->Kernel->GetNumberOfCells());
     double acc[3] = { 0.0, 0.0, 0.0 };
     for (int j = 0; j < ranked; ++j)
     {
@@ -124,9 +142,146 @@ public:
     y[2] = acc[2];
   }
 
+  /// d_i of the STATISTICAL outlier mode: the mean distance to the K - 1 nearest
+  /// other points, those beyond the radius counted at the radius.
+  double CensoredMeanDistance(const std::vector<rbfknn::detail::Neighbor>& neighbors) const
+  {
+    if (this->KEffective <= 1)
+    {
+      return 0.0;
+    }
+    double sum = 0.0;
+    for (const auto& nb : neighbors)
+    {
+      sum += std::sqrt(nb.Dist2);
+    }
+    const int missing = std::max(this->KEffective - static_cast<int>(neighbors.size()), 0);
+    return (sum + missing * this->Radius) / (this->KEffective - 1);
+  }
+
+  /// The TANGENT_PLANE mapping: y = x + h' n. False (y left at x) where the plane is
+  /// undefined.
+  bool AlongNormal(const double* x, const std::vector<rbfknn::detail::Neighbor>& neighbors,
+    Scratch& scratch, double* y) const
+  {
+    const int kPrime = static_cast<int>(neighbors.size());
+    if (kPrime < 3)
+    {
+      return false;
+    }
+    // Offsets from x, their mean c and covariance C.
+    scratch.Offsets.resize(3 * static_cast<size_t>(kPrime));
+    double* d = scratch.Offsets.data();
+    double c[3] = { 0.0, 0.0, 0.0 };
+    for (int j = 0; j < kPrime; ++j)
+    {
+      const double* p = this->Sorted + 3 * neighbors[j].Slot;
+      for (int a = 0; a < 3; ++a)
+      {
+        d[3 * j + a] = p[a] - x[a];
+        c[a] += d[3 * j + a];
+      }
+    }
+    for (double& ca : c)
+    {
+      ca /= kPrime;
+    }
+    double cov[3][3] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
+    for (int j = 0; j < kPrime; ++j)
+    {
+      const double e[3] = { d[3 * j] - c[0], d[3 * j + 1] - c[1], d[3 * j + 2] - c[2] };
+      for (int a = 0; a < 3; ++a)
+      {
+        for (int b = a; b < 3; ++b)
+        {
+          cov[a][b] += e[a] * e[b];
+        }
+      }
+    }
+    cov[1][0] = cov[0][1];
+    cov[2][0] = cov[0][2];
+    cov[2][1] = cov[1][2];
+    double lambda[3], t1[3], t2[3], n[3];
+    if (!rbfknn::detail::TangentFrame(cov, lambda, t1, t2, n))
+    {
+      return false;
+    }
+
+    // The mean height in each cell of the g x g mask around the centre.
+    const int g = this->Kernel->GetMaskSide();
+    const int halfG = (g - 1) / 2;
+    const int halfM = (this->MatrixSide - 1) / 2;
+    const double cell = 2.0 * std::sqrt(neighbors.back().Dist2) / this->MatrixSide;
+    const size_t cells = static_cast<size_t>(g) * g;
+    scratch.CellSum.assign(cells, 0.0);
+    scratch.CellCount.assign(cells, 0);
+    double meanHeight = 0.0;
+    for (int j = 0; j < kPrime; ++j)
+    {
+      const double* dj = d + 3 * j;
+      const double h = dj[0] * n[0] + dj[1] * n[1] + dj[2] * n[2];
+      meanHeight += h;
+      const int col = CellIndex((dj[0] * t1[0] + dj[1] * t1[1] + dj[2] * t1[2]) / cell, halfM);
+      const int row = CellIndex((dj[0] * t2[0] + dj[1] * t2[1] + dj[2] * t2[2]) / cell, halfM);
+      if (std::abs(row) <= halfG && std::abs(col) <= halfG)
+      {
+        const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
+        scratch.CellSum[at] += h;
+        ++scratch.CellCount[at];
+      }
+    }
+    meanHeight /= kPrime;
+    const std::vector<double>& mask = this->Kernel->TangentMask();
+    double height = 0.0;
+    for (size_t at = 0; at < cells; ++at)
+    {
+      const int count = scratch.CellCount[at];
+      height += mask[at] * (count > 0 ? scratch.CellSum[at] / count : meanHeight);
+    }
+    y[0] = x[0] + height * n[0];
+    y[1] = x[1] + height * n[1];
+    y[2] = x[2] + height * n[2];
+    return true;
+  }
+
+  /// The matrix row or column, from the centre, of a tangent coordinate in cells.
+  static int CellIndex(double t, int half)
+  {
+    const double index = std::floor(t + 0.5);
+    return static_cast<int>(std::max(-static_cast<double>(half), std::min(index, double(half))));
+  }
+
 private:
   vtkSMPThreadLocal<Scratch> Local;
 };
+
+/// The STATISTICAL rule over the pass's points: d_i > mean(d) + deviations * sd(d),
+/// summed serially in point order.
+void FlagStatisticalOutliers(
+  const std::vector<double>& meanDistance, double deviations, std::vector<unsigned char>& outlier)
+{
+  const size_t n = meanDistance.size();
+  if (n == 0)
+  {
+    return;
+  }
+  double mean = 0.0;
+  for (double d : meanDistance)
+  {
+    mean += d;
+  }
+  mean /= static_cast<double>(n);
+  double variance = 0.0;
+  for (double d : meanDistance)
+  {
+    variance += (d - mean) * (d - mean);
+  }
+  const double limit = mean + deviations * std::sqrt(variance / static_cast<double>(n));
+  for (size_t i = 0; i < n; ++i)
+  {
+    outlier[i] = meanDistance[i] > limit ? 1 : 0;
+  }
+}
 
 /// Drop the points whose flag is set from the arrays that follow the points.
 void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer& cloud,
@@ -169,6 +324,18 @@ vtkRBFKNNSmoothFilter::~vtkRBFKNNSmoothFilter() = default;
 int vtkRBFKNNSmoothFilter::GetMappingMatrixSide(int numberOfNeighbors)
 {
   return SpiralKernel::MatrixSide(numberOfNeighbors);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkRBFKNNSmoothFilter::GetMappingModeAsString()
+{
+  return this->MappingMode == TANGENT_PLANE ? "TangentPlane" : "Distance";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkRBFKNNSmoothFilter::GetOutlierModeAsString()
+{
+  return this->OutlierMode == STATISTICAL ? "Statistical" : "NeighborCount";
 }
 
 //------------------------------------------------------------------------------
@@ -219,6 +386,9 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
     const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
     const int passes = std::max(this->NumberOfIterations, 1);
     std::vector<unsigned char> outlier;
+    std::vector<unsigned char> movedNow;
+    std::vector<double> meanDistance;
+    const bool statistical = this->OutlierMode == STATISTICAL;
     for (int pass = 0; pass < passes && !aborted; ++pass)
     {
       const vtkIdType count = cloud.Size();
@@ -234,6 +404,13 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       const NeighborSearch search(locator, sorted.XYZ.data(), sorted.Order.data(), radius, k,
         rbfknn::detail::MaxAbsCoordinate(sorted.XYZ));
       outlier.assign(count, 0);
+      movedNow.assign(count, 0);
+      // STATISTICAL decides once, on the input: the first pass.
+      const bool testStatistical = statistical && pass == 0;
+      if (testStatistical)
+      {
+        meanDistance.assign(count, 0.0);
+      }
 
       SmoothPass work;
       work.Sorted = sorted.XYZ.data();
@@ -241,10 +418,16 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.Out = q.data();
       work.Counts = counts.data();
       work.Outlier = outlier.data();
-      work.Moved = moved.data();
+      work.MovedNow = movedNow.data();
+      work.MeanDistance = testStatistical ? meanDistance.data() : nullptr;
+      work.CountRule = !statistical;
       work.Search = &search;
       work.Kernel = &kernel;
       work.OutlierThreshold = this->OutlierThreshold;
+      work.TangentPlane = this->MappingMode == TANGENT_PLANE;
+      work.Radius = radius;
+      work.MatrixSide = side;
+      work.KEffective = static_cast<int>(std::min<vtkIdType>(k, count));
       work.Move = this->NumberOfIterations > 0;
       rbfknn::detail::PassProgress progress(
         this, count, static_cast<double>(pass) / passes, 1.0 / passes);
@@ -256,6 +439,27 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
         aborted = true;
         break;
       }
+      if (testStatistical)
+      {
+        FlagStatisticalOutliers(meanDistance, this->OutlierDeviations, outlier);
+      }
+      // Outliers stay where they were; the others keep the mark of their move.
+      vtkSMPTools::For(0, count,
+        [&](vtkIdType b, vtkIdType e)
+        {
+          for (vtkIdType o = b; o < e; ++o)
+          {
+            const vtkIdType i = sorted.Order[o];
+            if (outlier[i])
+            {
+              std::copy_n(&sorted.XYZ[3 * o], 3, &q[3 * i]);
+            }
+            else if (movedNow[i])
+            {
+              moved[i] = 1;
+            }
+          }
+        });
       if (work.Move && this->RemoveOutliers)
       {
         Compact(outlier, cloud, counts, moved);
@@ -367,5 +571,8 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";
   os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "MappingMode: " << this->GetMappingModeAsString() << "\n";
+  os << indent << "OutlierMode: " << this->GetOutlierModeAsString() << "\n";
+  os << indent << "OutlierDeviations: " << this->OutlierDeviations << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
 }

@@ -55,6 +55,61 @@
  *    removed in one iteration are gone from the next. NumberOfIterations = 0 moves
  *    and removes nothing, but still counts the neighbourhoods.
  *
+ * Beyond the paper, two options (their defaults are the paper's method, bit for bit):
+ *
+ * MappingMode TANGENT_PLANE (the paper's conclusion: "use tangent plane approximation
+ * to modify the tensor M, taking the direction as well as the distance to derive the
+ * mapping"). The Distance mode's weighted average also slides points along the
+ * surface, so they clump and leave gaps; this mode moves each point along its local
+ * normal only. For p_i with neighbourhood N_i (step 3, n_j its members):
+ * - the plane: c = the mean of N_i, C = sum_j (n_j - c)(n_j - c)^T; its principal
+ *   axes by decreasing eigenvalue lambda_1 >= lambda_2 >= lambda_3 are t1, t2 and the
+ *   normal n (*interpretation*: all members weigh the same; with the step-5 rank
+ *   weights the plane of a noisy point leans towards the point itself, and the
+ *   quality benchmark's RMS got 1.05-1.3x worse);
+ * - the mapping: each member's tangent coordinates u_j = (n_j - p_i).t1,
+ *   v_j = (n_j - p_i).t2 and height h_j = (n_j - p_i).n; with rho = the distance of
+ *   the farthest member and cell = 2 rho / m, it lands in matrix cell
+ *   (row, column) = (clamp(floor(v_j / cell + 1/2)), clamp(floor(u_j / cell + 1/2)))
+ *   from the centre, clamp limiting to [-(m-1)/2, (m-1)/2]. p_i is in the centre cell.
+ *   A cell holds the mean height of its members; an empty cell the mean height of
+ *   N_i (Remark 1's padding, as in step 4);
+ * - the kernel: the g x g Gaussian G of step 5 with sigma = SigmaScale cells (not
+ *   scaled by k'/k: the cells already scale with the neighbourhood), corrected to a
+ *   zero second moment, G'(a, b) = G(a, b) (mu2 - mu1 R) / (mu2 - mu1^2) with
+ *   R = a^2 + b^2, mu1 = sum G R and mu2 = sum G R^2. The centre of the height
+ *   matrix convolved with G' is the constant term of the weighted least-squares fit
+ *   of A + Q R to the heights, so a paraboloid's apex is kept: a plain Gaussian would
+ *   shrink curved surfaces a little more at every pass (the RMS of 8 passes was
+ *   1.5x that of 4);
+ * - p'_i = p_i + h' n, h' the convolved height.
+ * The plane is undefined, and the point is not moved, when k'_i < 3, when the
+ * members are all at one place or spread isotropically (C a multiple of the
+ * identity), or when lambda_2 <= 1e-12 lambda_1 (all on a line, where every height
+ * over any normal of the line is 0 anyway). G' is symmetric under mirroring and
+ * swapping the axes, so the sign and order of t1 and t2 do not matter, only the axis
+ * of t1; where lambda_1 and lambda_2 are nearly equal that axis, and so the cells,
+ * are ill-determined, and a rotated input can land a member in a neighbouring cell.
+ * Exact planes stay planes. The principal axes are computed in closed form
+ * (rbfknnTangentFrame.h); the tests check the mode against a literal version built on
+ * vtkMath::Jacobi.
+ *
+ * OutlierMode STATISTICAL replaces the neighbour-count rule (OutlierThreshold is
+ * then unused) with the rule of vtkStatisticalOutlierRemoval, computed from the first
+ * pass's neighbourhoods (no second search): with K = min(k, number of points),
+ * d_i = the mean distance from p_i to its K - 1 nearest other points, where a point
+ * beyond the search radius r counts as r (*interpretation*: the censoring keeps
+ * the far outliers from inflating the standard deviation and hiding the near ones):
+ * d_i = (sum of |n_j - p_i| over N_i + (K - k'_i) r) / (K - 1). p_i is an outlier
+ * when d_i > mean(d) + OutlierDeviations * sd(d), mean and population standard
+ * deviation over all the input's points (summed serially in point order, so the
+ * decision is the same for any thread count). The decision is taken once, on the
+ * input: later passes only smooth (*interpretation*: testing again after each pass
+ * would trim the tail of the true points' distribution every time; measured on the
+ * quality benchmark, 0.5-1.1% of the true points with four passes instead of
+ * 0.0-0.1%). Outliers are removed or passed through unmoved as RemoveOutliers says;
+ * with one point (K = 1) nothing is flagged.
+ *
  * Input: any vtkPointSet. Points with a NaN or infinite coordinate are skipped with
  * a warning: they take no part in any step and are left out of the output, like
  * removed outliers. An input that is not a vtkPointSet is refused by the pipeline
@@ -183,6 +238,60 @@ public:
   vtkBooleanMacro(RemoveOutliers, bool);
   ///@}
 
+  /// Values of MappingMode.
+  enum MappingModes
+  {
+    DISTANCE = 0,     ///< the paper: neighbours laid out by distance rank
+    TANGENT_PLANE = 1 ///< neighbours laid out by tangent-plane position, motion along the normal
+  };
+
+  ///@{
+  /**
+   * How the neighbours fill the mapping matrix (see the class documentation).
+   * DISTANCE (the default) is the paper's method: by distance rank along the spiral,
+   * the point moving to the convolved position. TANGENT_PLANE places them by their
+   * position in the local tangent plane and moves the point along the local normal
+   * only, so points do not drift along the surface and clump.
+   */
+  vtkSetClampMacro(MappingMode, int, DISTANCE, TANGENT_PLANE);
+  vtkGetMacro(MappingMode, int);
+  void SetMappingModeToDistance() { this->SetMappingMode(DISTANCE); }
+  void SetMappingModeToTangentPlane() { this->SetMappingMode(TANGENT_PLANE); }
+  const char* GetMappingModeAsString();
+  ///@}
+
+  /// Values of OutlierMode.
+  enum OutlierModes
+  {
+    NEIGHBOR_COUNT = 0, ///< the paper: fewer than OutlierThreshold neighbours within the radius
+    STATISTICAL = 1     ///< mean neighbour distance beyond OutlierDeviations standard deviations
+  };
+
+  ///@{
+  /**
+   * How outliers are found. NEIGHBOR_COUNT (the default, the paper): fewer than
+   * OutlierThreshold neighbours within the radius. STATISTICAL: a mean distance to
+   * the k nearest neighbours more than OutlierDeviations standard deviations above
+   * the cloud's mean (see the class documentation); it also catches outliers close
+   * to a compact object, which the density radius is too wide to isolate.
+   */
+  vtkSetClampMacro(OutlierMode, int, NEIGHBOR_COUNT, STATISTICAL);
+  vtkGetMacro(OutlierMode, int);
+  void SetOutlierModeToNeighborCount() { this->SetOutlierMode(NEIGHBOR_COUNT); }
+  void SetOutlierModeToStatistical() { this->SetOutlierMode(STATISTICAL); }
+  const char* GetOutlierModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * STATISTICAL outlier mode only: how many standard deviations above the mean a
+   * point's mean neighbour distance may lie. Default 3, range 0 to 1e6. A smaller
+   * value removes more points.
+   */
+  vtkSetClampMacro(OutlierDeviations, double, 0.0, 1e6);
+  vtkGetMacro(OutlierDeviations, double);
+  ///@}
+
   ///@{
   /**
    * How many times steps 3-5 run, each on the previous result. Default 1 (the
@@ -223,6 +332,9 @@ private:
   int OutlierThreshold = 3;
   bool RemoveOutliers = true;
   int NumberOfIterations = 1;
+  int MappingMode = DISTANCE;
+  int OutlierMode = NEIGHBOR_COUNT;
+  double OutlierDeviations = 3.0;
 
   double ComputedRadius = 0.0;
 };

@@ -27,3 +27,15 @@ add_custom_target(benchmark
   COMMAND RBFKNNBenchmark ${RBFKNN_BENCHMARK_FILES}
   USES_TERMINAL
   COMMENT "RBFKNN benchmark")
+
+# The quality benchmark: accuracy and coverage of each mode on noisy samples of known
+# surfaces (generated ones, and bun_zipper.ply when present). Run it with the
+# `quality` target, or directly: build/bin/RBFKNNQuality [--points 40000] [mesh.ply ...]
+add_executable(RBFKNNQuality RBFKNNQuality.cxx)
+target_link_libraries(RBFKNNQuality PRIVATE
+  RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel
+  VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources VTK::IOPLY)
+add_custom_target(quality
+  COMMAND RBFKNNQuality ${RBFKNN_BENCHMARK_FILES}
+  USES_TERMINAL
+  COMMENT "RBFKNN quality benchmark")

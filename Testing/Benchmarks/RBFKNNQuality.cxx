@@ -1,0 +1,561 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * RBFKNN's quality benchmark: how close vtkRBFKNNSmoothFilter brings noisy samples of
+ * known surfaces to the truth, for each MappingMode and OutlierMode.
+ *
+ *   RBFKNNQuality [--points 40000] [--repeats 3] [--seed 1] [mesh.ply ...]
+ *
+ * Surfaces (triangle meshes; each is sampled uniformly by area):
+ * - Bracket: an L-shaped extruded block, sharp convex and concave edges;
+ * - Cylinder: a capped cylinder, curved sides and sharp circular rims;
+ * - Bumps: a unit sphere with a fine radial ripple (0.05 sin 12x sin 12y sin 12z);
+ * - every PLY mesh given (with faces), e.g. ../shared/data/bun_zipper.ply.
+ * Each gets two noisy clouds of --points points: "noise", Gaussian noise of 0.5% of
+ * the bounding-box diagonal on every coordinate; "noise+outliers", the same with 1%
+ * of the points replaced by points uniform in the bounding box.
+ *
+ * For each cloud, each mode pair and 1 and 4 iterations (all other parameters at
+ * their defaults) it prints, relative to the noisy input's: RMS (the root mean square
+ * distance from the output points to the true surface), coverage (the mean distance
+ * from 100,000 other true-surface samples to the nearest output point; it grows when
+ * points clump and leave gaps), and the points removed, split into outliers and true
+ * points; plus the run time (median of --repeats). It ends with the targets of the
+ * tangent-plane mode and whether each holds on every surface.
+ */
+#include "vtkRBFKNNSmoothFilter.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCylinderSource.h"
+#include "vtkGenericCell.h"
+#include "vtkIntArray.h"
+#include "vtkKdTreePointLocator.h"
+#include "vtkLinearExtrusionFilter.h"
+#include "vtkNew.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkTriangleFilter.h"
+#include "vtkVersion.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+vtkSmartPointer<vtkPolyData> Triangulate(vtkAlgorithmOutput* port)
+{
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(port);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  return triangles->GetOutput();
+}
+
+/// An L-shaped profile (2 x 2 with a 1 x 1 notch) extruded by 1.5.
+vtkSmartPointer<vtkPolyData> Bracket()
+{
+  const double profile[6][2] = { { 0, 0 }, { 2, 0 }, { 2, 0.8 }, { 0.8, 0.8 }, { 0.8, 2 },
+    { 0, 2 } };
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell(6);
+  for (const auto& p : profile)
+  {
+    polys->InsertCellPoint(points->InsertNextPoint(p[0], p[1], 0.0));
+  }
+  vtkNew<vtkPolyData> outline;
+  outline->SetPoints(points);
+  outline->SetPolys(polys);
+  vtkNew<vtkLinearExtrusionFilter> extrude;
+  extrude->SetInputData(outline);
+  extrude->SetExtrusionTypeToVectorExtrusion();
+  extrude->SetVector(0, 0, 1.5);
+  extrude->CappingOn();
+  return Triangulate(extrude->GetOutputPort());
+}
+
+vtkSmartPointer<vtkPolyData> Cylinder()
+{
+  vtkNew<vtkCylinderSource> cylinder;
+  cylinder->SetRadius(1.0);
+  cylinder->SetHeight(2.5);
+  cylinder->SetResolution(512);
+  cylinder->CappingOn();
+  return Triangulate(cylinder->GetOutputPort());
+}
+
+/// A unit sphere with a ripple of about 0.5 wavelength and 0.05 amplitude.
+vtkSmartPointer<vtkPolyData> Bumps()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(512);
+  sphere->SetPhiResolution(512);
+  auto mesh = Triangulate(sphere->GetOutputPort());
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    const double r = 1.0 + 0.05 * std::sin(12 * x[0]) * std::sin(12 * x[1]) * std::sin(12 * x[2]);
+    points->SetPoint(i, r * x[0], r * x[1], r * x[2]);
+  }
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  if (!std::ifstream(path))
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* mesh = reader->GetOutput();
+  if (mesh->GetNumberOfPolys() == 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(mesh);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(copy);
+  triangles->Update();
+  return triangles->GetOutput();
+}
+
+/// n points uniform by area on the mesh's triangles.
+std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
+{
+  std::vector<double> tri;
+  std::vector<double> area;
+  auto iter = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  double total = 0.0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(size, ids);
+    if (size != 3)
+    {
+      continue;
+    }
+    double p[3][3];
+    for (int v = 0; v < 3; ++v)
+    {
+      mesh->GetPoint(ids[v], p[v]);
+      tri.insert(tri.end(), p[v], p[v] + 3);
+    }
+    double e1[3], e2[3], c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      e1[a] = p[1][a] - p[0][a];
+      e2[a] = p[2][a] - p[0][a];
+    }
+    c[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    c[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    c[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    total += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    area.push_back(total);
+  }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> out(3 * n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const size_t t = std::min<size_t>(
+      std::upper_bound(area.begin(), area.end(), unit(rng) * total) - area.begin(),
+      area.size() - 1);
+    const double s = std::sqrt(unit(rng));
+    const double r = unit(rng);
+    const double b0 = 1.0 - s, b1 = s * (1.0 - r), b2 = s * r;
+    for (int a = 0; a < 3; ++a)
+    {
+      out[3 * i + a] = b0 * tri[9 * t + a] + b1 * tri[9 * t + 3 + a] + b2 * tri[9 * t + 6 + a];
+    }
+  }
+  return out;
+}
+
+/// A noisy cloud with an "Outlier" point array: 0 for the true points, 1 for the
+/// uniform outliers (relabelled 2 by Truth::LabelFarOutliers when farther than 3 noise
+/// sd from the surface).
+vtkSmartPointer<vtkPolyData> NoisyCloud(
+  vtkPolyData* mesh, vtkIdType n, bool outliers, std::uint64_t seed)
+{
+  std::mt19937_64 rng(seed);
+  std::vector<double> xyz = Sample(mesh, n, rng);
+  double b[6];
+  mesh->GetBounds(b);
+  const double diagonal =
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+  std::normal_distribution<double> noise(0.0, 0.005 * diagonal);
+  for (double& x : xyz)
+  {
+    x += noise(rng);
+  }
+  vtkNew<vtkIntArray> flag;
+  flag->SetName("Outlier");
+  flag->SetNumberOfValues(n);
+  flag->FillValue(0);
+  if (outliers)
+  {
+    std::vector<vtkIdType> order(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      order[i] = i;
+    }
+    std::shuffle(order.begin(), order.end(), rng);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (vtkIdType j = 0; j < n / 100; ++j)
+    {
+      const vtkIdType i = order[j];
+      flag->SetValue(i, 1);
+      for (int a = 0; a < 3; ++a)
+      {
+        xyz[3 * i + a] = b[2 * a] + unit(rng) * (b[2 * a + 1] - b[2 * a]);
+      }
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, &xyz[3 * i]);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  cloud->GetPointData()->AddArray(flag);
+  return cloud;
+}
+
+/// Distances to the true surface and the true-surface samples for coverage.
+struct Truth
+{
+  vtkSmartPointer<vtkStaticCellLocator> Surface;
+  std::vector<double> Dense;
+
+  double RMS(vtkPoints* points) const
+  {
+    vtkNew<vtkGenericCell> cell;
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double x[3], closest[3], d2;
+      vtkIdType cellId;
+      int subId;
+      points->GetPoint(i, x);
+      this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+      sum += d2;
+    }
+    return std::sqrt(sum / std::max<vtkIdType>(points->GetNumberOfPoints(), 1));
+  }
+
+  /// Relabel 2 the outliers farther than `distance` from the surface; their count.
+  vtkIdType LabelFarOutliers(vtkPolyData* cloud, double distance) const
+  {
+    auto* flag = vtkIntArray::SafeDownCast(cloud->GetPointData()->GetArray("Outlier"));
+    vtkNew<vtkGenericCell> cell;
+    vtkIdType far = 0;
+    for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
+    {
+      double x[3], closest[3], d2;
+      vtkIdType cellId;
+      int subId;
+      if (flag->GetValue(i) == 0)
+      {
+        continue;
+      }
+      cloud->GetPoint(i, x);
+      this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+      if (d2 > distance * distance)
+      {
+        flag->SetValue(i, 2);
+        ++far;
+      }
+    }
+    return far;
+  }
+
+  /// The outliers (label >= 1) of `cloud` farther than `distance` from the surface.
+  vtkIdType CountFarOutliers(vtkPolyData* cloud, double distance) const
+  {
+    auto* flag = vtkIntArray::SafeDownCast(cloud->GetPointData()->GetArray("Outlier"));
+    vtkNew<vtkGenericCell> cell;
+    vtkIdType far = 0;
+    for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
+    {
+      double x[3], closest[3], d2;
+      vtkIdType cellId;
+      int subId;
+      if (flag->GetValue(i) > 0)
+      {
+        cloud->GetPoint(i, x);
+        this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+        far += d2 > distance * distance ? 1 : 0;
+      }
+    }
+    return far;
+  }
+
+  double Coverage(vtkPolyData* cloud) const
+  {
+    vtkNew<vtkKdTreePointLocator> locator;
+    locator->SetDataSet(cloud);
+    locator->BuildLocator();
+    const size_t m = this->Dense.size() / 3;
+    double sum = 0.0;
+    for (size_t i = 0; i < m; ++i)
+    {
+      const double* x = &this->Dense[3 * i];
+      double y[3];
+      cloud->GetPoint(locator->FindClosestPoint(x), y);
+      sum += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+    }
+    return sum / static_cast<double>(m);
+  }
+};
+
+struct Row
+{
+  std::string Surface, Cloud, Mapping, Outliers;
+  int Iterations = 0;
+  double RMS = 0, Coverage = 0, Seconds = 0;
+  vtkIdType Removed = 0, OutliersRemoved = 0, TrueRemoved = 0, OutlierCount = 0, TrueCount = 0;
+  vtkIdType FarRemoved = 0, FarCount = 0, FarLeft = 0;
+};
+
+/// The points whose "Outlier" label is at least `label`.
+vtkIdType CountLabelled(vtkPolyData* cloud, int label)
+{
+  auto* flag = vtkIntArray::SafeDownCast(cloud->GetPointData()->GetArray("Outlier"));
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; flag && i < flag->GetNumberOfValues(); ++i)
+  {
+    count += flag->GetValue(i) >= label ? 1 : 0;
+  }
+  return count;
+}
+
+std::string Percent(vtkIdType part, vtkIdType whole)
+{
+  if (whole == 0)
+  {
+    return "-";
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f%%", 100.0 * part / whole);
+  return text;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkIdType n = 40000;
+  int repeats = 3;
+  std::uint64_t seed = 1;
+  std::vector<std::string> meshes;
+  for (int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    if (arg == "--points" && a + 1 < argc)
+    {
+      n = std::atoll(argv[++a]);
+    }
+    else if (arg == "--repeats" && a + 1 < argc)
+    {
+      repeats = std::max(1, std::atoi(argv[++a]));
+    }
+    else if (arg == "--seed" && a + 1 < argc)
+    {
+      seed = std::strtoull(argv[++a], nullptr, 10);
+    }
+    else if (arg == "--help" || arg == "-h")
+    {
+      std::printf("usage: %s [--points N] [--repeats R] [--seed S] [mesh.ply ...]\n", argv[0]);
+      return EXIT_SUCCESS;
+    }
+    else
+    {
+      meshes.push_back(arg);
+    }
+  }
+
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> surfaces = {
+    { "Bracket", Bracket() }, { "Cylinder", Cylinder() }, { "Bumps", Bumps() }
+  };
+  for (const auto& path : meshes)
+  {
+    auto mesh = ReadMesh(path);
+    if (!mesh)
+    {
+      std::printf("skipped %s: missing, unreadable or without faces\n", path.c_str());
+      continue;
+    }
+    surfaces.emplace_back(path.substr(path.find_last_of('/') + 1), mesh);
+  }
+
+  std::printf("RBFKNN quality benchmark, VTK %s: %lld points per cloud, noise sd = 0.5%% of the "
+              "bounding-box diagonal, outliers 1%% uniform in the bounding box; default "
+              "parameters (k = 25); ratios relative to the noisy input; time: median of %d.\n\n",
+    vtkVersion::GetVTKVersion(), static_cast<long long>(n), repeats);
+  std::printf("| surface | cloud | mapping | outliers | it. | RMS | coverage | removed | "
+              "outliers removed | of those > 3 sd off | still > 3 sd off | true points removed | "
+              "time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+
+  std::vector<Row> rows;
+  for (const auto& surface : surfaces)
+  {
+    Truth truth;
+    truth.Surface = vtkSmartPointer<vtkStaticCellLocator>::New();
+    truth.Surface->SetDataSet(surface.second);
+    truth.Surface->BuildLocator();
+    std::mt19937_64 denseRng(seed + 1000);
+    truth.Dense = Sample(surface.second, 100000, denseRng);
+    for (bool outliers : { false, true })
+    {
+      auto cloud = NoisyCloud(surface.second, n, outliers, seed);
+      const double rms0 = truth.RMS(cloud->GetPoints());
+      const double coverage0 = truth.Coverage(cloud);
+      const double diagonal = surface.second->GetLength();
+      const vtkIdType farCount = truth.LabelFarOutliers(cloud, 3 * 0.005 * diagonal);
+      const vtkIdType outlierCount = CountLabelled(cloud, 1);
+      for (int mapping : { vtkRBFKNNSmoothFilter::DISTANCE, vtkRBFKNNSmoothFilter::TANGENT_PLANE })
+      {
+        for (int outlierMode :
+          { vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT, vtkRBFKNNSmoothFilter::STATISTICAL })
+        {
+          for (int iterations : { 1, 4 })
+          {
+            vtkNew<vtkRBFKNNSmoothFilter> filter;
+            filter->SetInputData(cloud);
+            filter->SetMappingMode(mapping);
+            filter->SetOutlierMode(outlierMode);
+            filter->SetNumberOfIterations(iterations);
+            std::vector<double> seconds;
+            for (int r = 0; r < repeats; ++r)
+            {
+              filter->Modified();
+              const auto start = Clock::now();
+              filter->Update();
+              seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+            }
+            std::sort(seconds.begin(), seconds.end());
+            vtkPolyData* out = filter->GetOutput();
+            Row row;
+            row.Surface = surface.first;
+            row.Cloud = outliers ? "noise+outliers" : "noise";
+            row.Mapping = filter->GetMappingModeAsString();
+            row.Outliers = filter->GetOutlierModeAsString();
+            row.Iterations = iterations;
+            row.RMS = truth.RMS(out->GetPoints()) / rms0;
+            row.Coverage = truth.Coverage(out) / coverage0;
+            row.Seconds = seconds[seconds.size() / 2];
+            row.Removed = n - out->GetNumberOfPoints();
+            row.OutlierCount = outlierCount;
+            row.TrueCount = n - outlierCount;
+            row.OutliersRemoved = outlierCount - CountLabelled(out, 1);
+            row.FarCount = farCount;
+            row.FarRemoved = farCount - CountLabelled(out, 2);
+            row.TrueRemoved = row.Removed - row.OutliersRemoved;
+            row.FarLeft = truth.CountFarOutliers(out, 3 * 0.005 * diagonal);
+            std::printf(
+              "| %s | %s | %s | %s | %d | %.3f | %.3f | %lld | %s | %s | %s | %s | %.0f ms |\n",
+              row.Surface.c_str(), row.Cloud.c_str(), row.Mapping.c_str(), row.Outliers.c_str(),
+              iterations, row.RMS, row.Coverage, static_cast<long long>(row.Removed),
+              Percent(row.OutliersRemoved, outlierCount).c_str(),
+              Percent(row.FarRemoved, farCount).c_str(), Percent(row.FarLeft, farCount).c_str(),
+              Percent(row.TrueRemoved, row.TrueCount).c_str(), 1e3 * row.Seconds);
+            std::fflush(stdout);
+            rows.push_back(row);
+          }
+        }
+      }
+    }
+  }
+
+  // The targets of the tangent-plane mode (4 iterations), on every surface.
+  auto find = [&](const Row& like, const char* mapping, const char* outliers) -> const Row*
+  {
+    for (const Row& r : rows)
+    {
+      if (r.Surface == like.Surface && r.Cloud == like.Cloud && r.Iterations == like.Iterations &&
+        r.Mapping == mapping && r.Outliers == outliers)
+      {
+        return &r;
+      }
+    }
+    return nullptr;
+  };
+  bool rmsOk = true, coverageOk = true, outlierRmsOk = true, caughtOk = true, farOk = true,
+       spareOk = true, timeOk = true;
+  double worstRms = 0, worstCoverage = 0, worstOutlierRms = 0, worstCaught = 1, worstFar = 1,
+         worstSpared = 0, worstTime = 0, nearShare = 0;
+  for (const Row& r : rows)
+  {
+    if (r.Iterations != 4 || r.Mapping != "TangentPlane")
+    {
+      continue;
+    }
+    if (r.Cloud == "noise" && r.Outliers == "NeighborCount")
+    {
+      worstRms = std::max(worstRms, r.RMS);
+      worstCoverage = std::max(worstCoverage, r.Coverage);
+      rmsOk = rmsOk && r.RMS <= 0.35;
+      coverageOk = coverageOk && r.Coverage <= 0.80;
+      if (const Row* d = find(r, "Distance", "NeighborCount"))
+      {
+        worstTime = std::max(worstTime, r.Seconds / d->Seconds);
+        timeOk = timeOk && r.Seconds <= 1.5 * d->Seconds;
+      }
+    }
+    if (r.Cloud == "noise+outliers" && r.Outliers == "Statistical")
+    {
+      const double caught = static_cast<double>(r.OutliersRemoved) / r.OutlierCount;
+      const double far = static_cast<double>(r.FarRemoved) / r.FarCount;
+      const double spared = static_cast<double>(r.TrueRemoved) / r.TrueCount;
+      worstFar = std::min(worstFar, far);
+      farOk = farOk && far >= 0.95;
+      nearShare = std::max(nearShare, 1.0 - static_cast<double>(r.FarCount) / r.OutlierCount);
+      worstOutlierRms = std::max(worstOutlierRms, r.RMS);
+      worstCaught = std::min(worstCaught, caught);
+      worstSpared = std::max(worstSpared, spared);
+      outlierRmsOk = outlierRmsOk && r.RMS <= 0.25;
+      caughtOk = caughtOk && caught >= 0.95;
+      spareOk = spareOk && spared <= 0.01;
+    }
+  }
+  auto verdict = [](bool ok) { return ok ? "holds" : "MISSED"; };
+  std::printf("\nTargets, TangentPlane, 4 iterations, on every surface (worst case in brackets):\n");
+  std::printf("- noise: RMS <= 0.35x: %s (%.3f); coverage <= 0.80x: %s (%.3f)\n", verdict(rmsOk),
+    worstRms, verdict(coverageOk), worstCoverage);
+  std::printf("- noise+outliers, Statistical: RMS <= 0.25x: %s (%.3f); >= 95%% of the outliers "
+              "removed: %s (%.1f%%); <= 1%% of the true points removed: %s (%.2f%%)\n",
+    verdict(outlierRmsOk), worstOutlierRms, verdict(caughtOk), 100 * worstCaught, verdict(spareOk),
+    100 * worstSpared);
+  std::printf("  (up to %.1f%% of the outliers fall within 3 noise sd of the surface, where no "
+              "test can tell them from true points; of the others, >= 95%% removed: %s "
+              "(%.1f%%))\n",
+    100 * nearShare, verdict(farOk), 100 * worstFar);
+  std::printf("- time <= 1.5x Distance (noise, NeighborCount, 4 iterations): %s (%.2fx)\n",
+    verdict(timeOk), worstTime);
+  return EXIT_SUCCESS;
+}
