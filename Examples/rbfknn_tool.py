@@ -211,7 +211,16 @@ def build_parser():
                    help="Radius in data units; 0 estimates it (0)")
     s.add_argument("--initial-radius", type=float, default=1e-6, help="InitialRadius (1e-6)")
     s.add_argument("--radius-step", type=float, default=0.1, help="RadiusStep (0.1)")
-    s.add_argument("--outlier-threshold", type=int, default=3, help="OutlierThreshold (3)")
+    s.add_argument("--mapping", choices=("distance", "tangent-plane"), default="distance",
+                   help="MappingMode: the paper's distance ranks, or tangent-plane positions "
+                        "with motion along the normal only (distance)")
+    s.add_argument("--outliers", choices=("count", "statistical"), default="count",
+                   help="OutlierMode: fewer than --outlier-threshold neighbours, or a mean "
+                        "neighbour distance beyond --outlier-deviations sd (count)")
+    s.add_argument("--outlier-threshold", type=int, default=3,
+                   help="OutlierThreshold, --outliers count (3)")
+    s.add_argument("--outlier-deviations", type=float, default=3.0,
+                   help="OutlierDeviations, --outliers statistical (3)")
     s.add_argument("--keep-outliers", action="store_true",
                    help="RemoveOutliers off: pass outliers through unmoved")
     d = parser.add_argument_group("decimation (vtkGridDecimatePoints)")
@@ -251,13 +260,17 @@ def main(argv=None):
         f.SetRadius(args.radius)
         f.SetInitialRadius(args.initial_radius)
         f.SetRadiusStep(args.radius_step)
+        f.SetMappingMode(1 if args.mapping == "tangent-plane" else 0)
+        f.SetOutlierMode(1 if args.outliers == "statistical" else 0)
         f.SetOutlierThreshold(args.outlier_threshold)
+        f.SetOutlierDeviations(args.outlier_deviations)
         f.SetRemoveOutliers(not args.keep_outliers)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
         count = data.GetNumberOfPoints()
         data, seconds = run(f, data, "smoothing")
         print(f"smoothed  {data.GetNumberOfPoints()} points ({count - data.GetNumberOfPoints()} "
-              f"outliers removed), {args.iterations} iteration(s), radius "
+              f"outliers removed), {args.iterations} iteration(s), "
+              f"{f.GetMappingModeAsString()} mapping, {f.GetOutlierModeAsString()} outliers, radius "
               f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
         if args.save_smoothed:
             write_cloud(data, args.save_smoothed)

@@ -18,9 +18,11 @@ The labels are the paraview.simple names: keep them stable.
         Each point is replaced by a Gaussian-weighted combination of its k nearest
         neighbours within a search radius, laid out by distance rank in a small mapping
         matrix (Morales, Wang and Zhang, "Unstructured Point Cloud Surface Denoising and
-        Decimation Using Distance RBF K-Nearest Neighbor Kernel", sections 3.1-3.3). The
-        radius is estimated from the sampling density near the cloud's centre. Points
-        with too few neighbours are outliers. Any point set is accepted; the output is a
+        Decimation Using Distance RBF K-Nearest Neighbor Kernel", sections 3.1-3.3), or,
+        in the Tangent Plane mapping mode, moved along its local normal by the smoothed
+        heights of its neighbours. The radius is estimated from the sampling density
+        near the cloud's centre. Points with too few neighbours (or, in the Statistical
+        outlier mode, too far from them) are outliers. Any point set is accepted; the output is a
         polygonal point cloud (one vertex per point) with the point data carried, the
         array RBFKNNNeighborCount, and the radius in the field data RBFKNNRadius.
       </Documentation>
@@ -53,11 +55,43 @@ The labels are the paraview.simple names: keep them stable.
         <Documentation>Drop outliers (points with fewer than OutlierThreshold neighbours within the radius) from the output; when off, they pass through unmoved.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="MappingMode" command="SetMappingMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Distance" />
+          <Entry value="1" text="Tangent Plane" />
+        </EnumerationDomain>
+        <Documentation>How the neighbours fill the mapping matrix. Distance (the paper): by distance rank; the point moves to the weighted average, which also slides points along the surface, so they clump and leave gaps. Tangent Plane: by their position in the local tangent plane; the point moves along the local normal only, so the sampling stays even. Pick Tangent Plane for scans whose spacing matters (meshing, decimation afterwards), Distance to reproduce the paper.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutlierMode" command="SetOutlierMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Neighbor Count" />
+          <Entry value="1" text="Statistical" />
+        </EnumerationDomain>
+        <Documentation>How outliers are found. Neighbor Count (the paper): fewer than OutlierThreshold neighbours within the radius; it only catches isolated points. Statistical: a mean distance to the k nearest neighbours more than OutlierDeviations standard deviations above the cloud's mean, decided once on the input; it also catches outliers close to a compact object.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OutlierThreshold" command="SetOutlierThreshold"
         number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" />
-        <Documentation>A point with fewer neighbours than this within the radius (itself included) is an outlier. A larger threshold flags more points; 0 and 1 flag none.</Documentation>
+        <Documentation>Neighbor Count outlier mode: a point with fewer neighbours than this within the radius (itself included) is an outlier. A larger threshold flags more points; 0 and 1 flag none.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="OutlierMode" value="0" />
+        </Hints>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="OutlierDeviations" command="SetOutlierDeviations"
+        number_of_elements="1" default_values="3.0">
+        <DoubleRangeDomain name="range" min="0" max="1e6" />
+        <Documentation>Statistical outlier mode: how many standard deviations above the cloud's mean a point's mean neighbour distance may lie. A smaller value removes more points.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="OutlierMode" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="KernelSize" command="SetKernelSize"
         number_of_elements="1" default_values="5" panel_visibility="advanced">

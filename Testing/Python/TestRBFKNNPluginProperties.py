@@ -114,7 +114,15 @@ def main():
     check_proxy(smooth, "RBF KNN Smooth", {
         "NumberOfNeighbors": 16, "NumberOfIterations": 3, "RemoveOutliers": 0,
         "OutlierThreshold": 5, "KernelSize": 3, "SigmaScale": 0.75, "Radius": 0.05,
-        "InitialRadius": 0.01, "RadiusStep": 0.2, "OutputPointsPrecision": "Double"})
+        "InitialRadius": 0.01, "RadiusStep": 0.2, "OutputPointsPrecision": "Double",
+        "MappingMode": "Tangent Plane", "OutlierMode": "Statistical", "OutlierDeviations": 2.5})
+    # The outlier parameters show only for their own mode.
+    for name, mode in (("OutlierThreshold", "0"), ("OutlierDeviations", "1")):
+        hints = smooth.SMProxy.GetProperty(name).GetHints()
+        decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+        check(decorator is not None and decorator.GetAttribute("property") == "OutlierMode" and
+              decorator.GetAttribute("value") == mode,
+              f"{name}: shown only for OutlierMode {mode}")
     check_proxy(decimate, "Grid Decimate Points", {
         "GridResolution": [20, 30, 40], "NumberOfNeighbors": 9, "MinimumSupport": 2,
         "RadiusMode": "Density Radius", "Radius": 0.03, "InitialRadius": 0.01,

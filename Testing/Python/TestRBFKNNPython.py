@@ -25,7 +25,9 @@ def main():
     defaults = {
         "NumberOfNeighbors": 25, "KernelSize": 5, "SigmaScale": 1.0, "InitialRadius": 1e-6,
         "RadiusStep": 0.1, "Radius": 0.0, "OutlierThreshold": 3, "RemoveOutliers": True,
-        "NumberOfIterations": 1, "OutputPointsPrecision": 2,
+        "NumberOfIterations": 1, "OutputPointsPrecision": 2, "MappingMode": 0,
+        "OutlierMode": 0, "OutlierDeviations": 3.0, "MappingModeAsString": "Distance",
+        "OutlierModeAsString": "NeighborCount",
     }
     for name, value in defaults.items():
         got = getattr(f, "Get" + name)()
@@ -50,6 +52,21 @@ def main():
     check(out.GetPointData().GetArray("RBFKNNNeighborCount") is not None, "neighbour counts")
     radius = out.GetFieldData().GetArray("RBFKNNRadius").GetValue(0)
     check(abs(radius - f.GetComputedRadius()) < 1e-15 and radius > 0, "RBFKNNRadius")
+
+    # The options, through their VTK-style helpers.
+    t = vtkRBFKNNSmoothFilter()
+    t.SetMappingModeToTangentPlane()
+    t.SetOutlierModeToStatistical()
+    t.SetOutlierDeviations(3.0)
+    check(t.GetMappingMode() == vtkRBFKNNSmoothFilter.TANGENT_PLANE and
+          t.GetOutlierMode() == vtkRBFKNNSmoothFilter.STATISTICAL, "mode helpers and enums")
+    t.SetInputData(cloud)
+    t.SetNumberOfIterations(2)
+    t.Update()
+    kept = t.GetOutput().GetPoints()
+    check(1900 < kept.GetNumberOfPoints() <= 2000 and
+          all(max(abs(c) for c in kept.GetPoint(i)) < 2 for i in range(kept.GetNumberOfPoints())),
+          "Statistical removes the isolated point")
 
     d = vtkGridDecimatePoints()
     check(d.GetGridResolution() == (50, 50, 50), "GridResolution default")

@@ -83,6 +83,13 @@ def main():
     code, out = tool(ply, smoothed, "--smooth", "--iterations", "2")
     check(code == 0 and count_points(smoothed) == 3000, f"smooth a PLY into VTP ({out.strip()})")
 
+    tangent = os.path.join(args.temp, "tangent.vtp")
+    code, out = tool(ply, tangent, "--mapping", "tangent-plane", "--outliers", "statistical",
+                     "--outlier-deviations", "2.5", "--iterations", "2")
+    check(code == 0 and "TangentPlane mapping, Statistical outliers" in out and
+          0 < count_points(tangent) <= 3000,
+          f"--mapping tangent-plane --outliers statistical ({out.strip()})")
+
     both = os.path.join(args.temp, "both.ply")
     middle = os.path.join(args.temp, "middle.vtp")
     code, out = tool(ply, both, "--smooth", "--decimate", "--grid", "8", "8", "8",
@@ -127,7 +134,7 @@ def main():
     code, out = tool(ply, os.path.join(args.temp, "x.stl"))
     check(code == 2 and "unknown output format" in out, "an unknown output format: exit 2")
 
-    passed = 9 - len(FAILURES)
+    passed = 10 - len(FAILURES)
     print(f"{passed} passed, {len(FAILURES)} failed")
     sys.exit(1 if FAILURES else 0)
 
