@@ -25,7 +25,7 @@ set(BUILD_SHARED_LIBS ON)
 # Only the components used here are requested, so that ParaView's CMake package looks
 # for the third-party packages of those alone.
 set(RBFKNN_VTK_COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersModeling FiltersPoints FiltersSources
   IOCore IOLegacy IOPLY IOXML
   ImagingCore

@@ -14,8 +14,10 @@
  * - t1 as the major axis of C restricted to the plane normal to n (a 2 x 2
  *   eigenproblem, angle = atan2(2 b, a - c) / 2), which stays well defined as
  *   lambda_1 approaches lambda_2; t2 = n x t1.
- * An exactly planar neighbourhood gives its exact normal (the cross product of two
- * rows in the plane), so planes stay planes to the last bit of the heights.
+ * The eigenvalues returned, and the test for a line, are the Rayleigh quotients of
+ * the axes, which stay accurate where the cubic's roots do not. An exactly planar
+ * neighbourhood gives its exact normal (the cross product of two rows in the plane),
+ * so planes stay planes to the last bit of the heights.
  */
 #ifndef rbfknnTangentFrame_h
 #define rbfknnTangentFrame_h
@@ -75,7 +77,7 @@ inline bool TangentFrame(
   lambda[0] = q + 2.0 * p * std::cos(phi);
   lambda[2] = q + 2.0 * p * std::cos(phi + third);
   lambda[1] = 3.0 * q - lambda[0] - lambda[2];
-  if (!(lambda[0] > 0.0) || lambda[1] <= 1e-12 * lambda[0])
+  if (!(lambda[0] > 0.0))
   {
     return false;
   }
@@ -141,7 +143,20 @@ inline bool TangentFrame(
     t1[a] = cosine * e1[a] + sine * e2[a];
   }
   Cross(n, t1, t2);
-  return true;
+
+  // The cubic's roots lose half their digits where two eigenvalues nearly coincide
+  // (a line: lambda_2 ~ lambda_3 ~ 0); the Rayleigh quotients of the axes do not.
+  double ct[3];
+  const double* frame[3] = { t1, t2, n };
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      ct[i] = c[i][0] * frame[k][0] + c[i][1] * frame[k][1] + c[i][2] * frame[k][2];
+    }
+    lambda[k] = Dot(frame[k], ct);
+  }
+  return lambda[0] > 0.0 && lambda[1] > 1e-12 * lambda[0];
 }
 
 } // namespace detail

@@ -13,6 +13,7 @@ set(rbfknn_cxx_tests
   TestRBFKNNSmoothBadInput
   TestRBFKNNSmoothCells
   TestRBFKNNSmoothProgress
+  TestRBFKNNSmoothTangentPlane
   TestGridDecimateReference
   TestGridDecimateDegenerate
   TestGridDecimateProperties
@@ -32,7 +33,7 @@ create_test_sourcelist(driver_sources RBFKNNCxxTests.cxx ${test_sources})
 add_executable(RBFKNNCxxTests ${driver_sources})
 target_link_libraries(RBFKNNCxxTests PRIVATE
   RBFKNN::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonSystem
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonSystem VTK::CommonTransforms
   VTK::FiltersCore VTK::FiltersPoints VTK::FiltersSources VTK::IOXML
   VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::TestingCore VTK::TestingRendering)

@@ -3,6 +3,10 @@
 // The filter against a literal, test-only implementation of ALGORITHM.md: brute-force
 // NNSearch, the m x m x 3 mapping matrix filled by walking the spiral, and the
 // normalized g x g Gaussian mask applied to it. Agreement to 1e-12 relative.
+// The class header's options too: TANGENT_PLANE with the frame from vtkMath::Jacobi,
+// the full m x m height matrix and the least-squares fit of A + Q (a^2 + b^2) over the
+// mask (solved here from its normal equations, point by point); STATISTICAL from
+// every pairwise distance. All to 1e-12 relative.
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnTestHelpers.h"
@@ -36,6 +40,9 @@ struct Params
   int OutlierThreshold = 3;
   bool RemoveOutliers = true;
   int Iterations = 1;
+  bool TangentPlane = false;
+  bool Statistical = false;
+  double Deviations = 3.0;
 };
 
 struct Result
@@ -98,6 +105,118 @@ std::vector<std::pair<int, int>> WalkSpiral(int m)
     }
   }
   return cells;
+}
+
+/// TANGENT_PLANE for q[i] with neighbourhood nb (indices into q): the new position, or
+/// q[i] itself where the plane is undefined.
+Point TangentPlaneMove(
+  const std::vector<Point>& q, size_t i, const std::vector<int>& nb, int m, const Params& prm)
+{
+  const int kp = static_cast<int>(nb.size());
+  if (kp < 3)
+  {
+    return q[i];
+  }
+  Point c{ 0, 0, 0 };
+  for (int id : nb)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] += q[id][a] / kp;
+    }
+  }
+  double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (int id : nb)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        cov[a][b] += (q[id][a] - c[a]) * (q[id][b] - c[b]);
+      }
+    }
+  }
+  double lambda[3], v[3][3];
+  double* rows[3] = { cov[0], cov[1], cov[2] };
+  double* vectors[3] = { v[0], v[1], v[2] };
+  vtkMath::Jacobi(rows, lambda, vectors);
+  if (!(lambda[0] > 0) || lambda[1] <= 1e-12 * lambda[0] || lambda[0] == lambda[2])
+  {
+    return q[i];
+  }
+  const Point t1{ v[0][0], v[1][0], v[2][0] }, t2{ v[0][1], v[1][1], v[2][1] },
+    n{ v[0][2], v[1][2], v[2][2] };
+  auto dot = [](const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  // The m x m matrix of mean heights, empty cells holding the mean height of N_i.
+  const int half = m / 2;
+  const double cell = 2.0 * std::sqrt(Dist2(q[nb.back()], q[i])) / m;
+  std::vector<std::vector<double>> sum(m, std::vector<double>(m, 0.0));
+  std::vector<std::vector<int>> count(m, std::vector<int>(m, 0));
+  double meanHeight = 0;
+  for (int id : nb)
+  {
+    const Point d{ q[id][0] - q[i][0], q[id][1] - q[i][1], q[id][2] - q[i][2] };
+    const int row = std::max(-half, std::min(half, static_cast<int>(std::floor(dot(d, t2) / cell + 0.5))));
+    const int col = std::max(-half, std::min(half, static_cast<int>(std::floor(dot(d, t1) / cell + 0.5))));
+    sum[half + row][half + col] += dot(d, n);
+    ++count[half + row][half + col];
+    meanHeight += dot(d, n) / kp;
+  }
+  // Weighted least squares of H = A + Q R over the g x g window, weights G.
+  const int g = prm.KernelSize, h = g / 2;
+  double s0 = 0, s1 = 0, s2 = 0, b0 = 0, b1 = 0;
+  for (int a = -h; a <= h; ++a)
+  {
+    for (int b = -h; b <= h; ++b)
+    {
+      const double weight = std::exp(-(a * a + b * b) / (2 * prm.SigmaScale * prm.SigmaScale));
+      const double R = a * a + b * b;
+      const int cnt = count[half + a][half + b];
+      const double H = cnt > 0 ? sum[half + a][half + b] / cnt : meanHeight;
+      s0 += weight;
+      s1 += weight * R;
+      s2 += weight * R * R;
+      b0 += weight * H;
+      b1 += weight * R * H;
+    }
+  }
+  const double det = s0 * s2 - s1 * s1;
+  const double A = det > 1e-12 * s0 * s2 ? (s2 * b0 - s1 * b1) / det : b0 / s0;
+  return { q[i][0] + A * n[0], q[i][1] + A * n[1], q[i][2] + A * n[2] };
+}
+
+/// STATISTICAL: d_i > mean + deviations * sd, d_i the mean distance to the K - 1
+/// nearest others, those beyond r counted at r.
+std::vector<bool> StatisticalOutliers(
+  const std::vector<Point>& q, int k, double r, double deviations)
+{
+  const size_t n = q.size();
+  const int K = static_cast<int>(std::min<size_t>(k, n));
+  std::vector<double> d(n, 0.0);
+  for (size_t i = 0; i < n && K > 1; ++i)
+  {
+    std::vector<double> all;
+    for (size_t j = 0; j < n; ++j)
+    {
+      if (j != i)
+      {
+        all.push_back(std::min(std::sqrt(Dist2(q[i], q[j])), r));
+      }
+    }
+    std::sort(all.begin(), all.end());
+    d[i] = std::accumulate(all.begin(), all.begin() + (K - 1), 0.0) / (K - 1);
+  }
+  double mean = std::accumulate(d.begin(), d.end(), 0.0) / n, var = 0;
+  for (double x : d)
+  {
+    var += (x - mean) * (x - mean) / n;
+  }
+  std::vector<bool> flagged(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    flagged[i] = d[i] > mean + deviations * std::sqrt(var);
+  }
+  return flagged;
 }
 
 Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
@@ -173,15 +292,27 @@ Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
   {
     std::vector<Point> next(q.size());
     std::vector<bool> outlier(q.size(), false);
+    if (prm.Statistical && it == 0)
+    {
+      outlier = StatisticalOutliers(q, prm.K, r, prm.Deviations);
+    }
     for (size_t i = 0; i < q.size(); ++i)
     {
       const auto nb = BruteNNSearch(q, q[i], prm.K, r);
       const int kp = static_cast<int>(nb.size());
       counts[i] = kp;
-      if (kp < prm.OutlierThreshold)
+      if (!prm.Statistical && kp < prm.OutlierThreshold)
       {
         outlier[i] = true;
+      }
+      if (outlier[i])
+      {
         next[i] = q[i];
+        continue;
+      }
+      if (prm.TangentPlane)
+      {
+        next[i] = TangentPlaneMove(q, i, nb, m, prm);
         continue;
       }
       // Step 4: the matrix, one plane per coordinate, padded with the mean.
@@ -286,6 +417,11 @@ int Compare(const std::string& name, const std::vector<Point>& pts, const Params
   filter->SetOutlierThreshold(prm.OutlierThreshold);
   filter->SetRemoveOutliers(prm.RemoveOutliers);
   filter->SetNumberOfIterations(prm.Iterations);
+  filter->SetMappingMode(prm.TangentPlane ? vtkRBFKNNSmoothFilter::TANGENT_PLANE
+                                          : vtkRBFKNNSmoothFilter::DISTANCE);
+  filter->SetOutlierMode(prm.Statistical ? vtkRBFKNNSmoothFilter::STATISTICAL
+                                         : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
+  filter->SetOutlierDeviations(prm.Deviations);
   auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
   const auto got = rbfknn_test::GetPoints(out);
   double scale = 0;
@@ -304,15 +440,15 @@ int Compare(const std::string& name, const std::vector<Point>& pts, const Params
   }
   const bool radiusOk =
     radius && std::abs(radius->GetTuple1(0) - ref.Radius) <= 1e-12 * std::max(1.0, ref.Radius);
-  std::printf("%-28s k=%2d g=%d it=%d: %4zu -> %4zu points (ref %4zu), max diff %.3g, "
+  std::printf("%-34s k=%2d g=%d it=%d: %4zu -> %4zu points (ref %4zu), max diff %.3g, "
               "radius %.6g (ref %.6g)\n",
     name.c_str(), prm.K, prm.KernelSize, prm.Iterations, pts.size(), got.size(), ref.Points.size(),
     diff, radius ? radius->GetTuple1(0) : -1.0, ref.Radius);
-  if (!(diff <= 1e-12 * std::max(1.0, scale)) || !countsOk || !radiusOk)
+  const double tolerance = 1e-12 * std::max(1.0, scale);
+  if (!(diff <= tolerance) || !countsOk || !radiusOk)
   {
     std::fprintf(stderr, "  MISMATCH (points %s, counts %s, radius %s)\n",
-      diff <= 1e-12 * std::max(1.0, scale) ? "ok" : "differ", countsOk ? "ok" : "differ",
-      radiusOk ? "ok" : "differs");
+      diff <= tolerance ? "ok" : "differ", countsOk ? "ok" : "differ", radiusOk ? "ok" : "differs");
     return 1;
   }
   return 0;
@@ -379,6 +515,60 @@ int TestRBFKNNSmoothReference(int, char*[])
   small.K = 3;
   small.KernelSize = 1;
   cases.push_back({ "N < k, g = 1", &few, small });
+
+  // The options: TANGENT_PLANE and STATISTICAL, alone and together.
+  const auto outlying = [&]
+  {
+    auto pts = rbfknn_test::NoisySphere(500, 1.0, 0.03, 15);
+    auto far = rbfknn_test::UniformBox(12, -1.6, 1.6, 16);
+    pts.insert(pts.end(), far.begin(), far.end());
+    return pts;
+  }();
+  for (int k : { 9, 10, 25, 49 })
+  {
+    for (int g : { 1, 3, 5 })
+    {
+      if (g > vtkRBFKNNSmoothFilter::GetMappingMatrixSide(k))
+      {
+        continue;
+      }
+      for (int it : { 1, 3 })
+      {
+        Params t;
+        t.K = k;
+        t.KernelSize = g;
+        t.Iterations = it;
+        t.TangentPlane = true;
+        cases.push_back({ "tangent plane, sphere", &sphere, t });
+        cases.push_back({ "tangent plane, mixed", &mixed, t });
+      }
+    }
+  }
+  Params t;
+  t.TangentPlane = true;
+  t.SigmaScale = 0.6;
+  cases.push_back({ "tangent plane, box, SigmaScale 0.6", &box, t });
+  t.SigmaScale = 2.5;
+  t.Iterations = 2;
+  cases.push_back({ "tangent plane, box, SigmaScale 2.5", &box, t });
+  t.SigmaScale = 1.0;
+  t.RemoveOutliers = false;
+  cases.push_back({ "tangent plane, N < k", &few, t });
+  for (bool tangent : { false, true })
+  {
+    for (double deviations : { 3.0, 1.0 })
+    {
+      Params st;
+      st.Statistical = true;
+      st.TangentPlane = tangent;
+      st.Deviations = deviations;
+      st.Iterations = 3;
+      cases.push_back({ tangent ? "statistical + tangent, outlying" : "statistical, outlying",
+        &outlying, st });
+      st.RemoveOutliers = false;
+      cases.push_back({ "statistical, mixed, kept", &mixed, st });
+    }
+  }
 
   for (const auto& c : cases)
   {

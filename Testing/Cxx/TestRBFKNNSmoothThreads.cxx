@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Bit-identical output for 1, 2 and 4 threads and for the automatic backend switch;
+// Bit-identical output for 1, 2 and 4 threads (in the default modes and with
+// TANGENT_PLANE + STATISTICAL) and for the automatic backend switch;
 // the switch itself: a parallel backend only where Sequential was not chosen, all
 // cores or VTK_SMP_MAX_THREADS of them.
 #include "vtkRBFKNNSmoothFilter.h"
@@ -52,20 +53,31 @@ int TestRBFKNNSmoothThreads(int, char*[])
 
   const bool haveSTDThread = vtkSMPTools::SetBackend("STDThread");
   RBFKNN_CHECK(haveSTDThread);
+  // The paper's modes, then the tangent plane with the statistical outlier test (whose
+  // mean and deviation must not depend on how the points were split among threads).
   std::vector<double> reference;
-  for (int threads : { 1, 2, 4 })
+  for (bool options : { true, false })
   {
-    vtkSMPTools::Initialize(threads);
-    RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr); // chosen: kept
-    filter->Modified();
-    const auto bits = Bits(rbfknn_test::Run(filter, cloud));
-    std::printf("STDThread, %d thread(s): %zu values\n", threads, bits.size());
-    if (reference.empty())
+    filter->SetMappingMode(options ? vtkRBFKNNSmoothFilter::TANGENT_PLANE
+                                   : vtkRBFKNNSmoothFilter::DISTANCE);
+    filter->SetOutlierMode(options ? vtkRBFKNNSmoothFilter::STATISTICAL
+                                   : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
+    reference.clear();
+    for (int threads : { 1, 2, 4 })
     {
-      reference = bits;
+      vtkSMPTools::Initialize(threads);
+      RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr); // chosen: kept
+      filter->Modified();
+      const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+      std::printf("STDThread, %d thread(s), %s mapping, %s outliers: %zu values\n", threads,
+        filter->GetMappingModeAsString(), filter->GetOutlierModeAsString(), bits.size());
+      if (reference.empty())
+      {
+        reference = bits;
+      }
+      RBFKNN_CHECK(bits.size() == reference.size());
+      RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
     }
-    RBFKNN_CHECK(bits.size() == reference.size());
-    RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
   }
 
   // Sequential, as Debian's VTK defaults to: the filter switches to a parallel backend
