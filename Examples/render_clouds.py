@@ -4,6 +4,7 @@
 """Render point clouds side by side into a PNG, under one camera.
 
   pvbatch Examples/render_clouds.py BEFORE.vtp AFTER.vtp [MORE ...] --output PICTURE.png
+          [--titles "input,smoothed,..."] [--zoom 1.9] [--point-size 2]
 
 Each file (.vtp, .ply or .vtk) gets a panel; the points are coloured by height (the
 second axis) over the first cloud's bounds, seen in a three-quarter view, so noise
@@ -20,7 +21,9 @@ from vtkmodules.vtkIOLegacy import vtkDataSetReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkDataSetMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkWindowToImageFilter)
+                                         vtkRenderWindow, vtkTextActor,
+                                         vtkWindowToImageFilter)
+import vtkmodules.vtkRenderingFreeType  # noqa: F401 (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL factories)
 
 READERS = {".vtp": vtkXMLPolyDataReader, ".ply": vtkPLYReader, ".vtk": vtkDataSetReader}
@@ -36,7 +39,7 @@ def read(path):
     return reader.GetOutputDataObject(0)
 
 
-def render(clouds, png_path, panel_size=(300, 600)):
+def render(clouds, png_path, panel_size=(300, 600), titles=(), zoom=1.9, point_size=2):
     window = vtkRenderWindow()
     window.SetSize(panel_size[0] * len(clouds), panel_size[1])
     window.SetMultiSamples(0)
@@ -54,11 +57,17 @@ def render(clouds, png_path, panel_size=(300, 600)):
         actor = vtkActor()
         actor.SetMapper(mapper)
         actor.GetProperty().SetRepresentationToPoints()
-        actor.GetProperty().SetPointSize(2)
+        actor.GetProperty().SetPointSize(point_size)
         renderer = vtkRenderer()
         renderer.SetViewport(width * index, 0.0, width * (index + 1), 1.0)
         renderer.SetBackground(0.1, 0.1, 0.15)
         renderer.AddActor(actor)
+        if index < len(titles) and titles[index]:
+            text = vtkTextActor()
+            text.SetInput(titles[index])
+            text.GetTextProperty().SetFontSize(18)
+            text.SetPosition(10, 10)
+            renderer.AddActor2D(text)
         window.AddRenderer(renderer)
         renderers.append(renderer)
     first = renderers[0]
@@ -66,7 +75,7 @@ def render(clouds, png_path, panel_size=(300, 600)):
     camera = first.GetActiveCamera()
     camera.Azimuth(-45)
     camera.Elevation(10)
-    camera.Zoom(1.9)
+    camera.Zoom(zoom)
     first.ResetCameraClippingRange()
     for renderer in renderers[1:]:
         renderer.SetActiveCamera(camera)
@@ -86,10 +95,15 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("files", nargs="+", help="point clouds, left to right")
     parser.add_argument("--output", required=True, help="the PNG to write")
+    parser.add_argument("--titles", default="", help="comma-separated panel titles")
+    parser.add_argument("--zoom", type=float, default=1.9, help="camera zoom (1.9)")
+    parser.add_argument("--point-size", type=float, default=2, help="point size in pixels (2)")
     args = parser.parse_args(argv)
     if not os.environ.get("DISPLAY"):
         sys.exit("render_clouds: no X display (run under xvfb-run -a)")
-    render([read(path) for path in args.files], args.output)
+    render([read(path) for path in args.files], args.output,
+           titles=args.titles.split(",") if args.titles else (), zoom=args.zoom,
+           point_size=args.point_size)
     print(f"wrote     {args.output}")
     return 0
 
