@@ -48,11 +48,11 @@ public:
   const NeighborSearch* Search = nullptr;
   const SpiralKernel* Kernel = nullptr;
   int OutlierThreshold = 0;
-  bool CountRule = true;         // NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
+  bool CountRule = true; // NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
   bool TangentPlane = false;
-  double Radius = 0.0;     // r, normalized
-  int MatrixSide = 1;      // m
-  int KEffective = 1;      // min(k, n), STATISTICAL only
+  double Radius = 0.0; // r, normalized
+  int MatrixSide = 1;  // m
+  int KEffective = 1;  // min(k, n), STATISTICAL only
   bool Move = true;
   rbfknn::detail::PassProgress* Progress = nullptr;
 

@@ -178,9 +178,9 @@ std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
   std::vector<double> out(3 * n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const size_t t = std::min<size_t>(
-      std::upper_bound(area.begin(), area.end(), unit(rng) * total) - area.begin(),
-      area.size() - 1);
+    const size_t t =
+      std::min<size_t>(std::upper_bound(area.begin(), area.end(), unit(rng) * total) - area.begin(),
+        area.size() - 1);
     const double s = std::sqrt(unit(rng));
     const double r = unit(rng);
     const double b0 = 1.0 - s, b1 = s * (1.0 - r), b2 = s * r;
@@ -202,9 +202,8 @@ vtkSmartPointer<vtkPolyData> NoisyCloud(
   std::vector<double> xyz = Sample(mesh, n, rng);
   double b[6];
   mesh->GetBounds(b);
-  const double diagonal =
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
+  const double diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   std::normal_distribution<double> noise(0.0, 0.005 * diagonal);
   for (double& x : xyz)
   {
@@ -544,7 +543,8 @@ int main(int argc, char* argv[])
     }
   }
   auto verdict = [](bool ok) { return ok ? "holds" : "MISSED"; };
-  std::printf("\nTargets, TangentPlane, 4 iterations, on every surface (worst case in brackets):\n");
+  std::printf(
+    "\nTargets, TangentPlane, 4 iterations, on every surface (worst case in brackets):\n");
   std::printf("- noise: RMS <= 0.35x: %s (%.3f); coverage <= 0.80x: %s (%.3f)\n", verdict(rmsOk),
     worstRms, verdict(coverageOk), worstCoverage);
   std::printf("- noise+outliers, Statistical: RMS <= 0.25x: %s (%.3f); >= 95%% of the outliers "

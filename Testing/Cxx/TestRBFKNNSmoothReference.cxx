@@ -156,8 +156,10 @@ Point TangentPlaneMove(
   for (int id : nb)
   {
     const Point d{ q[id][0] - q[i][0], q[id][1] - q[i][1], q[id][2] - q[i][2] };
-    const int row = std::max(-half, std::min(half, static_cast<int>(std::floor(dot(d, t2) / cell + 0.5))));
-    const int col = std::max(-half, std::min(half, static_cast<int>(std::floor(dot(d, t1) / cell + 0.5))));
+    const int row =
+      std::max(-half, std::min(half, static_cast<int>(std::floor(dot(d, t2) / cell + 0.5))));
+    const int col =
+      std::max(-half, std::min(half, static_cast<int>(std::floor(dot(d, t1) / cell + 0.5))));
     sum[half + row][half + col] += dot(d, n);
     ++count[half + row][half + col];
     meanHeight += dot(d, n) / kp;
@@ -417,10 +419,10 @@ int Compare(const std::string& name, const std::vector<Point>& pts, const Params
   filter->SetOutlierThreshold(prm.OutlierThreshold);
   filter->SetRemoveOutliers(prm.RemoveOutliers);
   filter->SetNumberOfIterations(prm.Iterations);
-  filter->SetMappingMode(prm.TangentPlane ? vtkRBFKNNSmoothFilter::TANGENT_PLANE
-                                          : vtkRBFKNNSmoothFilter::DISTANCE);
-  filter->SetOutlierMode(prm.Statistical ? vtkRBFKNNSmoothFilter::STATISTICAL
-                                         : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
+  filter->SetMappingMode(
+    prm.TangentPlane ? vtkRBFKNNSmoothFilter::TANGENT_PLANE : vtkRBFKNNSmoothFilter::DISTANCE);
+  filter->SetOutlierMode(
+    prm.Statistical ? vtkRBFKNNSmoothFilter::STATISTICAL : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
   filter->SetOutlierDeviations(prm.Deviations);
   auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
   const auto got = rbfknn_test::GetPoints(out);
@@ -563,8 +565,8 @@ int TestRBFKNNSmoothReference(int, char*[])
       st.TangentPlane = tangent;
       st.Deviations = deviations;
       st.Iterations = 3;
-      cases.push_back({ tangent ? "statistical + tangent, outlying" : "statistical, outlying",
-        &outlying, st });
+      cases.push_back(
+        { tangent ? "statistical + tangent, outlying" : "statistical, outlying", &outlying, st });
       st.RemoveOutliers = false;
       cases.push_back({ "statistical, mixed, kept", &mixed, st });
     }

@@ -39,7 +39,8 @@ vtkSmartPointer<vtkPolyData> Tangent(const std::vector<Point>& pts, int iteratio
 }
 
 /// Points of the unit square, in the plane through `origin` spanned by u and v.
-std::vector<Point> PlanePatch(int n, const Point& origin, const Point& u, const Point& v, unsigned seed)
+std::vector<Point> PlanePatch(
+  int n, const Point& origin, const Point& u, const Point& v, unsigned seed)
 {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -196,7 +197,8 @@ int TestRBFKNNSmoothTangentPlane(int, char*[])
       double Translate[3], Angle, Axis[3], Scale;
     };
     const Motion motions[] = { { "translation", { 1000, -2000, 500 }, 0, { 0, 0, 1 }, 1 },
-      { "rotation", { 0, 0, 0 }, 37, { 1, 2, 3 }, 1 }, { "scaling x37.5", { 0, 0, 0 }, 0, { 0, 0, 1 }, 37.5 },
+      { "rotation", { 0, 0, 0 }, 37, { 1, 2, 3 }, 1 },
+      { "scaling x37.5", { 0, 0, 0 }, 0, { 0, 0, 1 }, 37.5 },
       { "scaling x1e-4", { 0, 0, 0 }, 0, { 0, 0, 1 }, 1e-4 } };
     for (const auto& m : motions)
     {

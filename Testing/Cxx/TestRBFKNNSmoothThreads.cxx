@@ -58,10 +58,10 @@ int TestRBFKNNSmoothThreads(int, char*[])
   std::vector<double> reference;
   for (bool options : { true, false })
   {
-    filter->SetMappingMode(options ? vtkRBFKNNSmoothFilter::TANGENT_PLANE
-                                   : vtkRBFKNNSmoothFilter::DISTANCE);
-    filter->SetOutlierMode(options ? vtkRBFKNNSmoothFilter::STATISTICAL
-                                   : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
+    filter->SetMappingMode(
+      options ? vtkRBFKNNSmoothFilter::TANGENT_PLANE : vtkRBFKNNSmoothFilter::DISTANCE);
+    filter->SetOutlierMode(
+      options ? vtkRBFKNNSmoothFilter::STATISTICAL : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
     reference.clear();
     for (int threads : { 1, 2, 4 })
     {

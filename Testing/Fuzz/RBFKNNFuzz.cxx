@@ -6,9 +6,9 @@
  * Layout (missing bytes read as 0): [0] number of points (0-95), [1] k (1-64),
  * [2] KernelSize (1-9), [3] iterations (0-3), [4] flags (bit 0: keep outliers, bit 1:
  * fixed smoothing radius, bit 2: fixed decimation radius, bit 3: density radius, bits
- * 4-5: precision, bit 6: TangentPlane mapping, bit 7: Statistical outliers), [5-7] grid resolution (1-40 each), [8] MinimumSupport (1-8), [9]
- * OutlierThreshold (0-7), [10-17] two float radii, then 3 floats a point. Random bytes
- * make NaN, Inf, 1e38, denormals and exact duplicates.
+ * 4-5: precision, bit 6: TangentPlane mapping, bit 7: Statistical outliers), [5-7] grid resolution
+ * (1-40 each), [8] MinimumSupport (1-8), [9] OutlierThreshold (0-7), [10-17] two float radii, then
+ * 3 floats a point. Random bytes make NaN, Inf, 1e38, denormals and exact duplicates.
  *
  * Built with libFuzzer (RBFKNN_FUZZ=ON, clang) as RBFKNNFuzz; the same source with
  * RBFKNN_FUZZ_REPLAY builds RBFKNNFuzzReplay, which the ordinary test suite runs on
