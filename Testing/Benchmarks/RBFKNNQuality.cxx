@@ -193,8 +193,8 @@ std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
 }
 
 /// A noisy cloud with an "Outlier" point array: 0 for the true points, 1 for the
-/// uniform outliers (relabelled 2 by Truth::LabelFarOutliers when farther than 3 noise
-/// sd from the surface).
+/// uniform outliers (relabelled 2 by Truth::FarOutliers when farther than 3 noise sd
+/// from the surface).
 vtkSmartPointer<vtkPolyData> NoisyCloud(
   vtkPolyData* mesh, vtkIdType n, bool outliers, std::uint64_t seed)
 {
@@ -251,64 +251,45 @@ struct Truth
   vtkSmartPointer<vtkStaticCellLocator> Surface;
   std::vector<double> Dense;
 
+  /// The squared distance from point i of `points` to the surface.
+  double Distance2(vtkPoints* points, vtkIdType i, vtkGenericCell* cell) const
+  {
+    double x[3], closest[3], d2;
+    vtkIdType cellId;
+    int subId;
+    points->GetPoint(i, x);
+    this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+    return d2;
+  }
+
   double RMS(vtkPoints* points) const
   {
     vtkNew<vtkGenericCell> cell;
     double sum = 0.0;
     for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
     {
-      double x[3], closest[3], d2;
-      vtkIdType cellId;
-      int subId;
-      points->GetPoint(i, x);
-      this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
-      sum += d2;
+      sum += this->Distance2(points, i, cell);
     }
     return std::sqrt(sum / std::max<vtkIdType>(points->GetNumberOfPoints(), 1));
   }
 
-  /// Relabel 2 the outliers farther than `distance` from the surface; their count.
-  vtkIdType LabelFarOutliers(vtkPolyData* cloud, double distance) const
+  /// The outliers (label >= 1) of `cloud` farther than `distance` from the surface;
+  /// with `relabel`, they are labelled 2.
+  vtkIdType FarOutliers(vtkPolyData* cloud, double distance, bool relabel) const
   {
     auto* flag = vtkIntArray::SafeDownCast(cloud->GetPointData()->GetArray("Outlier"));
     vtkNew<vtkGenericCell> cell;
     vtkIdType far = 0;
     for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
     {
-      double x[3], closest[3], d2;
-      vtkIdType cellId;
-      int subId;
-      if (flag->GetValue(i) == 0)
+      if (flag->GetValue(i) > 0 &&
+        this->Distance2(cloud->GetPoints(), i, cell) > distance * distance)
       {
-        continue;
-      }
-      cloud->GetPoint(i, x);
-      this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
-      if (d2 > distance * distance)
-      {
-        flag->SetValue(i, 2);
         ++far;
-      }
-    }
-    return far;
-  }
-
-  /// The outliers (label >= 1) of `cloud` farther than `distance` from the surface.
-  vtkIdType CountFarOutliers(vtkPolyData* cloud, double distance) const
-  {
-    auto* flag = vtkIntArray::SafeDownCast(cloud->GetPointData()->GetArray("Outlier"));
-    vtkNew<vtkGenericCell> cell;
-    vtkIdType far = 0;
-    for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
-    {
-      double x[3], closest[3], d2;
-      vtkIdType cellId;
-      int subId;
-      if (flag->GetValue(i) > 0)
-      {
-        cloud->GetPoint(i, x);
-        this->Surface->FindClosestPoint(x, closest, cell, cellId, subId, d2);
-        far += d2 > distance * distance ? 1 : 0;
+        if (relabel)
+        {
+          flag->SetValue(i, 2);
+        }
       }
     }
     return far;
@@ -435,7 +416,7 @@ int main(int argc, char* argv[])
       const double rms0 = truth.RMS(cloud->GetPoints());
       const double coverage0 = truth.Coverage(cloud);
       const double diagonal = surface.second->GetLength();
-      const vtkIdType farCount = truth.LabelFarOutliers(cloud, 3 * 0.005 * diagonal);
+      const vtkIdType farCount = truth.FarOutliers(cloud, 3 * 0.005 * diagonal, true);
       const vtkIdType outlierCount = CountLabelled(cloud, 1);
       for (int mapping : { vtkRBFKNNSmoothFilter::DISTANCE, vtkRBFKNNSmoothFilter::TANGENT_PLANE })
       {
@@ -475,7 +456,7 @@ int main(int argc, char* argv[])
             row.FarCount = farCount;
             row.FarRemoved = farCount - CountLabelled(out, 2);
             row.TrueRemoved = row.Removed - row.OutliersRemoved;
-            row.FarLeft = truth.CountFarOutliers(out, 3 * 0.005 * diagonal);
+            row.FarLeft = truth.FarOutliers(out, 3 * 0.005 * diagonal, false);
             std::printf(
               "| %s | %s | %s | %s | %d | %.3f | %.3f | %lld | %s | %s | %s | %s | %.0f ms |\n",
               row.Surface.c_str(), row.Cloud.c_str(), row.Mapping.c_str(), row.Outliers.c_str(),

@@ -15,20 +15,6 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace
-{
-double RmsToSphere(const std::vector<rbfknn_test::Point>& pts)
-{
-  double sum = 0;
-  for (const auto& p : pts)
-  {
-    const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0;
-    sum += d * d;
-  }
-  return std::sqrt(sum / pts.size());
-}
-} // namespace
-
 int TestRBFKNNSmoothDenoise(int, char*[])
 {
   const double sigma = 0.005 * 2.0 * std::sqrt(3.0);
@@ -38,8 +24,8 @@ int TestRBFKNNSmoothDenoise(int, char*[])
   vtkNew<vtkRBFKNNSmoothFilter> filter;
   filter->SetNumberOfIterations(4);
   const auto smoothed = rbfknn_test::GetPoints(rbfknn_test::Run(filter, cloud));
-  const double before = RmsToSphere(noisy);
-  const double after = RmsToSphere(smoothed);
+  const double before = rbfknn_test::RmsToUnitSphere(noisy);
+  const double after = rbfknn_test::RmsToUnitSphere(smoothed);
 
   // Mean distance to the 25th neighbour (the point itself first), by a kd-tree.
   vtkNew<vtkKdTreePointLocator> locator;

@@ -97,17 +97,6 @@ double Coverage(vtkPolyData* cloud, const std::vector<Point>& truth)
   return sum / truth.size();
 }
 
-double RadialRMS(const std::vector<Point>& pts)
-{
-  double sum = 0.0;
-  for (const auto& p : pts)
-  {
-    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0;
-    sum += r * r;
-  }
-  return std::sqrt(sum / pts.size());
-}
-
 std::vector<Point> Transformed(const std::vector<Point>& pts, vtkTransform* transform)
 {
   std::vector<Point> out(pts.size());
@@ -250,9 +239,9 @@ int TestRBFKNNSmoothTangentPlane(int, char*[])
     distance->SetNumberOfIterations(4);
     const auto distanceOut = rbfknn_test::Run(distance, rbfknn_test::MakeCloud(noisy));
     const auto input = rbfknn_test::MakeCloud(noisy);
-    const double rms0 = RadialRMS(noisy);
-    const double rmsT = RadialRMS(rbfknn_test::GetPoints(tangentOut));
-    const double rmsD = RadialRMS(rbfknn_test::GetPoints(distanceOut));
+    const double rms0 = rbfknn_test::RmsToUnitSphere(noisy);
+    const double rmsT = rbfknn_test::RmsToUnitSphere(rbfknn_test::GetPoints(tangentOut));
+    const double rmsD = rbfknn_test::RmsToUnitSphere(rbfknn_test::GetPoints(distanceOut));
     const double cov0 = Coverage(input, truth), covT = Coverage(tangentOut, truth),
                  covD = Coverage(distanceOut, truth);
     std::printf("noisy sphere, 4 iterations: RMS x%.3f (Distance x%.3f), coverage x%.3f "

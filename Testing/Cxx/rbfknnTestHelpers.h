@@ -98,6 +98,18 @@ inline std::vector<Point> UniformBox(int n, double lo, double hi, unsigned seed)
   return pts;
 }
 
+/// Root mean square distance of `pts` to the unit sphere centred at 0.
+inline double RmsToUnitSphere(const std::vector<Point>& pts)
+{
+  double sum = 0.0;
+  for (const auto& p : pts)
+  {
+    const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0;
+    sum += d * d;
+  }
+  return std::sqrt(sum / pts.size());
+}
+
 /// Squared distance between two points.
 inline double Dist2(const Point& a, const Point& b)
 {
