@@ -28,6 +28,7 @@ set(RBFKNN_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersModeling FiltersPoints FiltersSources
   IOCore IOLegacy IOPLY IOXML
+  FiltersParallelMPI ParallelCore ParallelMPI
   ImagingCore
   InteractionStyle RenderingCore RenderingOpenGL2
   TestingCore TestingRendering)

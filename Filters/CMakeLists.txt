@@ -6,15 +6,18 @@ set(classes
   vtkRBFKNNSmoothFilter)
 
 set(sources
+  rbfknnDistributed.cxx
   rbfknnPointCloud.cxx
   rbfknnPointDataReduction.cxx)
 
 set(private_headers
+  rbfknnDistributed.h
   rbfknnNeighborhood.h
   rbfknnPointCloud.h
   rbfknnPointDataReduction.h
   rbfknnSMPScope.h
-  rbfknnSpiralKernel.h)
+  rbfknnSpiralKernel.h
+  rbfknnTangentFrame.h)
 
 vtk_module_add_module(RBFKNN::Filters
   CLASSES         ${classes}

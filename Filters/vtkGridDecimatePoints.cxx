@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGridDecimatePoints.h"
 
+#include "rbfknnDistributed.h"
 #include "rbfknnNeighborhood.h"
 #include "rbfknnPointCloud.h"
 #include "rbfknnPointDataReduction.h"
@@ -9,6 +10,7 @@
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -107,6 +109,11 @@ struct NodeStage
   vtkPointData* InPD;
   vtkPointData* OutPD;
   const vtkIdType* InputIds; // the input id of each point of Q
+  /// Under MPI: 1 for the points of Q this rank owns. A node is this rank's when the
+  /// first point of its support set is; null: every node is.
+  const unsigned char* Owned = nullptr;
+
+  bool Mine(vtkIdType first) const { return !this->Owned || this->Owned[first]; }
 
   /**
    * offsets[i + 1] - offsets[i] = the number of nodes in point i's box, or, with
@@ -279,7 +286,9 @@ struct NodeStage
       0.0, withArrays ? 0.6 : 1.0, [](vtkIdType) { return true; },
       [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       {
-        support[c] = static_cast<int>(neighbors.size());
+        support[c] = neighbors.empty() || !this->Mine(neighbors.front().Id)
+          ? 0
+          : static_cast<int>(neighbors.size());
         if (support[c] >= this->MinimumSupport)
         {
           Mean(neighbors, sorted.XYZ, &means[3 * c]);
@@ -370,7 +379,8 @@ struct NodeStage
       {
         ++e;
       }
-      if (std::min<std::int64_t>(e - p, this->K) >= this->MinimumSupport)
+      if (std::min<std::int64_t>(e - p, this->K) >= this->MinimumSupport &&
+        this->Mine(pairs[p].Id))
       {
         runs.push_back(p);
       }
@@ -453,18 +463,24 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   rbfknn::detail::GatherInputPoints(this, input, cloud);
   const vtkIdType n = cloud.Size();
   const int k = this->NumberOfNeighbors;
+  // Under MPI: this rank's piece of one cloud (every call on `distributed` is
+  // collective, so even an empty piece goes through all of them).
+  const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
+  const bool parallel = distributed.Active();
+  const vtkIdType globalN = distributed.Sum(n);
+  std::vector<vtkIdType> ownIds(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    ownIds[i] = distributed.GlobalId(cloud.InputId(i));
+  }
 
-  // Steps 1-3: bounds, spacing, node counts (64-bit, checked), radius.
+  // Steps 1-3: bounds, spacing, node counts (64-bit, checked), radius, all global.
   rbfknn::detail::Frame local; // p_min, unit scale
   Grid grid;
-  if (n > 0)
+  if (globalN > 0)
   {
-    double lo[3], hi[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = hi[a] = cloud.XYZ[a];
-    }
-    for (vtkIdType i = 1; i < n; ++i)
+    double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    for (vtkIdType i = 0; i < n; ++i)
     {
       for (int a = 0; a < 3; ++a)
       {
@@ -472,6 +488,8 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
         hi[a] = std::max(hi[a], cloud.XYZ[3 * i + a]);
       }
     }
+    distributed.Min(lo, 3);
+    distributed.Max(hi, 3);
     std::int64_t total = 1;
     for (int a = 0; a < 3; ++a)
     {
@@ -505,15 +523,18 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     }
     else if (this->RadiusMode == DENSITY_RADIUS)
     {
-      const rbfknn::detail::Frame frame = rbfknn::detail::ComputeFrame(cloud.XYZ);
+      const rbfknn::detail::Frame frame = parallel ? distributed.ComputeFrame(cloud.XYZ)
+                                                   : rbfknn::detail::ComputeFrame(cloud.XYZ);
       if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
       {
         rbfknn::detail::Coordinates q = cloud.XYZ;
         rbfknn::detail::ToFrame(frame, q);
         const double origin[3] = { 0.0, 0.0, 0.0 };
         grid.Radius = frame.Scale *
-          rbfknn::detail::EstimateDensityRadius(
-            q, origin, k, this->InitialRadius, this->RadiusStep);
+          (parallel ? distributed.EstimateDensityRadius(
+                        q, ownIds.data(), k, this->InitialRadius, this->RadiusStep)
+                    : rbfknn::detail::EstimateDensityRadius(
+                        q, origin, k, this->InitialRadius, this->RadiusStep));
       }
     }
     else
@@ -529,11 +550,45 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   // Steps 3-5: the kept nodes in node order, their support counts and means.
   Decimation result;
   vtkNew<vtkPointData> outPD;
-  if (n > 0)
+  rbfknn::detail::Coordinates* stagePoints = &cloud.XYZ;
+  vtkPointData* stageData = input->GetPointData();
+  const vtkIdType* inputIds = cloud.IdMap();
+  // Under MPI: the points within 2r of this rank's, with their point data. A node
+  // whose nearest support point is this rank's lies within r of it, so its whole
+  // support set is in there; the node is this rank's, and no other rank's.
+  rbfknn::detail::Coordinates halo;
+  std::vector<vtkIdType> haloIds;
+  vtkNew<vtkPointData> ownPD, haloPD;
+  std::vector<unsigned char> owned;
+  if (globalN > 0)
   {
     rbfknn::detail::ToFrame(local, cloud.XYZ);
-    NodeStage stage{ this, grid, cloud.XYZ, k, this->MinimumSupport, input->GetPointData(), outPD,
-      cloud.IdMap() };
+  }
+  if (globalN > 0 && parallel)
+  {
+    vtkNew<vtkIdList> inputList;
+    inputList->SetNumberOfIds(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      inputList->SetId(i, cloud.InputId(i));
+    }
+    ownPD->CopyAllocate(input->GetPointData(), n);
+    ownPD->CopyData(input->GetPointData(), inputList, static_cast<vtkIdType>(0));
+    distributed.GatherHalo(
+      cloud.XYZ, ownIds.data(), 2.0 * grid.Radius, halo, haloIds, ownPD, haloPD);
+    owned.resize(haloIds.size());
+    for (size_t j = 0; j < haloIds.size(); ++j)
+    {
+      owned[j] = std::binary_search(ownIds.begin(), ownIds.end(), haloIds[j]) ? 1 : 0;
+    }
+    stagePoints = &halo;
+    stageData = haloPD;
+    inputIds = nullptr;
+  }
+  if (!stagePoints->empty())
+  {
+    NodeStage stage{ this, grid, *stagePoints, k, this->MinimumSupport, stageData, outPD, inputIds,
+      owned.empty() ? nullptr : owned.data() };
     rbfknn::detail::Buffer<std::int64_t> offsets;
     const bool ownLocator = this->HasDefaultLocator();
     if (!stage.CountPairs(offsets, ownLocator))

@@ -8,24 +8,28 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkKdTreePointLocator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
 
 vtkCxxSetObjectMacro(vtkRBFKNNPointCloudAlgorithm, Locator, vtkAbstractPointLocator);
+vtkCxxSetObjectMacro(vtkRBFKNNPointCloudAlgorithm, Controller, vtkMultiProcessController);
 
 //------------------------------------------------------------------------------
 vtkRBFKNNPointCloudAlgorithm::vtkRBFKNNPointCloudAlgorithm()
 {
   this->DefaultLocator = vtkKdTreePointLocator::New();
   this->SetLocator(this->DefaultLocator);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 //------------------------------------------------------------------------------
 vtkRBFKNNPointCloudAlgorithm::~vtkRBFKNNPointCloudAlgorithm()
 {
   this->SetLocator(nullptr);
+  this->SetController(nullptr);
   this->DefaultLocator->Delete();
 }
 
@@ -70,4 +74,5 @@ void vtkRBFKNNPointCloudAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

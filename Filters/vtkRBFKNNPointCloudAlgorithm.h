@@ -23,6 +23,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkAbstractPointLocator;
+class vtkMultiProcessController;
 class vtkPointSet;
 
 class RBFKNNFILTERS_EXPORT vtkRBFKNNPointCloudAlgorithm : public vtkPolyDataAlgorithm
@@ -51,6 +52,19 @@ public:
   vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
   ///@}
 
+  ///@{
+  /**
+   * The controller of a distributed run (pvbatch or pvserver under mpirun). With
+   * more than one MPI process, each rank's input is its piece of one cloud, and the
+   * filter exchanges reductions and halos so that the rank's output is exactly its
+   * share of the serial result (see the subclasses). Default: the global controller,
+   * vtkMultiProcessController::GetGlobalController(); null (or one process) treats
+   * the input as the whole cloud.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Includes the locator's modification time.
   vtkMTimeType GetMTime() override;
 
@@ -75,6 +89,7 @@ private:
   int OutputPointsPrecision = DEFAULT_PRECISION;
   vtkAbstractPointLocator* Locator = nullptr;
   vtkAbstractPointLocator* DefaultLocator = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
 };
 
 #endif

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNSmoothFilter.h"
 
+#include "rbfknnDistributed.h"
 #include "rbfknnNeighborhood.h"
 #include "rbfknnPointCloud.h"
 #include "rbfknnSMPScope.h"
@@ -255,29 +256,33 @@ private:
   vtkSMPThreadLocal<Scratch> Local;
 };
 
-/// The STATISTICAL rule over the pass's points: d_i > mean(d) + deviations * sd(d),
-/// summed serially in point order.
-void FlagStatisticalOutliers(
-  const std::vector<double>& meanDistance, double deviations, std::vector<unsigned char>& outlier)
+/// The STATISTICAL rule: d_i > mean(d) + deviations * sd(d), over the entries `own`
+/// lists (all of them when null) summed over all ranks, serially in point order.
+void FlagStatisticalOutliers(const std::vector<double>& meanDistance, double deviations,
+  const std::vector<vtkIdType>* own, const rbfknn::detail::Distributed& distributed,
+  std::vector<unsigned char>& outlier)
 {
-  const size_t n = meanDistance.size();
-  if (n == 0)
+  const size_t n = own ? own->size() : meanDistance.size();
+  auto entry = [&](size_t j) { return meanDistance[own ? (*own)[j] : j]; };
+  double sums[2] = { 0.0, static_cast<double>(n) };
+  for (size_t j = 0; j < n; ++j)
+  {
+    sums[0] += entry(j);
+  }
+  distributed.Sum(sums, 2);
+  if (sums[1] == 0.0)
   {
     return;
   }
-  double mean = 0.0;
-  for (double d : meanDistance)
-  {
-    mean += d;
-  }
-  mean /= static_cast<double>(n);
+  const double mean = sums[0] / sums[1];
   double variance = 0.0;
-  for (double d : meanDistance)
+  for (size_t j = 0; j < n; ++j)
   {
-    variance += (d - mean) * (d - mean);
+    variance += (entry(j) - mean) * (entry(j) - mean);
   }
-  const double limit = mean + deviations * std::sqrt(variance / static_cast<double>(n));
-  for (size_t i = 0; i < n; ++i)
+  distributed.Sum(&variance, 1);
+  const double limit = mean + deviations * std::sqrt(variance / sums[1]);
+  for (size_t i = 0; i < meanDistance.size(); ++i)
   {
     outlier[i] = meanDistance[i] > limit ? 1 : 0;
   }
@@ -347,7 +352,13 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   rbfknn::detail::GatherInputPoints(this, input, cloud);
   const vtkIdType n = cloud.Size();
   const int k = this->NumberOfNeighbors;
-  const rbfknn::detail::Frame frame = rbfknn::detail::ComputeFrame(cloud.XYZ);
+  // Under MPI: this rank's piece of one cloud (every call on `distributed` is
+  // collective, so even an empty piece goes through all of them).
+  const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
+  const bool parallel = distributed.Active();
+  const vtkIdType globalN = distributed.Sum(n);
+  const rbfknn::detail::Frame frame = parallel ? distributed.ComputeFrame(cloud.XYZ)
+                                               : rbfknn::detail::ComputeFrame(cloud.XYZ);
   if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
     !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
   {
@@ -373,14 +384,34 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   // written back from the input, bit for bit.
   std::vector<unsigned char> moved(n, 0);
   bool aborted = false;
-  if (n > 0 && frame.Scale > 0.0)
+  // Under MPI, the global ids of this rank's points, and the pass's working set: all
+  // points within the radius of them, sorted by global id.
+  std::vector<vtkIdType> ownIds, ownSlot, haloIds;
+  rbfknn::detail::Coordinates haloXYZ;
+  std::vector<double> haloOut;
+  std::vector<int> haloCounts;
+  auto globalIds = [&]()
+  {
+    ownIds.resize(cloud.Size());
+    for (vtkIdType i = 0; i < cloud.Size(); ++i)
+    {
+      ownIds[i] = distributed.GlobalId(cloud.InputId(i));
+    }
+    return ownIds.data();
+  };
+  if (globalN > 0 && frame.Scale > 0.0)
   {
     rbfknn::detail::Coordinates& q = cloud.XYZ;
     rbfknn::detail::ToFrame(frame, q);
     const double origin[3] = { 0.0, 0.0, 0.0 };
-    const double radius = this->Radius > 0.0
-      ? this->Radius / frame.Scale
-      : rbfknn::detail::EstimateDensityRadius(q, origin, k, this->InitialRadius, this->RadiusStep);
+    double radius = this->Radius / frame.Scale;
+    if (this->Radius <= 0.0)
+    {
+      radius = parallel ? distributed.EstimateDensityRadius(
+                            q, globalIds(), k, this->InitialRadius, this->RadiusStep)
+                        : rbfknn::detail::EstimateDensityRadius(
+                            q, origin, k, this->InitialRadius, this->RadiusStep);
+    }
     this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
 
     const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
@@ -392,31 +423,46 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
     for (int pass = 0; pass < passes && !aborted; ++pass)
     {
       const vtkIdType count = cloud.Size();
-      if (count == 0)
+      const vtkIdType globalCount = distributed.Sum(count);
+      if (globalCount == 0)
       {
         break;
       }
-      // The pass reads the points from a copy sorted for locality and writes the
-      // new positions over q.
-      rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(q);
+      // Serial: the pass reads the points from a copy sorted for locality and writes
+      // the new positions over q. Under MPI it reads the halo and writes haloOut.
+      const rbfknn::detail::Coordinates* points = &q;
+      if (parallel)
+      {
+        distributed.GatherHalo(q, globalIds(), radius, haloXYZ, haloIds);
+        ownSlot.resize(count);
+        for (vtkIdType i = 0; i < count; ++i)
+        {
+          ownSlot[i] = std::lower_bound(haloIds.begin(), haloIds.end(), ownIds[i]) - haloIds.begin();
+        }
+        haloOut.assign(haloXYZ.begin(), haloXYZ.end());
+        haloCounts.assign(haloIds.size(), 0);
+        points = &haloXYZ;
+      }
+      const vtkIdType size = static_cast<vtkIdType>(points->size() / 3);
+      rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(*points);
       auto locator = rbfknn::detail::NewLocatorLike(this->GetLocator());
-      auto dataSet = rbfknn::detail::BuildLocator(locator, sorted.XYZ);
+      auto dataSet = size > 0 ? rbfknn::detail::BuildLocator(locator, sorted.XYZ) : nullptr;
       const NeighborSearch search(locator, sorted.XYZ.data(), sorted.Order.data(), radius, k,
         rbfknn::detail::MaxAbsCoordinate(sorted.XYZ));
-      outlier.assign(count, 0);
-      movedNow.assign(count, 0);
+      outlier.assign(size, 0);
+      movedNow.assign(size, 0);
       // STATISTICAL decides once, on the input: the first pass.
       const bool testStatistical = statistical && pass == 0;
       if (testStatistical)
       {
-        meanDistance.assign(count, 0.0);
+        meanDistance.assign(size, 0.0);
       }
 
       SmoothPass work;
       work.Sorted = sorted.XYZ.data();
       work.Order = sorted.Order.data();
-      work.Out = q.data();
-      work.Counts = counts.data();
+      work.Out = parallel ? haloOut.data() : q.data();
+      work.Counts = parallel ? haloCounts.data() : counts.data();
       work.Outlier = outlier.data();
       work.MovedNow = movedNow.data();
       work.MeanDistance = testStatistical ? meanDistance.data() : nullptr;
@@ -427,24 +473,30 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.TangentPlane = this->MappingMode == TANGENT_PLANE;
       work.Radius = radius;
       work.MatrixSide = side;
-      work.KEffective = static_cast<int>(std::min<vtkIdType>(k, count));
+      work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
       work.Move = this->NumberOfIterations > 0;
       rbfknn::detail::PassProgress progress(
-        this, count, static_cast<double>(pass) / passes, 1.0 / passes);
+        this, size, static_cast<double>(pass) / passes, 1.0 / passes);
       work.Progress = &progress;
-      vtkSMPTools::For(0, count, rbfknn::detail::ChunkSize(count),
-        [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
-      if (this->GetAbortOutput())
+      if (size > 0)
+      {
+        vtkSMPTools::For(0, size, rbfknn::detail::ChunkSize(size),
+          [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      }
+      // Every rank stops when one does.
+      if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
       {
         aborted = true;
         break;
       }
       if (testStatistical)
       {
-        FlagStatisticalOutliers(meanDistance, this->OutlierDeviations, outlier);
+        FlagStatisticalOutliers(meanDistance, this->OutlierDeviations,
+          parallel ? &ownSlot : nullptr, distributed, outlier);
       }
       // Outliers stay where they were; the others keep the mark of their move.
-      vtkSMPTools::For(0, count,
+      double* out = work.Out;
+      vtkSMPTools::For(0, size,
         [&](vtkIdType b, vtkIdType e)
         {
           for (vtkIdType o = b; o < e; ++o)
@@ -452,14 +504,28 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
             const vtkIdType i = sorted.Order[o];
             if (outlier[i])
             {
-              std::copy_n(&sorted.XYZ[3 * o], 3, &q[3 * i]);
+              std::copy_n(&sorted.XYZ[3 * o], 3, out + 3 * i);
             }
-            else if (movedNow[i])
+            else if (movedNow[i] && !parallel)
             {
               moved[i] = 1;
             }
           }
         });
+      if (parallel)
+      {
+        // This rank's share of the working set.
+        std::vector<unsigned char> ownOutlier(count);
+        for (vtkIdType i = 0; i < count; ++i)
+        {
+          const vtkIdType at = ownSlot[i];
+          std::copy_n(&haloOut[3 * at], 3, &q[3 * i]);
+          counts[i] = haloCounts[at];
+          ownOutlier[i] = outlier[at];
+          moved[i] = moved[i] || (movedNow[at] && !outlier[at]) ? 1 : 0;
+        }
+        outlier.swap(ownOutlier);
+      }
       if (work.Move && this->RemoveOutliers)
       {
         Compact(outlier, cloud, counts, moved);
@@ -479,7 +545,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
         }
       });
   }
-  else if (n > 0)
+  else if (globalN > 0)
   {
     // All points equal: nothing to smooth, the points pass through.
     this->ComputedRadius = this->Radius;

@@ -54,6 +54,25 @@ if (RBFKNN_PVBATCH)
     LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
 endif ()
 
+# Both filters under MPI, 1 to 4 pvbatch ranks (more ranks than cores: oversubscribed),
+# against the serial run. Open MPI refuses root unless told; CI runs as root.
+if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
+  set(RBFKNN_MPIEXEC_FLAGS "--oversubscribe" CACHE STRING "Extra flags of the MPI tests' mpiexec")
+  separate_arguments(mpi_flags UNIX_COMMAND "${RBFKNN_MPIEXEC_FLAGS}")
+  foreach (ranks RANGE 1 4)
+    add_test(NAME "RBFKNN::MPI-${ranks}ranks"
+      COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${mpi_flags}
+        ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi --symmetric "${here}/TestRBFKNNMPI.py"
+        ${MPIEXEC_POSTFLAGS})
+    set_tests_properties("RBFKNN::MPI-${ranks}ranks" PROPERTIES
+      LABELS "RBFKNN;python;mpi"
+      ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+      RESOURCE_LOCK x_display
+      PROCESSORS ${ranks}
+      TIMEOUT 300)
+  endforeach ()
+endif ()
+
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
   foreach (interpreter IN ITEMS PVPYTHON PVBATCH)
     if (RBFKNN_${interpreter})

@@ -1,0 +1,86 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnDistributed.h
+ * @brief What the filters need from several MPI ranks, each holding a piece of one
+ * cloud: global sums, the global frame and density radius, global point ids, and a
+ * halo of the other ranks' points.
+ *
+ * Active when the filter's controller has more than one process (pvbatch or pvserver
+ * under mpirun); otherwise every call is the serial one. All calls are collective:
+ * every rank makes them in the same order, including ranks with an empty piece.
+ *
+ * Global ids: rank r's input point i is point offset_r + i of the serial cloud, with
+ * offset_r the number of input points on the ranks before r (the order of a reader's
+ * pieces). NNSearch breaks distance ties by id, so sorting a rank's working set by
+ * global id makes its ties fall as they do in serial.
+ */
+#ifndef rbfknnDistributed_h
+#define rbfknnDistributed_h
+
+#include "rbfknnPointCloud.h"
+
+#include "vtkType.h"
+
+#include <vector>
+
+class vtkMultiProcessController;
+class vtkPointData;
+
+namespace rbfknn
+{
+namespace detail
+{
+
+class Distributed
+{
+public:
+  /// Collective: `inputPoints` is this rank's number of input points.
+  Distributed(vtkMultiProcessController* controller, vtkIdType inputPoints);
+
+  bool Active() const { return this->Controller != nullptr; }
+  int GetRank() const { return this->Rank; }
+
+  /// The global id of this rank's input point i.
+  vtkIdType GlobalId(vtkIdType i) const { return this->Offset + i; }
+
+  /// In place, the sums (minima, maxima) over all ranks (serial: unchanged).
+  void Sum(double* values, int count) const;
+  vtkIdType Sum(vtkIdType value) const;
+  void Min(double* values, int count) const;
+  void Max(double* values, int count) const;
+
+  /// The frame of the union of all pieces.
+  Frame ComputeFrame(const Coordinates& xyz) const;
+
+  /// EstimateDensityRadius over the union of all pieces (normalized coordinates, the
+  /// seed nearest to the origin, ties to the smallest global id).
+  double EstimateDensityRadius(const Coordinates& xyz, const vtkIdType* globalIds, int k,
+    double r0, double step) const;
+
+  /**
+   * The points of all ranks (this one's included) within `margin` of the bounding box
+   * of this rank's `xyz`, sorted by global id, into `all` and `allIds`. Nothing when
+   * this rank holds no point. With `data` (the point data of xyz, point for point),
+   * `allData` receives the same arrays for `all`.
+   */
+  void GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
+    Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data = nullptr,
+    vtkPointData* allData = nullptr) const;
+
+private:
+  void Reduce(double* values, int count, int operation) const;
+
+  vtkMultiProcessController* Controller = nullptr; ///< null: serial
+  int Rank = 0;
+  int Size = 1;
+  vtkIdType Offset = 0;
+};
+
+/// The radius of the arithmetic search r0, r0 + step, ... that reaches dk.
+double RadiusReaching(double dk, double r0, double step);
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif

@@ -1,0 +1,142 @@
+# SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Both filters under MPI give the serial answer.
+
+  mpirun -np N pvbatch --mpi --symmetric TestRBFKNNMPI.py
+
+Every rank builds the same cloud (a noisy sphere with a few far points, in the order
+of increasing x), takes an uneven contiguous piece of it (on 3 ranks and more, rank 1
+holds nothing), and runs the filters on its piece with the global controller. The
+pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank 0,
+controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
+iterations in the default modes and with TangentPlane + Statistical; decimation on
+10^3 and 40^3 grids, with the grid and the density radius, point data included.
+"""
+import random
+import sys
+
+from paraview.simple import *  # noqa: F401,F403 (without it pvbatch --mpi hangs at exit)
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
+
+
+def cloud_points():
+    rng = random.Random(71)
+    pts = []
+    for _ in range(6000):
+        x, y, z = (rng.gauss(0, 1) for _ in range(3))
+        r = (x * x + y * y + z * z) ** 0.5
+        s = 1.0 + rng.gauss(0, 0.01)
+        pts.append((s * x / r, s * y / r, s * z / r))
+    pts += [(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5))
+            for _ in range(60)]
+    pts.sort()
+    return pts
+
+
+def polydata(pts):
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    value = vtkDoubleArray()
+    value.SetName("Value")
+    for p in pts:
+        points.InsertNextPoint(p)
+        value.InsertNextValue(p[0] + 2 * p[1] * p[2])
+    data = vtkPolyData()
+    data.SetPoints(points)
+    data.GetPointData().AddArray(value)
+    return data
+
+
+def piece(pts, rank, size):
+    """Uneven contiguous pieces; rank 1 of 3 or more gets nothing."""
+    weights = [1.0 + 2.0 * r for r in range(size)]
+    if size >= 3:
+        weights[1] = 0.0
+    total = sum(weights)
+    bounds = [0]
+    for w in weights:
+        bounds.append(bounds[-1] + w / total)
+    lo, hi = (int(round(b * len(pts))) for b in (bounds[rank], bounds[rank + 1]))
+    return pts[lo:hi]
+
+
+def rows(data):
+    """(x, y, z, Value) of every point."""
+    value = data.GetPointData().GetArray("Value")
+    return [data.GetPoint(i) + (value.GetValue(i),) for i in range(data.GetNumberOfPoints())]
+
+
+def gather(controller, data):
+    local = vtkDoubleArray()
+    local.SetNumberOfComponents(4)
+    for row in rows(data):
+        local.InsertNextTuple(row)
+    everything = vtkDoubleArray()
+    controller.AllGatherV(local, everything)
+    return sorted(everything.GetTuple(i) for i in range(everything.GetNumberOfTuples()))
+
+
+def sorted_points(data):
+    return sorted(rows(data))
+
+
+def max_difference(a, b):
+    if len(a) != len(b):
+        return float("inf")
+    return max((abs(u - v) for p, q in zip(a, b) for u, v in zip(p, q)), default=0.0)
+
+
+def main():
+    controller = vtkMultiProcessController.GetGlobalController()
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    pts = cloud_points()
+    mine = polydata(piece(pts, rank, size))
+    whole = polydata(pts)
+    failures = 0
+    cases = [("smoothing, default modes, 1 iteration", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 1}),
+             ("smoothing, default modes, 4 iterations", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 4}),
+             ("smoothing, TangentPlane + Statistical, 4 iterations", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetOutlierMode": 1}),
+             ("decimation, 10^3", vtkGridDecimatePoints, {"SetGridResolution": (10, 10, 10)}),
+             ("decimation, 40^3", vtkGridDecimatePoints, {"SetGridResolution": (40, 40, 40)}),
+             ("decimation, 25^3, density radius", vtkGridDecimatePoints,
+              {"SetGridResolution": (25, 25, 25), "SetRadiusMode": 1})]
+    for name, cls, options in cases:
+        f = cls()
+        for setter, value in options.items():
+            getattr(f, setter)(*(value if isinstance(value, tuple) else (value,)))
+        f.SetInputData(mine)
+        f.Update()
+        got = gather(controller, f.GetOutput())
+        if rank == 0:
+            s = cls()
+            s.SetController(None)
+            for setter, value in options.items():
+                getattr(s, setter)(*(value if isinstance(value, tuple) else (value,)))
+            s.SetInputData(whole)
+            s.Update()
+            expected = sorted_points(s.GetOutput())
+            diff = max_difference(got, expected)
+            radius_ok = abs(f.GetComputedRadius() - s.GetComputedRadius()) <= 1e-12
+            ok = diff <= 1e-12 and radius_ok
+            failures += 0 if ok else 1
+            print(f"{size} rank(s), {name}: {len(got)} points (serial {len(expected)}), "
+                  f"max difference {diff:.3g}, radius {f.GetComputedRadius():.6g} "
+                  f"(serial {s.GetComputedRadius():.6g}): {'ok' if ok else 'FAILED'}", flush=True)
+    print(f"rank {rank}: piece of {mine.GetNumberOfPoints()} points", flush=True)
+    status = vtkDoubleArray()
+    status.InsertNextValue(failures)
+    total = vtkDoubleArray()
+    controller.AllReduce(status, total, 2)  # vtkCommunicator.SUM_OP
+    if total.GetValue(0) > 0:
+        sys.exit(1)  # on success, end normally: sys.exit skips pvbatch's MPI finalize
+
+
+if __name__ == "__main__":
+    main()
