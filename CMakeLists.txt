@@ -28,7 +28,7 @@ set(RBFKNN_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersModeling FiltersPoints FiltersSources
   IOCore IOLegacy IOPLY IOXML
-  FiltersParallelMPI ParallelCore ParallelMPI
+  ParallelCore
   ImagingCore
   InteractionStyle RenderingCore RenderingOpenGL2
   TestingCore TestingRendering)
@@ -40,6 +40,7 @@ if (ParaView_FOUND)
   set(RBFKNN_VTK_PREFIX "ParaView")
 else ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+    CommonMath ParallelCore
     OPTIONAL_COMPONENTS Python WrappingPythonCore)
   message(STATUS "RBFKNN: building against VTK ${VTK_VERSION} (untested path)")
   set(RBFKNN_VTK_PREFIX "VTK")
@@ -142,5 +143,7 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
 endif ()
 
 if (BUILD_TESTING)
+  # mpiexec for the MPI tests (Testing/Python), when MPI is there.
+  find_package(MPI QUIET COMPONENTS C)
   add_subdirectory(Testing)
 endif ()

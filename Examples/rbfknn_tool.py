@@ -14,6 +14,12 @@ option (see --help). Also runs with pvpython or /usr/bin/python3 when the `rbfkn
 package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to
 this script is tried.
 
+In parallel, `mpirun -np N pvbatch --mpi --symmetric Examples/rbfknn_tool.py ...`:
+every rank reads the file and keeps its share of the points (contiguous, in file
+order), the filters exchange what they need between the ranks and give the serial
+result, and the first rank writes it (the pieces in rank order). Add
+`--bind-to none` to let each rank use several threads.
+
 Exit status: 0 on success, 1 when the input holds no points or a filter fails,
 2 for a usage error or an unreadable file.
 """
@@ -150,6 +156,59 @@ def write_cloud(data, path):
         fail(2, f"{path}: could not write")
 
 
+def mpi_controller():
+    """The global controller when there are several MPI ranks, else None."""
+    try:
+        from vtkmodules.vtkParallelCore import vtkMultiProcessController
+    except ImportError:
+        return None
+    controller = vtkMultiProcessController.GetGlobalController()
+    if controller is None or controller.GetNumberOfProcesses() < 2:
+        return None
+    # pvbatch --mpi waits forever at exit unless paraview.simple was loaded.
+    import paraview.simple  # noqa: F401
+    return controller
+
+
+def share(data, controller):
+    """This rank's contiguous share of the points of `data`, with their point data."""
+    from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    n = data.GetNumberOfPoints()
+    lo, hi = n * rank // size, n * (rank + 1) // size
+    ids = vtkIdList()
+    for i in range(lo, hi):
+        ids.InsertNextId(i)
+    points = vtkPoints()
+    points.SetDataType(data.GetPoints().GetDataType())
+    data.GetPoints().GetPoints(ids, points)
+    piece = vtkPolyData()
+    piece.SetPoints(points)
+    piece.GetPointData().CopyAllocate(data.GetPointData(), hi - lo)
+    piece.GetPointData().CopyData(data.GetPointData(), ids, 0)
+    return piece
+
+
+def gather(data, controller):
+    """All ranks' pieces, in rank order, on the first rank (None elsewhere)."""
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    tag = 8272
+    if rank != 0:
+        controller.Send(data, 0, tag)
+        return None
+    append = vtkAppendPolyData()
+    append.AddInputData(data)
+    for other in range(1, size):
+        piece = vtkPolyData()
+        controller.Receive(piece, other, tag)
+        append.AddInputData(piece)
+    append.Update()
+    return append.GetOutput()
+
+
 class Progress:
     """A progress line on standard error for runs longer than a second."""
 
@@ -249,7 +308,29 @@ def main(argv=None):
     rbfknn = import_filters()
     if data.GetNumberOfPoints() == 0:
         fail(1, f"{args.input}: no points")
-    print(f"read      {args.input}: {data.GetNumberOfPoints()} points")
+    controller = mpi_controller()
+    say = print if controller is None or controller.GetLocalProcessId() == 0 else (
+        lambda *a, **k: None)
+    say(f"read      {args.input}: {data.GetNumberOfPoints()} points" +
+        (f", {controller.GetNumberOfProcesses()} MPI ranks" if controller else ""))
+    if controller:
+        data = share(data, controller)
+
+    def total(count):
+        """`count` summed over the ranks."""
+        if controller is None:
+            return count
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        local, summed = vtkDoubleArray(), vtkDoubleArray()
+        local.InsertNextValue(count)
+        controller.AllReduce(local, summed, 2)  # vtkCommunicator.SUM_OP
+        return int(summed.GetValue(0))
+
+    def write(cloud, path):
+        whole = gather(cloud, controller) if controller else cloud
+        if whole is not None:
+            write_cloud(whole, path)
+            print(f"wrote     {path}")
 
     if args.smooth:
         f = rbfknn.vtkRBFKNNSmoothFilter()
@@ -266,15 +347,15 @@ def main(argv=None):
         f.SetOutlierDeviations(args.outlier_deviations)
         f.SetRemoveOutliers(not args.keep_outliers)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
-        count = data.GetNumberOfPoints()
+        count = total(data.GetNumberOfPoints())
         data, seconds = run(f, data, "smoothing")
-        print(f"smoothed  {data.GetNumberOfPoints()} points ({count - data.GetNumberOfPoints()} "
-              f"outliers removed), {args.iterations} iteration(s), "
-              f"{f.GetMappingModeAsString()} mapping, {f.GetOutlierModeAsString()} outliers, radius "
-              f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+        kept = total(data.GetNumberOfPoints())
+        say(f"smoothed  {kept} points ({count - kept} "
+            f"outliers removed), {args.iterations} iteration(s), "
+            f"{f.GetMappingModeAsString()} mapping, {f.GetOutlierModeAsString()} outliers, radius "
+            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
         if args.save_smoothed:
-            write_cloud(data, args.save_smoothed)
-            print(f"wrote     {args.save_smoothed}")
+            write(data, args.save_smoothed)
     if args.decimate:
         f = rbfknn.vtkGridDecimatePoints()
         f.SetGridResolution(*args.grid)
@@ -287,12 +368,13 @@ def main(argv=None):
         f.SetOutputPointsPrecision(PRECISION[args.precision])
         data, seconds = run(f, data, "decimating")
         grid = " x ".join(str(v) for v in f.GetGridResolution())
-        print(f"decimated {data.GetNumberOfPoints()} points on a {grid} grid, radius "
-              f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
-    write_cloud(data, args.output)
-    print(f"wrote     {args.output}")
+        say(f"decimated {total(data.GetNumberOfPoints())} points on a {grid} grid, radius "
+            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+    write(data, args.output)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # On success, end normally: sys.exit skips pvbatch's MPI finalize.
+    if main() != 0:
+        sys.exit(1)

@@ -3,14 +3,15 @@
 #include "rbfknnDistributed.h"
 
 #include "vtkCommunicator.h"
-#include "vtkDistributedPointCloudFilter.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
-#include "vtkMPIController.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,8 +29,7 @@ double RadiusReaching(double dk, double r0, double step)
 
 Distributed::Distributed(vtkMultiProcessController* controller, vtkIdType inputPoints)
 {
-  // The halo exchange is vtkDistributedPointCloudFilter's, which speaks MPI only.
-  if (!vtkMPIController::SafeDownCast(controller) || controller->GetNumberOfProcesses() < 2)
+  if (!controller || controller->GetNumberOfProcesses() < 2)
   {
     return;
   }
@@ -171,76 +171,146 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
   Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data,
   vtkPointData* allData) const
 {
+  // Every rank's box, grown by the margin (empty: inverted, it catches nothing); the
+  // relative slack covers rounding in the comparisons.
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  vtkNew<vtkPolyData> mine;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("RBFKNNGlobalId");
-  ids->SetNumberOfValues(n);
-  // The exchange sends the points in float; the exact coordinates travel as data.
-  vtkNew<vtkDoubleArray> exact;
-  exact->SetName("RBFKNNCoordinates");
-  exact->SetNumberOfComponents(3);
-  exact->SetNumberOfTuples(n);
-  double bounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 }; // empty: asks for nothing
+  double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   for (vtkIdType i = 0; i < n; ++i)
   {
-    points->SetPoint(i, &xyz[3 * i]);
-    exact->SetTypedTuple(i, &xyz[3 * i]);
-    ids->SetValue(i, globalIds[i]);
-  }
-  if (n > 0)
-  {
-    points->GetBounds(bounds);
     for (int c = 0; c < 3; ++c)
     {
-      // The ball of radius `margin` around any own point lies in the grown box; the
-      // extra relative slack covers rounding in the other ranks' comparisons.
-      const double slack = margin * (1.0 + 1e-9) + 1e-12 * (std::abs(bounds[2 * c]) + std::abs(bounds[2 * c + 1]));
-      bounds[2 * c] -= slack;
-      bounds[2 * c + 1] += slack;
+      box[2 * c] = std::min(box[2 * c], xyz[3 * i + c]);
+      box[2 * c + 1] = std::max(box[2 * c + 1], xyz[3 * i + c]);
     }
   }
-  mine->SetPoints(points);
-  if (data)
+  for (int c = 0; c < 3 && n > 0; ++c)
   {
-    mine->GetPointData()->ShallowCopy(data);
+    const double slack = margin * (1.0 + 1e-9) +
+      1e-12 * (std::abs(box[2 * c]) + std::abs(box[2 * c + 1]));
+    box[2 * c] -= slack;
+    box[2 * c + 1] += slack;
   }
-  mine->GetPointData()->AddArray(ids);
-  mine->GetPointData()->AddArray(exact);
-  vtkNew<vtkPolyData> gathered;
-  vtkDistributedPointCloudFilter::GetPointsInsideBounds(
-    vtkMPIController::SafeDownCast(this->Controller), mine, gathered, bounds);
-  const vtkIdType m = gathered->GetNumberOfPoints();
-  // The points' bounds were tested in float too: an own point exactly on the
-  // margin's edge could be lost, hence the slack above.
-  auto* gids =
-    vtkIdTypeArray::SafeDownCast(gathered->GetPointData()->GetArray("RBFKNNGlobalId"));
-  auto* coordinates =
-    vtkDoubleArray::SafeDownCast(gathered->GetPointData()->GetArray("RBFKNNCoordinates"));
+  std::vector<double> boxes(6 * static_cast<size_t>(this->Size));
+  this->Controller->AllGather(box, boxes.data(), 6);
+
+  // What each other rank needs of this one's points, as a polydata (double points,
+  // global ids, and the point data when asked).
+  auto piece = [&](int rank)
+  {
+    const double* b = &boxes[6 * rank];
+    vtkNew<vtkIdList> selected;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double* p = &xyz[3 * i];
+      if (p[0] >= b[0] && p[0] <= b[1] && p[1] >= b[2] && p[1] <= b[3] && p[2] >= b[4] &&
+        p[2] <= b[5])
+      {
+        selected->InsertNextId(i);
+      }
+    }
+    const vtkIdType m = selected->GetNumberOfIds();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(m);
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName("RBFKNNGlobalId");
+    ids->SetNumberOfValues(m);
+    for (vtkIdType j = 0; j < m; ++j)
+    {
+      points->SetPoint(j, &xyz[3 * selected->GetId(j)]);
+      ids->SetValue(j, globalIds[selected->GetId(j)]);
+    }
+    out->SetPoints(points);
+    if (data)
+    {
+      out->GetPointData()->CopyAllocate(data, m);
+      out->GetPointData()->CopyData(data, selected, static_cast<vtkIdType>(0));
+    }
+    out->GetPointData()->AddArray(ids);
+    return out;
+  };
+
+  // Exchange pair by pair, every rank walking the pairs in the same order (the lower
+  // rank sends first), so that blocking sends never wait on each other.
+  std::vector<vtkSmartPointer<vtkPolyData>> received;
+  constexpr int tag = 8271;
+  for (int a = 0; a < this->Size; ++a)
+  {
+    for (int b = a + 1; b < this->Size; ++b)
+    {
+      if (this->Rank != a && this->Rank != b)
+      {
+        continue;
+      }
+      const int other = this->Rank == a ? b : a;
+      auto incoming = vtkSmartPointer<vtkPolyData>::New();
+      if (this->Rank == a)
+      {
+        this->Controller->Send(piece(other), other, tag);
+        this->Controller->Receive(incoming, other, tag);
+      }
+      else
+      {
+        this->Controller->Receive(incoming, other, tag);
+        this->Controller->Send(piece(other), other, tag);
+      }
+      received.push_back(incoming);
+    }
+  }
+
+  // This rank's points and the received ones, sorted by global id.
+  vtkIdType m = n;
+  for (const auto& r : received)
+  {
+    m += r->GetNumberOfPoints();
+  }
+  Coordinates unsorted(3 * m);
+  std::vector<vtkIdType> ids(m);
+  std::copy(xyz.begin(), xyz.end(), unsorted.begin());
+  std::copy_n(globalIds, n, ids.begin());
+  vtkIdType at = n;
+  for (const auto& r : received)
+  {
+    auto* gids = vtkIdTypeArray::SafeDownCast(r->GetPointData()->GetArray("RBFKNNGlobalId"));
+    for (vtkIdType j = 0; j < r->GetNumberOfPoints(); ++j, ++at)
+    {
+      r->GetPoint(j, &unsorted[3 * at]);
+      ids[at] = gids->GetValue(j);
+    }
+  }
   std::vector<vtkIdType> order(m);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-    [&](vtkIdType a, vtkIdType b) { return gids->GetValue(a) < gids->GetValue(b); });
+  std::sort(order.begin(), order.end(), [&](vtkIdType x, vtkIdType y) { return ids[x] < ids[y]; });
   all.resize(3 * m);
   allIds.resize(m);
   for (vtkIdType j = 0; j < m; ++j)
   {
-    coordinates->GetTypedTuple(order[j], &all[3 * j]);
-    allIds[j] = gids->GetValue(order[j]);
+    std::copy_n(&unsorted[3 * order[j]], 3, &all[3 * j]);
+    allIds[j] = ids[order[j]];
   }
   if (data && allData)
   {
-    vtkNew<vtkPointData> received;
-    received->ShallowCopy(gathered->GetPointData());
-    received->RemoveArray("RBFKNNGlobalId");
-    received->RemoveArray("RBFKNNCoordinates");
-    allData->CopyAllocate(received, m);
+    // Where each point's data is: (piece, index in it), piece -1 for this rank's.
+    std::vector<std::pair<int, vtkIdType>> source(m);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      source[i] = { -1, i };
+    }
+    at = n;
+    for (int r = 0; r < static_cast<int>(received.size()); ++r)
+    {
+      for (vtkIdType j = 0; j < received[r]->GetNumberOfPoints(); ++j)
+      {
+        source[at++] = { r, j };
+      }
+    }
+    allData->CopyAllocate(data, m);
     for (vtkIdType j = 0; j < m; ++j)
     {
-      allData->CopyData(received, order[j], j);
+      const auto& from = source[order[j]];
+      allData->CopyData(
+        from.first < 0 ? data : received[from.first]->GetPointData(), from.second, j);
     }
   }
 }

@@ -38,9 +38,13 @@ endif ()
 if (RBFKNN_PVBATCH)
   rbfknn_add_python_test(PythonPvbatch COMMAND "${RBFKNN_PVBATCH}" "${here}/TestRBFKNNPython.py")
   if (RBFKNN_SYSTEM_PYTHON)
+    set(tool_mpi)
+    if (MPIEXEC_EXECUTABLE)
+      set(tool_mpi --mpiexec "${MPIEXEC_EXECUTABLE}")
+    endif ()
     rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
       --pvbatch "${RBFKNN_PVBATCH}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
-      --temp "${temp_dir}/tool")
+      --temp "${temp_dir}/tool" ${tool_mpi})
   endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
@@ -70,6 +74,19 @@ if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
       RESOURCE_LOCK x_display
       PROCESSORS ${ranks}
       TIMEOUT 300)
+    # The plugin's proxies in a parallel pvbatch, after Distribute Points.
+    if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND ranks GREATER 1)
+      add_test(NAME "RBFKNN::PluginMPI-${ranks}ranks"
+        COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${mpi_flags}
+          ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi "${here}/TestRBFKNNPluginMPI.py"
+          --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}" ${MPIEXEC_POSTFLAGS})
+      set_tests_properties("RBFKNN::PluginMPI-${ranks}ranks" PROPERTIES
+        LABELS "RBFKNN;python;mpi;plugin"
+        ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+        RESOURCE_LOCK x_display
+        PROCESSORS ${ranks}
+        TIMEOUT 300)
+    endif ()
   endforeach ()
 endif ()
 

@@ -2,9 +2,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The pvbatch command-line tool Examples/rbfknn_tool.py, run as a user would:
 on a PLY written here (smooth, decimate, both), on XYZ and CSV text files, with
---help, on a missing file, on files with no points, and with a bad output format.
+--help, on a missing file, on files with no points, and with a bad output format;
+with --mpiexec, also on 3 MPI ranks, whose files must equal the serial ones.
 
   python3 TestRBFKNNTool.py --pvbatch /usr/bin/pvbatch --tool Examples/rbfknn_tool.py --temp DIR
+                            [--mpiexec /usr/bin/mpiexec]
 """
 import argparse
 import math
@@ -37,6 +39,14 @@ def sphere(n, seed):
     return pts
 
 
+def sorted_points(path):
+    reader = vtkPLYReader() if path.endswith(".ply") else vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    return sorted(data.GetPoint(i) for i in range(data.GetNumberOfPoints()))
+
+
 def count_points(path):
     reader = vtkPLYReader() if path.endswith(".ply") else vtkXMLPolyDataReader()
     reader.SetFileName(path)
@@ -49,6 +59,7 @@ def main():
     parser.add_argument("--pvbatch", required=True)
     parser.add_argument("--tool", required=True)
     parser.add_argument("--temp", required=True)
+    parser.add_argument("--mpiexec")
     args = parser.parse_args()
     os.makedirs(args.temp, exist_ok=True)
 
@@ -134,7 +145,24 @@ def main():
     code, out = tool(ply, os.path.join(args.temp, "x.stl"))
     check(code == 2 and "unknown output format" in out, "an unknown output format: exit 2")
 
-    passed = 10 - len(FAILURES)
+    checks = 10
+    if args.mpiexec:
+        checks += 1
+        parallel = os.path.join(args.temp, "both-mpi.ply")
+        parallel_middle = os.path.join(args.temp, "middle-mpi.vtp")
+        run = subprocess.run(
+            [args.mpiexec, "-n", "3", "--oversubscribe", args.pvbatch, "--mpi", "--symmetric",
+             args.tool, ply, parallel, "--smooth", "--decimate", "--grid", "8", "8", "8",
+             "--save-smoothed", parallel_middle, "--minimum-support", "2"],
+            capture_output=True, text=True, timeout=300,
+            env=dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1"))
+        same = (run.returncode == 0 and os.path.exists(parallel) and
+                sorted_points(parallel) == sorted_points(both) and
+                sorted_points(parallel_middle) == sorted_points(middle))
+        check(same, "on 3 MPI ranks: the same files as in serial "
+              f"({run.stdout.strip().splitlines()[0] if run.stdout.strip() else run.stderr[-300:]})")
+
+    passed = checks - len(FAILURES)
     print(f"{passed} passed, {len(FAILURES)} failed")
     sys.exit(1 if FAILURES else 0)
 
