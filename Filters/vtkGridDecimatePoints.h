@@ -59,6 +59,15 @@
  * class and never reconfigures the one set. Both paths compute every distance the
  * same way and give the same output, bit for bit (tested).
  *
+ * Distributed runs (pvbatch or pvserver under mpirun; see SetController): with
+ * several MPI processes each rank's input is its piece of one cloud. The bounds, and
+ * so the grid, and the radius are reduced over all ranks; every rank receives the
+ * other ranks' points (with their point data) within 2r of its own, and a node is
+ * computed by the one rank that holds the first point of its support set (its
+ * nearest, ties to the smallest global id): that point lies within r of the node,
+ * so the node's whole support set is within 2r of the rank's points. Each node thus
+ * comes out once, on one rank, as in serial; each rank's output is in node order.
+ *
  * @warning
  * This class is threaded with vtkSMPTools over the candidate nodes. Like
  * vtkRBFKNNSmoothFilter, it runs on a parallel backend when VTK's active one is the

@@ -138,6 +138,16 @@
  * recomputes every distance in double, so the result does not depend on the
  * locator's precision.
  *
+ * Distributed runs (pvbatch or pvserver under mpirun; see SetController): with
+ * several MPI processes each rank's input is its piece of one cloud, and its output
+ * is exactly that piece's share of the serial result. The frame (step 1) and the
+ * radius (step 2) are reduced over all ranks; before each pass every rank receives
+ * the other ranks' points within r of its own (a halo), so each of its points finds
+ * the neighbourhood it would find in serial; the STATISTICAL mean and deviation are
+ * reduced too. Global point ids (a rank's points follow those of the ranks before it,
+ * as a reader's pieces do) break distance ties as in serial. Sums over ranks round
+ * differently from the serial ones: the results agree to about 1e-15.
+ *
  * @warning
  * This class is threaded with vtkSMPTools over the points. When VTK's active
  * backend is the default Sequential one and VTK_SMP_BACKEND_IN_USE is unset (as on
