@@ -21,6 +21,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
+from rbfknn_compare import max_difference, sorted_points
 
 
 def cloud_points():
@@ -64,30 +65,14 @@ def piece(pts, rank, size):
     return pts[lo:hi]
 
 
-def rows(data):
-    """(x, y, z, Value) of every point."""
-    value = data.GetPointData().GetArray("Value")
-    return [data.GetPoint(i) + (value.GetValue(i),) for i in range(data.GetNumberOfPoints())]
-
-
 def gather(controller, data):
     local = vtkDoubleArray()
     local.SetNumberOfComponents(4)
-    for row in rows(data):
+    for row in sorted_points(data, "Value"):
         local.InsertNextTuple(row)
     everything = vtkDoubleArray()
     controller.AllGatherV(local, everything)
     return sorted(everything.GetTuple(i) for i in range(everything.GetNumberOfTuples()))
-
-
-def sorted_points(data):
-    return sorted(rows(data))
-
-
-def max_difference(a, b):
-    if len(a) != len(b):
-        return float("inf")
-    return max((abs(u - v) for p, q in zip(a, b) for u, v in zip(p, q)), default=0.0)
 
 
 def main():
@@ -121,7 +106,7 @@ def main():
                 getattr(s, setter)(*(value if isinstance(value, tuple) else (value,)))
             s.SetInputData(whole)
             s.Update()
-            expected = sorted_points(s.GetOutput())
+            expected = sorted_points(s.GetOutput(), "Value")
             diff = max_difference(got, expected)
             radius_ok = abs(f.GetComputedRadius() - s.GetComputedRadius()) <= 1e-12
             ok = diff <= 1e-12 and radius_ok

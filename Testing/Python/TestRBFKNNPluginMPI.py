@@ -19,16 +19,7 @@ import paraview.simple
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
-
-
-def sorted_points(data):
-    return sorted(data.GetPoint(i) for i in range(data.GetNumberOfPoints()))
-
-
-def max_difference(a, b):
-    if len(a) != len(b):
-        return float("inf")
-    return max((abs(u - v) for p, q in zip(a, b) for u, v in zip(p, q)), default=0.0)
+from rbfknn_compare import max_difference, sorted_points
 
 
 def main():
