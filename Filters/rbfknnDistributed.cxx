@@ -135,7 +135,8 @@ double Distributed::EstimateDensityRadius(
   int best = 0;
   for (int r = 1; r < this->Size; ++r)
   {
-    if (all[5 * r] < all[5 * best] || (all[5 * r] == all[5 * best] && all[5 * r + 1] < all[5 * best + 1]))
+    if (all[5 * r] < all[5 * best] ||
+      (all[5 * r] == all[5 * best] && all[5 * r + 1] < all[5 * best + 1]))
     {
       best = r;
     }
@@ -168,8 +169,7 @@ double Distributed::EstimateDensityRadius(
 }
 
 void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
-  Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data,
-  vtkPointData* allData) const
+  Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData) const
 {
   // Every rank's box, grown by the margin (empty: inverted, it catches nothing); the
   // relative slack covers rounding in the comparisons.
@@ -185,8 +185,8 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
   }
   for (int c = 0; c < 3 && n > 0; ++c)
   {
-    const double slack = margin * (1.0 + 1e-9) +
-      1e-12 * (std::abs(box[2 * c]) + std::abs(box[2 * c + 1]));
+    const double slack =
+      margin * (1.0 + 1e-9) + 1e-12 * (std::abs(box[2 * c]) + std::abs(box[2 * c + 1]));
     box[2 * c] -= slack;
     box[2 * c + 1] += slack;
   }

@@ -55,8 +55,8 @@ public:
 
   /// EstimateDensityRadius over the union of all pieces (normalized coordinates, the
   /// seed nearest to the origin, ties to the smallest global id).
-  double EstimateDensityRadius(const Coordinates& xyz, const vtkIdType* globalIds, int k,
-    double r0, double step) const;
+  double EstimateDensityRadius(
+    const Coordinates& xyz, const vtkIdType* globalIds, int k, double r0, double step) const;
 
   /**
    * The points of all ranks (this one's included) within `margin` of the bounding box

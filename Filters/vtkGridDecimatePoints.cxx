@@ -379,8 +379,7 @@ struct NodeStage
       {
         ++e;
       }
-      if (std::min<std::int64_t>(e - p, this->K) >= this->MinimumSupport &&
-        this->Mine(pairs[p].Id))
+      if (std::min<std::int64_t>(e - p, this->K) >= this->MinimumSupport && this->Mine(pairs[p].Id))
       {
         runs.push_back(p);
       }
@@ -523,8 +522,8 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     }
     else if (this->RadiusMode == DENSITY_RADIUS)
     {
-      const rbfknn::detail::Frame frame = parallel ? distributed.ComputeFrame(cloud.XYZ)
-                                                   : rbfknn::detail::ComputeFrame(cloud.XYZ);
+      const rbfknn::detail::Frame frame =
+        parallel ? distributed.ComputeFrame(cloud.XYZ) : rbfknn::detail::ComputeFrame(cloud.XYZ);
       if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
       {
         rbfknn::detail::Coordinates q = cloud.XYZ;

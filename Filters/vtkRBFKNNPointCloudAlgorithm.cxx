@@ -5,12 +5,16 @@
 #include "rbfknnSMPScope.h"
 
 #include "vtkAbstractPointLocator.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkKdTreePointLocator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 
@@ -48,24 +52,106 @@ vtkMTimeType vtkRBFKNNPointCloudAlgorithm::GetMTime()
 int vtkRBFKNNPointCloudAlgorithm::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNPointCloudAlgorithm::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkRBFKNNPointCloudAlgorithm::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNPointCloudAlgorithm::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    if (!output || !output->IsA(composite->GetClassName()))
+    {
+      vtkSmartPointer<vtkDataObject> made = vtk::TakeSmartPointer(composite->NewInstance());
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+    }
+  }
+  else if (!vtkPolyData::SafeDownCast(output))
+  {
+    vtkNew<vtkPolyData> made;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyData* output)
+{
+  // All the work, serial parts included, on a parallel vtkSMPTools backend.
+  int status = 0;
+  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
+  return status;
 }
 
 //------------------------------------------------------------------------------
 int vtkRBFKNNPointCloudAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
+  auto* composite = vtkCompositeDataSet::SafeDownCast(inputObject);
+  auto* compositeOutput = vtkCompositeDataSet::GetData(outputVector);
+  if (composite && compositeOutput)
+  {
+    compositeOutput->CopyStructure(composite);
+    const bool distributed = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+    vtkSmartPointer<vtkCompositeDataIterator> iter =
+      vtk::TakeSmartPointer(composite->NewIterator());
+    iter->SkipEmptyNodesOff();
+    vtkNew<vtkPolyData> nothing;
+    int status = 1;
+    for (iter->InitTraversal(); !iter->IsDoneWithTraversal(); iter->GoToNextItem())
+    {
+      vtkDataObject* block = iter->GetCurrentDataObject();
+      auto* points = vtkPointSet::SafeDownCast(block);
+      if (block && !points)
+      {
+        vtkWarningMacro("Block " << iter->GetCurrentFlatIndex() << " is a " << block->GetClassName()
+                                 << ", not a point set: left empty.");
+      }
+      if (!points && !distributed)
+      {
+        continue;
+      }
+      vtkNew<vtkPolyData> out;
+      status = this->ExecuteOnBackend(points ? points : nothing.GetPointer(), out) && status;
+      if (points)
+      {
+        compositeOutput->SetDataSet(iter, out);
+      }
+    }
+    return status;
+  }
+  vtkPointSet* input = vtkPointSet::SafeDownCast(inputObject);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !output)
   {
-    vtkErrorMacro("The input must be a vtkPointSet.");
+    vtkErrorMacro("The input must be a vtkPointSet or a composite of point sets.");
     return 0;
   }
-  // All the work, serial parts included, on a parallel vtkSMPTools backend.
-  int status = 0;
-  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
-  return status;
+  return this->ExecuteOnBackend(input, output);
 }
 
 //------------------------------------------------------------------------------

@@ -13,6 +13,12 @@
  * has, on all cores or VTK_SMP_MAX_THREADS of them; a backend chosen through the
  * environment or vtkSMPTools::SetBackend() is used as is.
  *
+ * A composite input (vtkMultiBlockDataSet, vtkPartitionedDataSetCollection, ...) is
+ * processed block by block into a composite output of the same structure; blocks
+ * that are not point sets are left empty with a warning. Under MPI every rank walks
+ * every leaf, empty and null ones included, so that the collective calls of the
+ * distributed filters meet even where ranks hold different blocks.
+ *
  * @sa
  * vtkRBFKNNSmoothFilter vtkGridDecimatePoints
  */
@@ -80,10 +86,17 @@ protected:
   virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// vtkPolyData, or a composite for a composite input (RequestDataObject).
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  /// A composite input gives a composite output of the same structure.
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   vtkRBFKNNPointCloudAlgorithm(const vtkRBFKNNPointCloudAlgorithm&) = delete;
+  int ExecuteOnBackend(vtkPointSet* input, vtkPolyData* output);
   void operator=(const vtkRBFKNNPointCloudAlgorithm&) = delete;
 
   int OutputPointsPrecision = DEFAULT_PRECISION;

@@ -357,8 +357,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
   const bool parallel = distributed.Active();
   const vtkIdType globalN = distributed.Sum(n);
-  const rbfknn::detail::Frame frame = parallel ? distributed.ComputeFrame(cloud.XYZ)
-                                               : rbfknn::detail::ComputeFrame(cloud.XYZ);
+  const rbfknn::detail::Frame frame =
+    parallel ? distributed.ComputeFrame(cloud.XYZ) : rbfknn::detail::ComputeFrame(cloud.XYZ);
   if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
     !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
   {
@@ -437,7 +437,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
         ownSlot.resize(count);
         for (vtkIdType i = 0; i < count; ++i)
         {
-          ownSlot[i] = std::lower_bound(haloIds.begin(), haloIds.end(), ownIds[i]) - haloIds.begin();
+          ownSlot[i] =
+            std::lower_bound(haloIds.begin(), haloIds.end(), ownIds[i]) - haloIds.begin();
         }
         haloOut.assign(haloXYZ.begin(), haloXYZ.end());
         haloCounts.assign(haloIds.size(), 0);

@@ -10,7 +10,9 @@ holds nothing), and runs the filters on its piece with the global controller. Th
 pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank 0,
 controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
 iterations in the default modes and with TangentPlane + Statistical; decimation on
-10^3 and 40^3 grids, with the grid and the density radius, point data included.
+10^3 and 40^3 grids, with the grid and the density radius, point data included. A
+composite input with a block on rank 0 only: every rank walks every leaf, so nothing
+hangs, and each block equals its serial result.
 """
 import random
 import sys
@@ -114,6 +116,35 @@ def main():
             print(f"{size} rank(s), {name}: {len(got)} points (serial {len(expected)}), "
                   f"max difference {diff:.3g}, radius {f.GetComputedRadius():.6g} "
                   f"(serial {s.GetComputedRadius():.6g}): {'ok' if ok else 'FAILED'}", flush=True)
+    # A composite input whose second block exists on rank 0 only: every rank walks
+    # every leaf (collective calls meet, no hang); block 0 is the distributed cloud,
+    # block 1 the cloud of rank 0's piece alone.
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+    blocks = vtkMultiBlockDataSet()
+    blocks.SetBlock(0, mine)
+    blocks.SetBlock(1, mine if rank == 0 else None)
+    f = vtkRBFKNNSmoothFilter()
+    f.SetInputData(blocks)
+    f.Update()
+    got = gather(controller, f.GetOutputDataObject(0).GetBlock(0))
+    if rank == 0:
+        whole_run = vtkRBFKNNSmoothFilter()
+        whole_run.SetController(None)
+        whole_run.SetInputData(whole)
+        whole_run.Update()
+        alone = vtkRBFKNNSmoothFilter()
+        alone.SetController(None)
+        alone.SetInputData(mine)
+        alone.Update()
+        second = f.GetOutputDataObject(0).GetBlock(1)
+        diffs = (max_difference(got, sorted_points(whole_run.GetOutput(), "Value")),
+                 max_difference(sorted_points(second, "Value"),
+                                sorted_points(alone.GetOutput(), "Value")))
+        ok = max(diffs) <= 1e-12
+        failures += 0 if ok else 1
+        print(f"{size} rank(s), composite input, block 1 on rank 0 only: max differences "
+              f"{diffs[0]:.3g} (block 0), {diffs[1]:.3g} (block 1): {'ok' if ok else 'FAILED'}",
+              flush=True)
     print(f"rank {rank}: piece of {mine.GetNumberOfPoints()} points", flush=True)
     status = vtkDoubleArray()
     status.InsertNextValue(failures)
