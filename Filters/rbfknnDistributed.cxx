@@ -22,11 +22,6 @@ namespace rbfknn
 namespace detail
 {
 
-double RadiusReaching(double dk, double r0, double step)
-{
-  return dk <= r0 ? r0 : r0 + step * std::ceil((dk - r0) / step);
-}
-
 Distributed::Distributed(vtkMultiProcessController* controller, vtkIdType inputPoints)
 {
   if (!controller || controller->GetNumberOfProcesses() < 2)
@@ -79,42 +74,18 @@ vtkIdType Distributed::Sum(vtkIdType value) const
 
 Frame Distributed::ComputeFrame(const Coordinates& xyz) const
 {
-  const size_t n = xyz.size() / 3;
-  double sums[4] = { 0.0, 0.0, 0.0, static_cast<double>(n) };
-  for (size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      sums[c] += xyz[3 * i + c];
-    }
-  }
-  this->Sum(sums, 4);
-  Frame frame;
-  if (sums[3] == 0.0)
-  {
-    return frame;
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    frame.Center[c] = sums[c] / sums[3];
-  }
-  double var[3] = { 0.0, 0.0, 0.0 };
-  for (size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double d = xyz[3 * i + c] - frame.Center[c];
-      var[c] += d * d;
-    }
-  }
-  this->Sum(var, 3);
-  frame.Scale = std::sqrt((var[0] + var[1] + var[2]) / (3.0 * sums[3]));
-  return frame;
+  return rbfknn::detail::ComputeFrame(
+    xyz, [this](double* values, int count) { this->Sum(values, count); });
 }
 
 double Distributed::EstimateDensityRadius(
   const Coordinates& xyz, const vtkIdType* globalIds, int k, double r0, double step) const
 {
+  if (!this->Controller)
+  {
+    const double origin[3] = { 0.0, 0.0, 0.0 };
+    return rbfknn::detail::EstimateDensityRadius(xyz, origin, k, r0, step);
+  }
   const size_t n = xyz.size() / 3;
   // This rank's point nearest to the origin (the first among equals: ids increase),
   // then the nearest of all ranks, ties to the smallest global id.

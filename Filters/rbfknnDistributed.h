@@ -50,11 +50,12 @@ public:
   void Min(double* values, int count) const;
   void Max(double* values, int count) const;
 
-  /// The frame of the union of all pieces.
+  /// The frame of the union of all pieces (serial: ComputeFrame).
   Frame ComputeFrame(const Coordinates& xyz) const;
 
   /// EstimateDensityRadius over the union of all pieces (normalized coordinates, the
-  /// seed nearest to the origin, ties to the smallest global id).
+  /// seed nearest to the origin, ties to the smallest global id; serial: the plain
+  /// EstimateDensityRadius, and `globalIds` is not read).
   double EstimateDensityRadius(
     const Coordinates& xyz, const vtkIdType* globalIds, int k, double r0, double step) const;
 
@@ -76,9 +77,6 @@ private:
   int Size = 1;
   vtkIdType Offset = 0;
 };
-
-/// The radius of the arithmetic search r0, r0 + step, ... that reaches dk.
-double RadiusReaching(double dk, double r0, double step);
 
 } // namespace detail
 } // namespace rbfknn

@@ -145,15 +145,11 @@ void ChunkedSum(vtkIdType n, F&& f, double sum[3])
 }
 } // namespace
 
-Frame ComputeFrame(const Coordinates& xyz)
+Frame ComputeFrame(const Coordinates& xyz, const std::function<void(double*, int)>& reduce)
 {
   Frame frame;
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  if (n == 0)
-  {
-    return frame;
-  }
-  double sum[3];
+  double sum[4];
   ChunkedSum(
     n,
     [&](vtkIdType i, double* s)
@@ -163,9 +159,18 @@ Frame ComputeFrame(const Coordinates& xyz)
       s[2] += xyz[3 * i + 2];
     },
     sum);
+  sum[3] = static_cast<double>(n);
+  if (reduce)
+  {
+    reduce(sum, 4);
+  }
+  if (sum[3] == 0.0)
+  {
+    return frame;
+  }
   for (int c = 0; c < 3; ++c)
   {
-    frame.Center[c] = sum[c] / static_cast<double>(n);
+    frame.Center[c] = sum[c] / sum[3];
   }
   // Second pass on the centred values: no cancellation far from the origin.
   double var[3];
@@ -180,7 +185,11 @@ Frame ComputeFrame(const Coordinates& xyz)
       }
     },
     var);
-  frame.Scale = std::sqrt((var[0] + var[1] + var[2]) / (3.0 * static_cast<double>(n)));
+  if (reduce)
+  {
+    reduce(var, 3);
+  }
+  frame.Scale = std::sqrt((var[0] + var[1] + var[2]) / (3.0 * sum[3]));
   return frame;
 }
 
@@ -350,12 +359,12 @@ double EstimateDensityRadius(
   // The seed is its own first neighbour, so the k-th nearest is index k-1.
   const size_t kth = std::min(static_cast<size_t>(std::max(k, 1)), n) - 1;
   std::nth_element(d2s.begin(), d2s.begin() + kth, d2s.end());
-  const double dk = std::sqrt(d2s[kth]);
-  if (dk <= r0)
-  {
-    return r0;
-  }
-  return r0 + step * std::ceil((dk - r0) / step);
+  return RadiusReaching(std::sqrt(d2s[kth]), r0, step);
+}
+
+double RadiusReaching(double dk, double r0, double step)
+{
+  return dk <= r0 ? r0 : r0 + step * std::ceil((dk - r0) / step);
 }
 
 vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, Coordinates& xyz)

@@ -12,6 +12,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -109,7 +110,10 @@ struct Frame
   double Center[3] = { 0.0, 0.0, 0.0 };
   double Scale = 0.0;
 };
-Frame ComputeFrame(const Coordinates& xyz);
+/// With `reduce`, the sums (coordinates, count, squared deviations) are reduced
+/// over all pieces of a distributed cloud before use (rbfknnDistributed.h).
+Frame ComputeFrame(
+  const Coordinates& xyz, const std::function<void(double*, int)>& reduce = nullptr);
 
 /// xyz <- (xyz - Center) / Scale (Scale > 0).
 void ToFrame(const Frame& frame, Coordinates& xyz);
@@ -143,6 +147,9 @@ double MaxAbsCoordinate(const Coordinates& xyz);
  */
 double EstimateDensityRadius(
   const Coordinates& xyz, const double center[3], int k, double r0, double step);
+
+/// The radius of the arithmetic search r0, r0 + step, ... that reaches dk.
+double RadiusReaching(double dk, double r0, double step);
 
 /**
  * Build `locator` (or, when it is null, nothing) on the points `xyz` through a

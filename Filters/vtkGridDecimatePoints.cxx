@@ -467,8 +467,8 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
   const bool parallel = distributed.Active();
   const vtkIdType globalN = distributed.Sum(n);
-  std::vector<vtkIdType> ownIds(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  std::vector<vtkIdType> ownIds(parallel ? n : 0);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(ownIds.size()); ++i)
   {
     ownIds[i] = distributed.GlobalId(cloud.InputId(i));
   }
@@ -522,18 +522,14 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     }
     else if (this->RadiusMode == DENSITY_RADIUS)
     {
-      const rbfknn::detail::Frame frame =
-        parallel ? distributed.ComputeFrame(cloud.XYZ) : rbfknn::detail::ComputeFrame(cloud.XYZ);
+      const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
       if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
       {
         rbfknn::detail::Coordinates q = cloud.XYZ;
         rbfknn::detail::ToFrame(frame, q);
-        const double origin[3] = { 0.0, 0.0, 0.0 };
         grid.Radius = frame.Scale *
-          (parallel ? distributed.EstimateDensityRadius(
-                        q, ownIds.data(), k, this->InitialRadius, this->RadiusStep)
-                    : rbfknn::detail::EstimateDensityRadius(
-                        q, origin, k, this->InitialRadius, this->RadiusStep));
+          distributed.EstimateDensityRadius(
+            q, ownIds.data(), k, this->InitialRadius, this->RadiusStep);
       }
     }
     else

@@ -220,10 +220,10 @@ public:
     for (int j = 0; j < kPrime; ++j)
     {
       const double* dj = d + 3 * j;
-      const double h = dj[0] * n[0] + dj[1] * n[1] + dj[2] * n[2];
+      const double h = rbfknn::detail::Dot(dj, n);
       meanHeight += h;
-      const int col = CellIndex((dj[0] * t1[0] + dj[1] * t1[1] + dj[2] * t1[2]) / cell, halfM);
-      const int row = CellIndex((dj[0] * t2[0] + dj[1] * t2[1] + dj[2] * t2[2]) / cell, halfM);
+      const int col = CellIndex(rbfknn::detail::Dot(dj, t1) / cell, halfM);
+      const int row = CellIndex(rbfknn::detail::Dot(dj, t2) / cell, halfM);
       if (std::abs(row) <= halfG && std::abs(col) <= halfG)
       {
         const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
@@ -357,8 +357,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
   const bool parallel = distributed.Active();
   const vtkIdType globalN = distributed.Sum(n);
-  const rbfknn::detail::Frame frame =
-    parallel ? distributed.ComputeFrame(cloud.XYZ) : rbfknn::detail::ComputeFrame(cloud.XYZ);
+  const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
   if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
     !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
   {
@@ -403,14 +402,11 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   {
     rbfknn::detail::Coordinates& q = cloud.XYZ;
     rbfknn::detail::ToFrame(frame, q);
-    const double origin[3] = { 0.0, 0.0, 0.0 };
     double radius = this->Radius / frame.Scale;
     if (this->Radius <= 0.0)
     {
-      radius = parallel ? distributed.EstimateDensityRadius(
-                            q, globalIds(), k, this->InitialRadius, this->RadiusStep)
-                        : rbfknn::detail::EstimateDensityRadius(
-                            q, origin, k, this->InitialRadius, this->RadiusStep);
+      radius = distributed.EstimateDensityRadius(
+        q, parallel ? globalIds() : nullptr, k, this->InitialRadius, this->RadiusStep);
     }
     this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
 
