@@ -26,10 +26,9 @@
 #include "vtkSMP.h" // for VTK_SMP_ENABLE_*
 #include "vtkSMPTools.h"
 
-#include <atomic>
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <thread>
 #include <utility>
 
 namespace rbfknn
@@ -76,65 +75,41 @@ void RunOnParallelBackend(Work&& work)
   vtkSMPTools::LocalScope(config, std::forward<Work>(work));
 }
 
-/// The chunk size of a pass over n items: about 1/64 of them (a live progress bar and
-/// an even load), at least 256.
-inline vtkIdType ChunkSize(vtkIdType n)
-{
-  return n / 64 > 256 ? n / 64 : 256;
-}
-
 /**
- * Progress and abort for one threaded pass over `total` items. Each chunk calls
- * Continue() first and Finished() last. One thread, the first to run a chunk, reports
- * progress and checks for an abort request (vtkAlgorithm::CheckAbort); every thread
- * stops taking work once the algorithm's AbortOutput is set.
+ * Run `work(b, e)` over [0, n) with vtkSMPTools::For, in consecutive slabs, and
+ * between the slabs, on the thread that called the filter, report progress over
+ * [begin, begin + span] of the algorithm's range and check for an abort request
+ * (vtkAlgorithm::CheckAbort). Returns false when the work was aborted, with the slabs
+ * after the request not run.
  *
- * vtkSMPTools::GetSingleThread() would name such a thread, but in VTK 9.2 it crashes
- * when the STDThread backend runs a small range inline on the calling thread.
+ * Observers (a Python one above all) are thus only ever called from the calling
+ * thread: VTK 9.3's Python wrapping takes the interpreter lock in an observer, which a
+ * worker would wait for while the calling thread holds it waiting for the workers.
+ * There are up to 32 slabs of at least 4096 items: a live progress bar for long runs,
+ * one parallel loop for small inputs. Each slab is split into chunks of at least 256
+ * items, about 8 per thread, for an even load.
  */
-class PassProgress
+template <typename Work>
+bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double span, Work&& work)
 {
-public:
-  /// The pass covers [begin, begin + span] of the algorithm's progress range.
-  PassProgress(vtkAlgorithm* algorithm, vtkIdType total, double begin, double span)
-    : Algorithm(algorithm)
-    , Total(total > 0 ? total : 1)
-    , Begin(begin)
-    , Span(span)
+  constexpr vtkIdType maxSlabs = 32;
+  constexpr vtkIdType minSlab = 4096;
+  const vtkIdType slabs = std::max<vtkIdType>(1, std::min(maxSlabs, n / minSlab));
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  for (vtkIdType s = 0; s < slabs; ++s)
   {
-  }
-
-  /// False when the work should stop.
-  bool Continue()
-  {
-    if (this->Algorithm->GetAbortOutput())
+    const vtkIdType b = n * s / slabs;
+    const vtkIdType e = n * (s + 1) / slabs;
+    if (algorithm->CheckAbort())
     {
       return false;
     }
-    const std::thread::id self = std::this_thread::get_id();
-    std::thread::id none;
-    if (this->Reporter.compare_exchange_strong(none, self) || none == self)
-    {
-      if (this->Algorithm->CheckAbort())
-      {
-        return false;
-      }
-      this->Algorithm->UpdateProgress(
-        this->Begin + this->Span * static_cast<double>(this->Done.load()) / this->Total);
-    }
-    return true;
+    algorithm->UpdateProgress(begin + span * static_cast<double>(b) / std::max<vtkIdType>(n, 1));
+    const vtkIdType grain = std::max<vtkIdType>(256, (e - b) / (8 * threads));
+    vtkSMPTools::For(b, e, grain, work);
   }
-
-  void Finished(vtkIdType count) { this->Done += count; }
-
-private:
-  vtkAlgorithm* Algorithm;
-  double Total;
-  double Begin;
-  double Span;
-  std::atomic<vtkIdType> Done{ 0 };
-  std::atomic<std::thread::id> Reporter{};
-};
+  return !algorithm->CheckAbort();
+}
 
 } // namespace detail
 } // namespace rbfknn

@@ -256,14 +256,9 @@ struct NodeStage
     // all threads, with progress over [begin, begin + span].
     auto forEachSupport = [&](double begin, double span, auto wanted, auto visit)
     {
-      rbfknn::detail::PassProgress progress(this->Filter, candidates, begin, span);
-      vtkSMPTools::For(0, candidates, rbfknn::detail::ChunkSize(candidates),
+      rbfknn::detail::ForWithProgress(this->Filter, candidates, begin, span,
         [&](vtkIdType b, vtkIdType e)
         {
-          if (!progress.Continue())
-          {
-            return;
-          }
           NeighborScratch& neighbors = scratch.Local();
           for (vtkIdType c = b; c < e; ++c)
           {
@@ -275,7 +270,6 @@ struct NodeStage
               visit(c, neighbors.Neighbors);
             }
           }
-          progress.Finished(e - b);
         });
     };
 
@@ -397,14 +391,9 @@ struct NodeStage
         new rbfknn::detail::PointDataReduction(this->InPD, this->OutPD, kept, this->InputIds));
     }
     vtkSMPThreadLocal<std::vector<rbfknn::detail::Neighbor>> scratch;
-    rbfknn::detail::PassProgress progress(this->Filter, kept, 0.0, 1.0);
-    vtkSMPTools::For(0, kept, rbfknn::detail::ChunkSize(kept),
+    rbfknn::detail::ForWithProgress(this->Filter, kept, 0.0, 1.0,
       [&](vtkIdType b, vtkIdType e)
       {
-        if (!progress.Continue())
-        {
-          return;
-        }
         std::vector<rbfknn::detail::Neighbor>& support = scratch.Local();
         for (vtkIdType o = b; o < e; ++o)
         {
@@ -423,7 +412,6 @@ struct NodeStage
             reduction->Reduce(support.data(), static_cast<int>(support.size()), o);
           }
         }
-        progress.Finished(e - b);
       });
     if (reduction && !this->Filter->GetAbortOutput())
     {

@@ -45,8 +45,9 @@
  * a warning (their point data stays with them). Errors, with an empty output: a node
  * count that overflows 64 bits, a box whose squared extent overflows a double
  * (coordinates beyond about 1e154), a radius whose boxes would hold more than 2^27
- * point-node pairs. An abort request stops the node pass within one chunk and leaves
- * an empty output. Output: vtkPolyData with one vertex cell per point; points float or
+ * point-node pairs. Progress and abort checks come only from the calling thread,
+ * between slabs of the node pass; an abort request stops it at the next slab and
+ * leaves an empty output. Output: vtkPolyData with one vertex cell per point; points float or
  * double as OutputPointsPrecision says (DEFAULT_PRECISION: float for float input,
  * double otherwise). Distances and means are computed in double, relative to p_min.
  *

@@ -55,7 +55,6 @@ public:
   int MatrixSide = 1;  // m
   int KEffective = 1;  // min(k, n), STATISTICAL only
   bool Move = true;
-  rbfknn::detail::PassProgress* Progress = nullptr;
 
   struct Scratch
   {
@@ -68,10 +67,6 @@ public:
 
   void Run(vtkIdType begin, vtkIdType end)
   {
-    if (!this->Progress->Continue())
-    {
-      return;
-    }
     Scratch& scratch = this->Local.Local();
     // Groups of consecutive slots are close in space: one locator query each.
     constexpr vtkIdType group = 8;
@@ -82,7 +77,6 @@ public:
         [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
         { this->Smooth(o + j, neighbors, scratch); });
     }
-    this->Progress->Finished(end - begin);
   }
 
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
@@ -472,14 +466,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.MatrixSide = side;
       work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
       work.Move = this->NumberOfIterations > 0;
-      rbfknn::detail::PassProgress progress(
-        this, size, static_cast<double>(pass) / passes, 1.0 / passes);
-      work.Progress = &progress;
-      if (size > 0)
-      {
-        vtkSMPTools::For(0, size, rbfknn::detail::ChunkSize(size),
-          [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
-      }
+      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / passes,
+        1.0 / passes, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
       // Every rank stops when one does.
       if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
       {

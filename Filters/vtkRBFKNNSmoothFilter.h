@@ -115,8 +115,11 @@
  * removed outliers. An input that is not a vtkPointSet is refused by the pipeline
  * with an error; so is (by this filter, with an empty output) a cloud whose variance
  * overflows a double (coordinates beyond about 1e154). An empty input gives an empty
- * output. An abort request (vtkAlgorithm::SetAbortExecute, e.g. from a progress
- * observer) stops the pass within one chunk of points and leaves an empty output.
+ * output. Progress events and abort checks come only from the thread that called
+ * the filter, between slabs of at most 1/32 of a pass, never from a worker thread,
+ * so a Python observer is safe. An abort request (vtkAlgorithm::SetAbortExecute,
+ * e.g. from a progress observer) stops the pass at the next slab and leaves an
+ * empty output.
  *
  * Output (vtkPolyData): the smoothed points in input order, removed points left
  * out, one vertex cell per point. When the input is a vtkPolyData with lines, polys

@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The Python package: `from rbfknn import vtkRBFKNNSmoothFilter, vtkGridDecimatePoints`
 works in the interpreter running this test (Debian's /usr/bin/python3, pvpython or
-pvbatch), the defaults are those of ALGORITHM.md, and both filters run in a VTK
-pipeline."""
+pvbatch), the defaults are the documented ones, both filters run in a VTK pipeline,
+and a Python progress observer on either filter gets its events on the calling
+thread, can abort, and never deadlocks (VTK 9.3 takes the interpreter lock in
+observers)."""
 import math
 import random
 import sys
+import threading
 
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
@@ -18,6 +21,59 @@ def check(condition, what):
     if not condition:
         print(f"FAILED: {what}")
         sys.exit(1)
+
+
+def sphere_cloud(n, seed):
+    rng = random.Random(seed)
+    points = vtkPoints()
+    for _ in range(n):
+        x, y, z = (rng.gauss(0, 1) for _ in range(3))
+        r = math.sqrt(x * x + y * y + z * z)
+        points.InsertNextPoint(x / r, y / r, z / r)
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    return cloud
+
+
+def check_progress(make, cloud, expected):
+    """A Python progress observer on the filter `make()` builds: its events come from
+    this thread, in order, many of them; an abort from it empties the output, and the
+    next run works again."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    f = make()
+    name = f.GetClassName()
+    events, threads = [], set()
+    abort = [False]
+
+    def observer(algorithm, event):
+        value = algorithm.GetProgress()
+        events.append(value)
+        threads.add(threading.get_ident())
+        if abort[0] and value > 0.0:
+            algorithm.SetAbortExecute(1)
+
+    f.AddObserver(vtkCommand.ProgressEvent, observer)
+    f.SetInputData(cloud)
+    f.Update()
+    inside = sum(1 for v in events if 0.0 < v < 1.0)
+    check(inside >= 3, f"{name}: {inside} progress events inside (0, 1)")
+    check(all(b >= a for a, b in zip(events, events[1:])), f"{name}: progress in order")
+    check(threads == {threading.get_ident()}, f"{name}: progress from the calling thread only")
+    check(f.GetOutput().GetNumberOfPoints() == expected,
+          f"{name}: {f.GetOutput().GetNumberOfPoints()} points, expected {expected}")
+    seen = len(events)
+    events.clear()
+    abort[0] = True
+    f.Modified()
+    f.Update()
+    check(f.GetOutput().GetNumberOfPoints() == 0, f"{name}: an abort empties the output")
+    check(len(events) < seen, f"{name}: the abort stopped the run early")
+    abort[0] = False
+    f.SetAbortExecute(0)
+    f.Modified()
+    f.Update()
+    check(f.GetOutput().GetNumberOfPoints() == expected, f"{name}: runs again after an abort")
+    return inside
 
 
 def main():
@@ -84,7 +140,28 @@ def main():
     check(all(abs(a - b) < 1e-15 for a, b in zip(spacing, d.GetComputedSpacing())), "GridSpacing")
     print(f"rbfknn from {sys.executable}: {out.GetNumberOfPoints()} smoothed points, "
           f"radius {radius:.4g}; {dec.GetNumberOfPoints()} decimated on 10^3")
-    print("2 passed, 0 failed")
+
+    # Progress observers, on enough points for several slabs on every thread.
+    big = sphere_cloud(60000, 11)
+
+    def smoother():
+        s = vtkRBFKNNSmoothFilter()
+        s.SetNumberOfIterations(2)
+        return s
+
+    def decimator():
+        g = vtkGridDecimatePoints()
+        g.SetGridResolution(200, 200, 200)
+        return g
+
+    smooth_events = check_progress(smoother, big, 60000)
+    decimator_probe = decimator()
+    decimator_probe.SetInputData(big)
+    decimator_probe.Update()
+    decimate_events = check_progress(decimator, big, decimator_probe.GetOutput().GetNumberOfPoints())
+    print(f"progress observers: {smooth_events} and {decimate_events} events inside (0, 1), "
+          "all on the calling thread; abort and rerun work")
+    print("3 passed, 0 failed")
 
 
 if __name__ == "__main__":
