@@ -11,6 +11,9 @@ set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${RBFKNN_FUZZ_BUILD_DIR:-"$top/build-fuzz"}
 seconds=${RBFKNN_FUZZ_SECONDS:-60}
+# clang with its sanitizer and libFuzzer runtimes (libclang-rt-dev: clang's own
+# version's runtime, on Debian 12 and 13 alike).
+"$top/Scripts/install-packages.sh" clang libclang-rt-dev
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DRBFKNN_FUZZ=ON \
   -DRBFKNN_WRAP_PYTHON=OFF -DRBFKNN_BUILD_PARAVIEW_PLUGIN=OFF
