@@ -210,27 +210,50 @@ def gather(data, controller):
 
 
 class Progress:
-    """A progress line on standard error for runs longer than a second."""
+    """Progress of one stage on standard error, once it has run `delay` seconds: a
+    percentage updated in place on a terminal, a plain line every 10% otherwise.
+    `passes` > 1 names the pass (the smoothing's progress covers its passes evenly).
+    The filters fire progress from the calling thread only, so this Python observer
+    is safe on every ParaView."""
 
-    def __init__(self, label):
+    def __init__(self, label, passes=1, enabled=True, delay=1.0):
         self.label = label
+        self.passes = passes
+        self.enabled = enabled
+        self.terminal = sys.stderr.isatty()
+        self.step = 1 if self.terminal else 10
         self.start = time.perf_counter()
+        self.delay = delay
         self.last = -1
 
     def __call__(self, algorithm, event):
         percent = int(100 * algorithm.GetProgress())
-        if time.perf_counter() - self.start > 1.0 and percent >= self.last + 5:
-            self.last = percent
-            print(f"\r{self.label}: {percent:3d}%", end="", file=sys.stderr, flush=True)
+        if (not self.enabled or percent < self.last + self.step or
+                time.perf_counter() - self.start < self.delay):
+            return
+        self.last = percent - percent % self.step
+        text = f"{self.label}: {percent:3d}%"
+        if self.passes > 1:
+            current = min(self.passes, int(algorithm.GetProgress() * self.passes) + 1)
+            text += f" (pass {current} of {self.passes})"
+        if self.terminal:
+            print(f"\r{text}\033[K", end="", file=sys.stderr, flush=True)
+        else:
+            print(text, file=sys.stderr, flush=True)
 
     def done(self):
         if self.last >= 0:
-            print(f"\r{self.label}: done", file=sys.stderr)
+            text = f"{self.label}: done"
+            print(f"\r{text}\033[K" if self.terminal else text, file=sys.stderr)
 
 
-def run(algorithm, data, label):
+PROGRESS_DELAY = {"auto": 1.0, "always": 0.0, "never": None}
+
+
+def run(algorithm, data, label, args, passes=1, report=True):
     from vtkmodules.vtkCommonCore import vtkCommand
-    progress = Progress(label)
+    delay = PROGRESS_DELAY[args.progress]
+    progress = Progress(label, passes, report and delay is not None, delay or 0.0)
     algorithm.AddObserver(vtkCommand.ProgressEvent, progress)
     errors = []
     algorithm.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
@@ -261,6 +284,10 @@ def build_parser():
                         help="with --smooth --decimate: also write the smoothed cloud")
     parser.add_argument("--precision", choices=PRECISION, default="input",
                         help="output point precision (default: input)")
+    parser.add_argument("--progress", choices=PROGRESS_DELAY, default="auto",
+                        help="progress of each stage on standard error, in place on a "
+                             "terminal, a line every 10%% otherwise: for stages longer than "
+                             "a second (auto), always, or never (default: auto)")
     s = parser.add_argument_group("smoothing (vtkRBFKNNSmoothFilter)")
     s.add_argument("--neighbors", type=int, default=25, help="NumberOfNeighbors k (25)")
     s.add_argument("--iterations", type=int, default=1, help="NumberOfIterations (1)")
@@ -309,8 +336,8 @@ def main(argv=None):
     if data.GetNumberOfPoints() == 0:
         fail(1, f"{args.input}: no points")
     controller = mpi_controller()
-    say = print if controller is None or controller.GetLocalProcessId() == 0 else (
-        lambda *a, **k: None)
+    rank0 = controller is None or controller.GetLocalProcessId() == 0
+    say = print if rank0 else (lambda *a, **k: None)
     say(f"read      {args.input}: {data.GetNumberOfPoints()} points" +
         (f", {controller.GetNumberOfProcesses()} MPI ranks" if controller else ""))
     if controller:
@@ -348,7 +375,7 @@ def main(argv=None):
         f.SetRemoveOutliers(not args.keep_outliers)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
         count = total(data.GetNumberOfPoints())
-        data, seconds = run(f, data, "smoothing")
+        data, seconds = run(f, data, "smoothing", args, max(1, args.iterations), rank0)
         kept = total(data.GetNumberOfPoints())
         say(f"smoothed  {kept} points ({count - kept} "
             f"outliers removed), {args.iterations} iteration(s), "
@@ -366,7 +393,7 @@ def main(argv=None):
         f.SetRadiusStep(args.radius_step)
         f.SetMinimumSupport(args.minimum_support)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
-        data, seconds = run(f, data, "decimating")
+        data, seconds = run(f, data, "decimating", args, 1, rank0)
         grid = " x ".join(str(v) for v in f.GetGridResolution())
         say(f"decimated {total(data.GetNumberOfPoints())} points on a {grid} grid, radius "
             f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")

@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The pvbatch command-line tool Examples/rbfknn_tool.py, run as a user would:
 on a PLY written here (smooth, decimate, both), on XYZ and CSV text files, with
---help, on a missing file, on files with no points, and with a bad output format;
-with --mpiexec, also on 3 MPI ranks, whose files must equal the serial ones.
+--help, with its progress lines, on a missing file, on files with no points, and with
+a bad output format; with --mpiexec, also on 3 MPI ranks, whose files must equal the
+serial ones. --pvbatch names the interpreter: pvbatch, or python3 without ParaView.
 
   python3 TestRBFKNNTool.py --pvbatch /usr/bin/pvbatch --tool Examples/rbfknn_tool.py --temp DIR
                             [--mpiexec /usr/bin/mpiexec]
@@ -94,6 +95,14 @@ def main():
     code, out = tool(ply, smoothed, "--smooth", "--iterations", "2")
     check(code == 0 and count_points(smoothed) == 3000, f"smooth a PLY into VTP ({out.strip()})")
 
+    code, out = tool(ply, smoothed, "--iterations", "2", "--progress", "always")
+    lines = [line for line in out.splitlines() if line.startswith("smoothing: ")]
+    check(code == 0 and "smoothing: done" in lines and
+          any(line.endswith("(pass 2 of 2)") for line in lines) and "\r" not in out,
+          f"--progress always: plain lines when not on a terminal ({len(lines)} lines)")
+    code, out = tool(ply, smoothed, "--iterations", "2", "--progress", "never")
+    check(code == 0 and "smoothing: " not in out, "--progress never: no progress lines")
+
     tangent = os.path.join(args.temp, "tangent.vtp")
     code, out = tool(ply, tangent, "--mapping", "tangent-plane", "--outliers", "statistical",
                      "--outlier-deviations", "2.5", "--iterations", "2")
@@ -145,7 +154,7 @@ def main():
     code, out = tool(ply, os.path.join(args.temp, "x.stl"))
     check(code == 2 and "unknown output format" in out, "an unknown output format: exit 2")
 
-    checks = 10
+    checks = 12
     if args.mpiexec:
         checks += 1
         parallel = os.path.join(args.temp, "both-mpi.ply")
