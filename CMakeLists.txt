@@ -20,30 +20,32 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(BUILD_SHARED_LIBS ON)
 
-# ParaView (Debian 12: paraview-dev 5.11 with its VTK 9.2) is the tested path. A plain
-# VTK >= 9.1 also builds the module and its Python wrapping, without the plugin.
-# Only the components used here are requested, so that ParaView's CMake package looks
-# for the third-party packages of those alone.
+# ParaView (Debian 12: paraview-dev 5.11 with its VTK 9.2; Debian 13: 5.13 with VTK
+# 9.3) or a plain VTK >= 9.1 (Debian 13's libvtk9-dev), which builds the module, its
+# Python package and the tests that need no ParaView. Only the components used here
+# are requested, so that the CMake packages look for the third-party packages of
+# those alone: the module's, and the tests' and benchmarks' when they are built.
 set(RBFKNN_VTK_COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
-  FiltersCore FiltersGeneral FiltersModeling FiltersPoints FiltersSources
-  IOCore IOLegacy IOPLY IOXML
-  ParallelCore
-  ImagingCore
-  InteractionStyle RenderingCore RenderingOpenGL2
-  TestingCore TestingRendering)
+  CommonCore CommonDataModel CommonExecutionModel CommonMath ParallelCore)
+if (BUILD_TESTING)
+  list(APPEND RBFKNN_VTK_COMPONENTS
+    CommonSystem CommonTransforms
+    FiltersCore FiltersGeneral FiltersModeling FiltersPoints FiltersSources
+    IOCore IOLegacy IOPLY IOXML
+    ImagingCore
+    InteractionStyle RenderingCore RenderingOpenGL2
+    TestingCore TestingRendering)
+endif ()
 find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager)
 if (ParaView_FOUND)
+  message(STATUS "RBFKNN: building against ParaView ${ParaView_VERSION}")
   find_package(VTK REQUIRED COMPONENTS ${RBFKNN_VTK_COMPONENTS}
     OPTIONAL_COMPONENTS Python WrappingPythonCore)
-  message(STATUS "RBFKNN: building against ParaView ${ParaView_VERSION}")
-  set(RBFKNN_VTK_PREFIX "ParaView")
 else ()
-  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-    CommonMath ParallelCore
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${RBFKNN_VTK_COMPONENTS}
     OPTIONAL_COMPONENTS Python WrappingPythonCore)
-  message(STATUS "RBFKNN: building against VTK ${VTK_VERSION} (untested path)")
-  set(RBFKNN_VTK_PREFIX "VTK")
+  message(STATUS "RBFKNN: building against VTK ${VTK_VERSION}, without ParaView: "
+    "the plugin and the pvpython, pvbatch and MPI tests are left out")
 endif ()
 
 option(RBFKNN_WRAP_PYTHON "Build the rbfknn Python package" ON)

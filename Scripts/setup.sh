@@ -18,7 +18,7 @@ release=$(. /etc/os-release && echo "${VERSION_ID:-}")
 # package looks for with the components RBFKNN uses, or plain VTK.
 packages=(cmake ninja-build g++ xvfb xauth libgl1-mesa-dri)
 if [ "${RBFKNN_PLAIN_VTK:-0}" = 1 ]; then
-  packages+=(libvtk9-dev python3-vtk9 python3-dev mpi-default-dev)
+  packages+=(libvtk9-dev python3-vtk9 python3-dev python3-numpy mpi-default-dev)
 else
   packages+=(paraview paraview-dev python3-paraview
     mpi-default-dev libdouble-conversion-dev liblz4-dev libglew-dev)

@@ -56,6 +56,11 @@ if (RBFKNN_PVBATCH)
     "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_decimated.vtp"
     --output "${temp_dir}/demo/scan_three_clouds.png"
     LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
+elseif (RBFKNN_SYSTEM_PYTHON)
+  # Without ParaView the tool runs in Debian's python3 with plain VTK's vtkmodules.
+  rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
+    --pvbatch "${RBFKNN_SYSTEM_PYTHON}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
+    --temp "${temp_dir}/tool")
 endif ()
 
 # Both filters under MPI, 1 to 4 pvbatch ranks (more ranks than cores: oversubscribed),
