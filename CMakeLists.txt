@@ -40,10 +40,10 @@ find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager)
 if (ParaView_FOUND)
   message(STATUS "RBFKNN: building against ParaView ${ParaView_VERSION}")
   find_package(VTK REQUIRED COMPONENTS ${RBFKNN_VTK_COMPONENTS}
-    OPTIONAL_COMPONENTS Python WrappingPythonCore)
+    OPTIONAL_COMPONENTS ParallelMPI Python WrappingPythonCore)
 else ()
   find_package(VTK 9.1 REQUIRED COMPONENTS ${RBFKNN_VTK_COMPONENTS}
-    OPTIONAL_COMPONENTS Python WrappingPythonCore)
+    OPTIONAL_COMPONENTS ParallelMPI Python WrappingPythonCore)
   message(STATUS "RBFKNN: building against VTK ${VTK_VERSION}, without ParaView: "
     "the plugin and the pvpython, pvbatch and MPI tests are left out")
 endif ()

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnDistributed.h"
 
+#include "vtkCharArray.h"
 #include "vtkCommunicator.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
@@ -13,7 +14,12 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#if VTK_MODULE_ENABLE_VTK_ParallelMPI
+#include "vtkMPIController.h"
+#endif
+
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <numeric>
 
@@ -22,7 +28,9 @@ namespace rbfknn
 namespace detail
 {
 
-Distributed::Distributed(vtkMultiProcessController* controller, vtkIdType inputPoints)
+Distributed::Distributed(
+  vtkMultiProcessController* controller, vtkIdType inputPoints, vtkIdType* traffic)
+  : Traffic(traffic)
 {
   if (!controller || controller->GetNumberOfProcesses() < 2)
   {
@@ -139,42 +147,231 @@ double Distributed::EstimateDensityRadius(
   return RadiusReaching(std::sqrt(candidates[kth]), r0, step);
 }
 
-void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
-  Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData) const
+namespace
 {
-  // Every rank's box, grown by the margin (empty: inverted, it catches nothing); the
-  // relative slack covers rounding in the comparisons.
-  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-  for (vtkIdType i = 0; i < n; ++i)
+/// The bounding box of n points (inverted when n = 0).
+void BoundingBox(const Coordinates& xyz, double box[6])
+{
+  box[0] = box[2] = box[4] = HUGE_VAL;
+  box[1] = box[3] = box[5] = -HUGE_VAL;
+  for (size_t i = 0; i < xyz.size(); i += 3)
   {
     for (int c = 0; c < 3; ++c)
     {
-      box[2 * c] = std::min(box[2 * c], xyz[3 * i + c]);
-      box[2 * c + 1] = std::max(box[2 * c + 1], xyz[3 * i + c]);
+      box[2 * c] = std::min(box[2 * c], xyz[i + c]);
+      box[2 * c + 1] = std::max(box[2 * c + 1], xyz[i + c]);
     }
   }
-  for (int c = 0; c < 3 && n > 0; ++c)
+}
+
+/// Does the box `a`, grown by the margin, meet the box `b`? Never for an empty box.
+/// The relative slack covers rounding in the comparisons.
+bool GrownMeets(const double* a, const double* b, double margin)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    if (a[2 * c] > a[2 * c + 1] || b[2 * c] > b[2 * c + 1])
+    {
+      return false;
+    }
+    const double slack =
+      margin * (1.0 + 1e-9) + 1e-12 * (std::abs(a[2 * c]) + std::abs(a[2 * c + 1]));
+    if (a[2 * c] - slack > b[2 * c + 1] || b[2 * c] > a[2 * c + 1] + slack)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Is p within the box `a` grown by the margin (the same slack as GrownMeets)?
+bool GrownContains(const double* a, const double* p, double margin)
+{
+  for (int c = 0; c < 3; ++c)
   {
     const double slack =
-      margin * (1.0 + 1e-9) + 1e-12 * (std::abs(box[2 * c]) + std::abs(box[2 * c + 1]));
-    box[2 * c] -= slack;
-    box[2 * c + 1] += slack;
+      margin * (1.0 + 1e-9) + 1e-12 * (std::abs(a[2 * c]) + std::abs(a[2 * c + 1]));
+    if (p[c] < a[2 * c] - slack || p[c] > a[2 * c + 1] + slack)
+    {
+      return false;
+    }
   }
+  return true;
+}
+} // namespace
+
+std::vector<vtkSmartPointer<vtkPolyData>> Distributed::Exchange(const std::vector<int>& sendTo,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& outgoing,
+  const std::vector<int>& receiveFrom) const
+{
+  constexpr int lengthTag = 8271;
+  constexpr int dataTag = 8272;
+  // Each piece as bytes; a message holds at most 1 GiB of them.
+  constexpr vtkIdType chunk = vtkIdType(1) << 30;
+  std::vector<vtkSmartPointer<vtkCharArray>> sent(sendTo.size());
+  std::vector<vtkIdType> sentLengths(sendTo.size());
+  for (size_t i = 0; i < sendTo.size(); ++i)
+  {
+    sent[i] = vtkSmartPointer<vtkCharArray>::New();
+    vtkCommunicator::MarshalDataObject(outgoing[i], sent[i]);
+    sentLengths[i] = sent[i]->GetNumberOfValues();
+  }
+  if (this->Traffic)
+  {
+    this->Traffic[1] += static_cast<vtkIdType>(sendTo.size());
+    this->Traffic[2] += std::accumulate(sentLengths.begin(), sentLengths.end(), vtkIdType(0));
+  }
+  std::vector<vtkIdType> receivedLengths(receiveFrom.size());
+  std::vector<vtkSmartPointer<vtkCharArray>> bytes(receiveFrom.size());
+  auto allocate = [&]()
+  {
+    for (size_t j = 0; j < receiveFrom.size(); ++j)
+    {
+      bytes[j] = vtkSmartPointer<vtkCharArray>::New();
+      bytes[j]->SetNumberOfValues(receivedLengths[j]);
+    }
+  };
+#if VTK_MODULE_ENABLE_VTK_ParallelMPI
+  if (auto* mpi = vtkMPIController::SafeDownCast(this->Controller))
+  {
+    // Non-blocking: every length, then every payload, in flight at once.
+    std::vector<vtkMPICommunicator::Request> requests;
+    auto waitAll = [&]()
+    {
+      mpi->WaitAll(static_cast<int>(requests.size()), requests.data());
+      requests.clear();
+    };
+    requests.reserve(2 * (sendTo.size() + receiveFrom.size()));
+    for (size_t j = 0; j < receiveFrom.size(); ++j)
+    {
+      requests.emplace_back();
+      mpi->NoBlockReceive(&receivedLengths[j], 1, receiveFrom[j], lengthTag, requests.back());
+    }
+    for (size_t i = 0; i < sendTo.size(); ++i)
+    {
+      requests.emplace_back();
+      mpi->NoBlockSend(&sentLengths[i], 1, sendTo[i], lengthTag, requests.back());
+    }
+    waitAll();
+    allocate();
+    auto post = [&](char* buffer, vtkIdType length, int rank, bool send)
+    {
+      for (vtkIdType at = 0; at < length; at += chunk)
+      {
+        const int size = static_cast<int>(std::min(chunk, length - at));
+        requests.emplace_back();
+        if (send)
+        {
+          mpi->NoBlockSend(buffer + at, size, rank, dataTag, requests.back());
+        }
+        else
+        {
+          mpi->NoBlockReceive(buffer + at, size, rank, dataTag, requests.back());
+        }
+      }
+    };
+    for (size_t j = 0; j < receiveFrom.size(); ++j)
+    {
+      post(bytes[j]->GetPointer(0), receivedLengths[j], receiveFrom[j], false);
+    }
+    for (size_t i = 0; i < sendTo.size(); ++i)
+    {
+      post(sent[i]->GetPointer(0), sentLengths[i], sendTo[i], true);
+    }
+    waitAll();
+  }
+  else
+#endif
+  {
+    // Another controller: blocking, pair by pair in one order on every rank (the
+    // lower rank sends first), so that no two sends wait on each other.
+    for (int a = 0; a < this->Size; ++a)
+    {
+      for (int b = a + 1; b < this->Size; ++b)
+      {
+        if (this->Rank != a && this->Rank != b)
+        {
+          continue;
+        }
+        const int other = this->Rank == a ? b : a;
+        const auto to = std::find(sendTo.begin(), sendTo.end(), other);
+        const auto from = std::find(receiveFrom.begin(), receiveFrom.end(), other);
+        auto send = [&]()
+        {
+          if (to != sendTo.end())
+          {
+            const size_t i = to - sendTo.begin();
+            this->Controller->Send(&sentLengths[i], 1, other, lengthTag);
+            this->Controller->Send(sent[i]->GetPointer(0), sentLengths[i], other, dataTag);
+          }
+        };
+        auto receive = [&]()
+        {
+          if (from != receiveFrom.end())
+          {
+            const size_t j = from - receiveFrom.begin();
+            this->Controller->Receive(&receivedLengths[j], 1, other, lengthTag);
+            bytes[j] = vtkSmartPointer<vtkCharArray>::New();
+            bytes[j]->SetNumberOfValues(receivedLengths[j]);
+            this->Controller->Receive(bytes[j]->GetPointer(0), receivedLengths[j], other, dataTag);
+          }
+        };
+        if (this->Rank == a)
+        {
+          send();
+          receive();
+        }
+        else
+        {
+          receive();
+          send();
+        }
+      }
+    }
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> received(receiveFrom.size());
+  for (size_t j = 0; j < receiveFrom.size(); ++j)
+  {
+    received[j] = vtkSmartPointer<vtkPolyData>::New();
+    vtkCommunicator::UnMarshalDataObject(bytes[j], received[j]);
+  }
+  return received;
+}
+
+void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
+  Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData) const
+{
+  // Every rank's bounding box. Rank s needs this rank's points within its box grown
+  // by the margin, so the two exchange exactly when s's grown box meets this rank's
+  // box: every rank decides alike from the same boxes, and talks to its spatial
+  // neighbours only.
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  double box[6];
+  BoundingBox(xyz, box);
   std::vector<double> boxes(6 * static_cast<size_t>(this->Size));
   this->Controller->AllGather(box, boxes.data(), 6);
+  std::vector<int> sendTo, receiveFrom;
+  for (int s = 0; s < this->Size; ++s)
+  {
+    if (s != this->Rank && GrownMeets(&boxes[6 * s], box, margin))
+    {
+      sendTo.push_back(s);
+    }
+    if (s != this->Rank && GrownMeets(box, &boxes[6 * s], margin))
+    {
+      receiveFrom.push_back(s);
+    }
+  }
 
-  // What each other rank needs of this one's points, as a polydata (double points,
-  // global ids, and the point data when asked).
+  // What rank s needs of this one's points, as a polydata (double points, global
+  // ids, and the point data when asked).
   auto piece = [&](int rank)
   {
     const double* b = &boxes[6 * rank];
     vtkNew<vtkIdList> selected;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      const double* p = &xyz[3 * i];
-      if (p[0] >= b[0] && p[0] <= b[1] && p[1] >= b[2] && p[1] <= b[3] && p[2] >= b[4] &&
-        p[2] <= b[5])
+      if (GrownContains(b, &xyz[3 * i], margin))
       {
         selected->InsertNextId(i);
       }
@@ -201,32 +398,18 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
     out->GetPointData()->AddArray(ids);
     return out;
   };
-
-  // Exchange pair by pair, every rank walking the pairs in the same order (the lower
-  // rank sends first), so that blocking sends never wait on each other.
-  std::vector<vtkSmartPointer<vtkPolyData>> received;
-  constexpr int tag = 8271;
-  for (int a = 0; a < this->Size; ++a)
+  std::vector<vtkSmartPointer<vtkPolyData>> outgoing;
+  for (int s : sendTo)
   {
-    for (int b = a + 1; b < this->Size; ++b)
+    outgoing.push_back(piece(s));
+  }
+  const std::vector<vtkSmartPointer<vtkPolyData>> received =
+    this->Exchange(sendTo, outgoing, receiveFrom);
+  if (this->Traffic)
+  {
+    for (const auto& r : received)
     {
-      if (this->Rank != a && this->Rank != b)
-      {
-        continue;
-      }
-      const int other = this->Rank == a ? b : a;
-      auto incoming = vtkSmartPointer<vtkPolyData>::New();
-      if (this->Rank == a)
-      {
-        this->Controller->Send(piece(other), other, tag);
-        this->Controller->Receive(incoming, other, tag);
-      }
-      else
-      {
-        this->Controller->Receive(incoming, other, tag);
-        this->Controller->Send(piece(other), other, tag);
-      }
-      received.push_back(incoming);
+      this->Traffic[0] += r->GetNumberOfPoints();
     }
   }
 

@@ -20,6 +20,8 @@
 
 #include "rbfknnPointCloud.h"
 
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <vector>
@@ -35,8 +37,12 @@ namespace detail
 class Distributed
 {
 public:
-  /// Collective: `inputPoints` is this rank's number of input points.
-  Distributed(vtkMultiProcessController* controller, vtkIdType inputPoints);
+  /// Collective: `inputPoints` is this rank's number of input points. With
+  /// `traffic`, the halo exchanges add what they move on this rank to its three
+  /// counts: points received, messages sent (one a neighbour and call, each with its
+  /// length first), bytes sent.
+  Distributed(
+    vtkMultiProcessController* controller, vtkIdType inputPoints, vtkIdType* traffic = nullptr);
 
   bool Active() const { return this->Controller != nullptr; }
   int GetRank() const { return this->Rank; }
@@ -62,7 +68,9 @@ public:
   /**
    * The points of all ranks (this one's included) within `margin` of the bounding box
    * of this rank's `xyz`, sorted by global id, into `all` and `allIds`. Nothing when
-   * this rank holds no point. With `data` (the point data of xyz, point for point),
+   * this rank holds no point. Only neighbours talk: ranks gather each other's boxes,
+   * and rank a sends to rank b (non-blocking under MPI) when b's box grown by the
+   * margin meets a's. With `data` (the point data of xyz, point for point),
    * `allData` receives the same arrays for `all`.
    */
   void GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
@@ -71,11 +79,16 @@ public:
 
 private:
   void Reduce(double* values, int count, int operation) const;
+  /// Send outgoing[i] to rank sendTo[i], receive one piece from each of receiveFrom.
+  std::vector<vtkSmartPointer<vtkPolyData>> Exchange(const std::vector<int>& sendTo,
+    const std::vector<vtkSmartPointer<vtkPolyData>>& outgoing,
+    const std::vector<int>& receiveFrom) const;
 
   vtkMultiProcessController* Controller = nullptr; ///< null: serial
   int Rank = 0;
   int Size = 1;
   vtkIdType Offset = 0;
+  vtkIdType* Traffic = nullptr;
 };
 
 } // namespace detail

@@ -452,7 +452,8 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   const int k = this->NumberOfNeighbors;
   // Under MPI: this rank's piece of one cloud (every call on `distributed` is
   // collective, so even an empty piece goes through all of them).
-  const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
+  const rbfknn::detail::Distributed distributed(
+    this->GetController(), input->GetNumberOfPoints(), this->HaloTraffic);
   const bool parallel = distributed.Active();
   const vtkIdType globalN = distributed.Sum(n);
   std::vector<vtkIdType> ownIds(parallel ? n : 0);

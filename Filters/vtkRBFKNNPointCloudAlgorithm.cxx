@@ -110,6 +110,7 @@ int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyDa
 int vtkRBFKNNPointCloudAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  std::fill_n(this->HaloTraffic, 3, vtkIdType(0));
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
   auto* composite = vtkCompositeDataSet::SafeDownCast(inputObject);
   auto* compositeOutput = vtkCompositeDataSet::GetData(outputVector);

@@ -71,6 +71,19 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  ///@{
+  /**
+   * What the last run's halo exchanges moved on this rank, over all its passes and
+   * blocks (0 in a serial run): the points received from other ranks, the messages
+   * sent (one a neighbouring rank and exchange, each preceded by its length), and
+   * the bytes sent. Only spatial neighbours exchange, so these grow with the surface
+   * a piece shares with the others (see Documentation/Parallel.md).
+   */
+  vtkIdType GetHaloPointsReceived() const { return this->HaloTraffic[0]; }
+  vtkIdType GetHaloMessagesSent() const { return this->HaloTraffic[1]; }
+  vtkIdType GetHaloBytesSent() const { return this->HaloTraffic[2]; }
+  ///@}
+
   /// Includes the locator's modification time.
   vtkMTimeType GetMTime() override;
 
@@ -86,6 +99,10 @@ protected:
   virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /// The halo counts above, reset at each RequestData; the subclasses hand them to
+  /// their distributed helper.
+  vtkIdType HaloTraffic[3] = { 0, 0, 0 };
   /// vtkPolyData, or a composite for a composite input (RequestDataObject).
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,

@@ -348,7 +348,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   const int k = this->NumberOfNeighbors;
   // Under MPI: this rank's piece of one cloud (every call on `distributed` is
   // collective, so even an empty piece goes through all of them).
-  const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
+  const rbfknn::detail::Distributed distributed(
+    this->GetController(), input->GetNumberOfPoints(), this->HaloTraffic);
   const bool parallel = distributed.Active();
   const vtkIdType globalN = distributed.Sum(n);
   const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
@@ -466,8 +467,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.MatrixSide = side;
       work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
       work.Move = this->NumberOfIterations > 0;
-      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / passes,
-        1.0 / passes, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / passes, 1.0 / passes,
+        [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
       // Every rank stops when one does.
       if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
       {

@@ -79,6 +79,19 @@ if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
       RESOURCE_LOCK x_display
       PROCESSORS ${ranks}
       TIMEOUT 300)
+    # 8 ranks after a spatial redistribution, with an empty and an all-NaN piece.
+    if (ranks EQUAL 4)
+      add_test(NAME "RBFKNN::MPI-8ranks-redistributed"
+        COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 8 ${mpi_flags}
+          ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi --symmetric "${here}/TestRBFKNNMPI.py"
+          --redistribute ${MPIEXEC_POSTFLAGS})
+      set_tests_properties("RBFKNN::MPI-8ranks-redistributed" PROPERTIES
+        LABELS "RBFKNN;python;mpi"
+        ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+        RESOURCE_LOCK x_display
+        PROCESSORS 2
+        TIMEOUT 600)
+    endif ()
     # The plugin's proxies in a parallel pvbatch, after Distribute Points.
     if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND ranks GREATER 1)
       add_test(NAME "RBFKNN::PluginMPI-${ranks}ranks"

@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Both filters under MPI give the serial answer.
 
-  mpirun -np N pvbatch --mpi --symmetric TestRBFKNNMPI.py
+  mpirun -np N pvbatch --mpi --symmetric TestRBFKNNMPI.py [--redistribute]
 
 Every rank builds the same cloud (a noisy sphere with a few far points, in the order
 of increasing x), takes an uneven contiguous piece of it (on 3 ranks and more, rank 1
-holds nothing), and runs the filters on its piece with the global controller. The
+holds nothing), and runs the filters on its piece with the global controller. With
+--redistribute the pieces are first spread spatially by vtkRedistributeDataSetFilter,
+as RedistributeDataSet does in ParaView; then rank 1's piece is emptied and the last
+rank's made all NaN, and the serial reference is the pieces in rank order. The
 pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank 0,
 controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
 iterations in the default modes and with TangentPlane + Statistical; decimation on
@@ -67,6 +70,48 @@ def piece(pts, rank, size):
     return pts[lo:hi]
 
 
+def redistribute(data, controller):
+    """`data` spread spatially over the ranks; then rank 1 holds nothing and the last
+    rank only NaN points (on 3 ranks or more). Returns the new piece and the whole
+    cloud, the pieces in rank order."""
+    import math
+    from vtkmodules.vtkCommonDataModel import vtkCellArray
+    from vtkmodules.vtkFiltersParallelDIY2 import vtkRedistributeDataSetFilter
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    verts = vtkCellArray()
+    for i in range(data.GetNumberOfPoints()):
+        verts.InsertNextCell(1)
+        verts.InsertCellPoint(i)
+    data.SetVerts(verts)
+    spread = vtkRedistributeDataSetFilter()
+    spread.SetController(controller)
+    spread.SetInputData(data)
+    spread.Update()
+    out = spread.GetOutputDataObject(0)
+    values = out.GetPointData().GetArray("Value")
+    pts = [out.GetPoint(i) + (values.GetValue(i),) for i in range(out.GetNumberOfPoints())]
+    if size >= 3 and rank == 1:
+        pts = []
+    if size >= 3 and rank == size - 1:
+        pts = [(math.nan, math.nan, math.nan, 0.0)] * len(pts)
+    local = vtkDoubleArray()
+    local.SetNumberOfComponents(4)
+    for row in pts:
+        local.InsertNextTuple(row)
+    everything = vtkDoubleArray()
+    controller.AllGatherV(local, everything)
+    rows = [everything.GetTuple(i) for i in range(everything.GetNumberOfTuples())]
+
+    def cloud(rows):
+        result = polydata([row[:3] for row in rows])
+        column = result.GetPointData().GetArray("Value")
+        for i, row in enumerate(rows):
+            column.SetValue(i, row[3])
+        return result
+
+    return cloud(pts), cloud(rows), out.GetNumberOfPoints()
+
+
 def gather(controller, data):
     local = vtkDoubleArray()
     local.SetNumberOfComponents(4)
@@ -80,9 +125,13 @@ def gather(controller, data):
 def main():
     controller = vtkMultiProcessController.GetGlobalController()
     rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    spread = "--redistribute" in sys.argv
     pts = cloud_points()
     mine = polydata(piece(pts, rank, size))
     whole = polydata(pts)
+    if spread:
+        mine, whole, received = redistribute(mine, controller)
+        print(f"rank {rank}: {received} points after the redistribution", flush=True)
     failures = 0
     cases = [("smoothing, default modes, 1 iteration", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 1}),
@@ -90,6 +139,10 @@ def main():
               {"SetNumberOfIterations": 4}),
              ("smoothing, TangentPlane + Statistical, 4 iterations", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetOutlierMode": 1}),
+             ("smoothing, TangentPlane + NeighborCount, 2 iterations", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 2, "SetMappingMode": 1}),
+             ("smoothing, Distance + Statistical, 2 iterations", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 2, "SetOutlierMode": 1}),
              ("decimation, 10^3", vtkGridDecimatePoints, {"SetGridResolution": (10, 10, 10)}),
              ("decimation, 40^3", vtkGridDecimatePoints, {"SetGridResolution": (40, 40, 40)}),
              ("decimation, 25^3, density radius", vtkGridDecimatePoints,
@@ -101,6 +154,11 @@ def main():
         f.SetInputData(mine)
         f.Update()
         got = gather(controller, f.GetOutput())
+        traffic = vtkDoubleArray()
+        traffic.SetNumberOfComponents(2)
+        traffic.InsertNextTuple2(f.GetHaloMessagesSent(), f.GetHaloPointsReceived())
+        traffics = vtkDoubleArray()
+        controller.AllGatherV(traffic, traffics)
         if rank == 0:
             s = cls()
             s.SetController(None)
@@ -115,7 +173,12 @@ def main():
             failures += 0 if ok else 1
             print(f"{size} rank(s), {name}: {len(got)} points (serial {len(expected)}), "
                   f"max difference {diff:.3g}, radius {f.GetComputedRadius():.6g} "
-                  f"(serial {s.GetComputedRadius():.6g}): {'ok' if ok else 'FAILED'}", flush=True)
+                  f"(serial {s.GetComputedRadius():.6g}); halo messages per rank "
+                  f"{[int(traffics.GetComponent(r, 0)) for r in range(size)]}: "
+                  f"{'ok' if ok else 'FAILED'}", flush=True)
+    if spread:
+        finish(controller, rank, mine, failures)
+        return
     # A composite input whose second block exists on rank 0 only: every rank walks
     # every leaf (collective calls meet, no hang); block 0 is the distributed cloud,
     # block 1 the cloud of rank 0's piece alone.
@@ -145,6 +208,10 @@ def main():
         print(f"{size} rank(s), composite input, block 1 on rank 0 only: max differences "
               f"{diffs[0]:.3g} (block 0), {diffs[1]:.3g} (block 1): {'ok' if ok else 'FAILED'}",
               flush=True)
+    finish(controller, rank, mine, failures)
+
+
+def finish(controller, rank, mine, failures):
     print(f"rank {rank}: piece of {mine.GetNumberOfPoints()} points", flush=True)
     status = vtkDoubleArray()
     status.InsertNextValue(failures)
