@@ -149,18 +149,61 @@ double Distributed::EstimateDensityRadius(
 
 namespace
 {
-/// The bounding box of n points (inverted when n = 0).
-void BoundingBox(const Coordinates& xyz, double box[6])
+/// How many boxes describe a rank's piece to the others.
+constexpr int CoverBoxes = 32;
+
+/// The piece's points cut by recursive bisection (the longest side of each part's box
+/// at its median) into CoverBoxes parts, and their bounding boxes (inverted for empty
+/// parts): every point lies in one of them, and they hug a curved piece much closer
+/// than its bounding box.
+void CoverBoxesOf(const Coordinates& xyz, double* boxes)
 {
-  box[0] = box[2] = box[4] = HUGE_VAL;
-  box[1] = box[3] = box[5] = -HUGE_VAL;
-  for (size_t i = 0; i < xyz.size(); i += 3)
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  std::vector<vtkIdType> ids(n);
+  std::iota(ids.begin(), ids.end(), vtkIdType(0));
+  // Part p of the CoverBoxes leaves holds ids[bounds[p], bounds[p + 1]).
+  std::vector<vtkIdType> bounds(CoverBoxes + 1);
+  for (int p = 0; p <= CoverBoxes; ++p)
   {
-    for (int c = 0; c < 3; ++c)
+    bounds[p] = n * p / CoverBoxes;
+  }
+  auto boxOf = [&](vtkIdType b, vtkIdType e, double* box)
+  {
+    box[0] = box[2] = box[4] = HUGE_VAL;
+    box[1] = box[3] = box[5] = -HUGE_VAL;
+    for (vtkIdType j = b; j < e; ++j)
     {
-      box[2 * c] = std::min(box[2 * c], xyz[i + c]);
-      box[2 * c + 1] = std::max(box[2 * c + 1], xyz[i + c]);
+      for (int c = 0; c < 3; ++c)
+      {
+        box[2 * c] = std::min(box[2 * c], xyz[3 * ids[j] + c]);
+        box[2 * c + 1] = std::max(box[2 * c + 1], xyz[3 * ids[j] + c]);
+      }
     }
+  };
+  // Halve [first, last) of the leaves, level by level.
+  for (int width = CoverBoxes; width > 1; width /= 2)
+  {
+    for (int first = 0; first < CoverBoxes; first += width)
+    {
+      const vtkIdType b = bounds[first], e = bounds[first + width], m = bounds[first + width / 2];
+      if (e - b < 2)
+      {
+        continue;
+      }
+      double box[6];
+      boxOf(b, e, box);
+      int axis = 0;
+      for (int c = 1; c < 3; ++c)
+      {
+        axis = box[2 * c + 1] - box[2 * c] > box[2 * axis + 1] - box[2 * axis] ? c : axis;
+      }
+      std::nth_element(ids.begin() + b, ids.begin() + m, ids.begin() + e,
+        [&](vtkIdType x, vtkIdType y) { return xyz[3 * x + axis] < xyz[3 * y + axis]; });
+    }
+  }
+  for (int p = 0; p < CoverBoxes; ++p)
+  {
+    boxOf(bounds[p], bounds[p + 1], boxes + 6 * p);
   }
 }
 
@@ -341,23 +384,39 @@ std::vector<vtkSmartPointer<vtkPolyData>> Distributed::Exchange(const std::vecto
 void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
   Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData) const
 {
-  // Every rank's bounding box. Rank s needs this rank's points within its box grown
-  // by the margin, so the two exchange exactly when s's grown box meets this rank's
-  // box: every rank decides alike from the same boxes, and talks to its spatial
+  // Every rank's cover boxes (CoverBoxesOf). Rank s needs this rank's points within
+  // margin of its own points, all of which lie within its boxes grown by the margin;
+  // so the two exchange exactly when one of s's grown boxes meets one of this rank's
+  // boxes. Every rank decides alike from the same boxes, and talks to its spatial
   // neighbours only.
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  double box[6];
-  BoundingBox(xyz, box);
-  std::vector<double> boxes(6 * static_cast<size_t>(this->Size));
-  this->Controller->AllGather(box, boxes.data(), 6);
+  constexpr int B = CoverBoxes;
+  double mine[6 * B];
+  CoverBoxesOf(xyz, mine);
+  std::vector<double> boxes(6 * B * static_cast<size_t>(this->Size));
+  this->Controller->AllGather(mine, boxes.data(), 6 * B);
+  auto anyMeets = [&](const double* grown, const double* other)
+  {
+    for (int a = 0; a < B; ++a)
+    {
+      for (int b = 0; b < B; ++b)
+      {
+        if (GrownMeets(grown + 6 * a, other + 6 * b, margin))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
   std::vector<int> sendTo, receiveFrom;
   for (int s = 0; s < this->Size; ++s)
   {
-    if (s != this->Rank && GrownMeets(&boxes[6 * s], box, margin))
+    if (s != this->Rank && anyMeets(&boxes[6 * B * s], mine))
     {
       sendTo.push_back(s);
     }
-    if (s != this->Rank && GrownMeets(box, &boxes[6 * s], margin))
+    if (s != this->Rank && anyMeets(mine, &boxes[6 * B * s]))
     {
       receiveFrom.push_back(s);
     }
@@ -367,13 +426,30 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
   // ids, and the point data when asked).
   auto piece = [&](int rank)
   {
-    const double* b = &boxes[6 * rank];
+    const double* cover = &boxes[6 * B * rank];
+    double whole[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+    for (int a = 0; a < B; ++a)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        whole[2 * c] = std::min(whole[2 * c], cover[6 * a + 2 * c]);
+        whole[2 * c + 1] = std::max(whole[2 * c + 1], cover[6 * a + 2 * c + 1]);
+      }
+    }
     vtkNew<vtkIdList> selected;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      if (GrownContains(b, &xyz[3 * i], margin))
+      if (!GrownContains(whole, &xyz[3 * i], margin))
       {
-        selected->InsertNextId(i);
+        continue; // far from all of rank's boxes, in one test
+      }
+      for (int a = 0; a < B; ++a)
+      {
+        if (cover[6 * a] <= cover[6 * a + 1] && GrownContains(cover + 6 * a, &xyz[3 * i], margin))
+        {
+          selected->InsertNextId(i);
+          break;
+        }
       }
     }
     const vtkIdType m = selected->GetNumberOfIds();

@@ -1,77 +1,138 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Time both filters on N MPI ranks (not run by the tests).
+"""Both filters on 1 to N MPI ranks, with what their halos cost (not run by the tests).
 
-  mpirun -np N pvbatch --mpi --symmetric Testing/Benchmarks/RBFKNNMPIBenchmark.py [--points 1000000]
+  python3 Testing/Benchmarks/RBFKNNMPIBenchmark.py [--ranks 1,2,4,8,16] [--points 1000000]
+      [--pvbatch pvbatch] [--mpiexec mpiexec]
 
-Every rank generates its slab of one noisy bumpy sphere (the points sorted along x and
-cut into equal pieces, as a spatial decomposition would give), then times, between
-barriers, one smoothing iteration (k = 25) and a 400^3 decimation on the pieces;
-rank 0 prints the slowest rank's time. Use VTK_SMP_MAX_THREADS to choose the
-threads per rank.
+For each rank count it starts `mpiexec -n N pvbatch --mpi --symmetric` on this script.
+Every rank generates the same noisy bumpy sphere and keeps its piece, partitioned two
+ways: spatially (recursive coordinate bisection, the kd-tree cuts that
+RedistributeDataSet makes) and in file order (the points in random order, cut into
+contiguous chunks, as a reader's pieces are). Then, between barriers, one smoothing
+iteration (k = 25) and a 400^3 decimation; the table gives the slowest rank's time and,
+per rank, the points, the halo points received (mean, max, and the mean against the
+rank's own points), the messages sent (mean, max) and the bytes sent (mean). More
+ranks than cores are fine for the counts; the times are then only indicative.
 """
 import argparse
-import math
-import random
+import os
+import subprocess
+import sys
 import time
 
-from paraview.simple import *  # noqa: F401,F403 (without it pvbatch --mpi hangs at exit)
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
-from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
-
-
-def slab(n, rank, size):
-    """This rank's share of n points: the x-sorted noisy sphere, cut evenly."""
-    rng = random.Random(7)
-    pts = []
-    for _ in range(n):
-        u, v = rng.uniform(-1.0, 1.0), rng.uniform(0.0, 2.0 * math.pi)
-        s = math.sqrt(1.0 - u * u)
-        r = 1.0 + 0.05 * math.sin(6 * v) * s + rng.gauss(0.0, 0.005)
-        pts.append((r * s * math.cos(v), r * s * math.sin(v), r * u))
-    pts.sort()
-    lo, hi = n * rank // size, n * (rank + 1) // size
-    points = vtkPoints()
-    points.SetDataTypeToDouble()
-    points.SetNumberOfPoints(hi - lo)
-    for i, p in enumerate(pts[lo:hi]):
-        points.SetPoint(i, p)
-    cloud = vtkPolyData()
-    cloud.SetPoints(points)
-    return cloud
+def cloud(n):
+    """The benchmark's cloud, the same on every rank: a bumpy sphere with 0.5% noise,
+    in random order."""
+    import numpy as np
+    rng = np.random.default_rng(7)
+    u = rng.uniform(-1.0, 1.0, n)
+    v = rng.uniform(0.0, 2.0 * np.pi, n)
+    s = np.sqrt(1.0 - u * u)
+    r = 1.0 + 0.05 * np.sin(6 * v) * s + rng.normal(0.0, 0.005, n)
+    return np.column_stack((r * s * np.cos(v), r * s * np.sin(v), r * u))
 
 
-def timed(controller, algorithm):
-    controller.Barrier()
-    start = time.perf_counter()
-    algorithm.Update()
-    local = vtkDoubleArray()
-    local.InsertNextValue(time.perf_counter() - start)
-    slowest = vtkDoubleArray()
-    controller.AllReduce(local, slowest, 0)  # vtkCommunicator.MAX_OP
-    return slowest.GetValue(0)
+def bisect(points, ids, parts):
+    """Recursive coordinate bisection of `ids` into `parts` pieces of sizes in
+    proportion, cutting the longest side of each piece's box."""
+    import numpy as np
+    if parts == 1:
+        return [ids]
+    box = points[ids]
+    axis = int(np.argmax(box.max(axis=0) - box.min(axis=0)))
+    order = ids[np.argsort(box[:, axis], kind="stable")]
+    left = parts // 2
+    cut = len(order) * left // parts
+    return bisect(points, order[:cut], left) + bisect(points, order[cut:], parts - left)
+
+
+def piece(points, rank, size, spatial):
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    n = len(points)
+    if spatial:
+        mine = np.sort(bisect(points, np.arange(n), size)[rank])
+    else:
+        mine = np.arange(n * rank // size, n * (rank + 1) // size)
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(np.ascontiguousarray(points[mine]), deep=True))
+    data = vtkPolyData()
+    data.SetPoints(vtk_points)
+    return data
+
+
+def child(args):
+    import paraview.simple  # noqa: F401 (without it pvbatch --mpi hangs at exit)
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkParallelCore import vtkMultiProcessController
+    from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
+    controller = vtkMultiProcessController.GetGlobalController()
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    points = cloud(args.points)
+    for spatial in (True, False):
+        data = piece(points, rank, size, spatial)
+        smooth = vtkRBFKNNSmoothFilter()
+        decimate = vtkGridDecimatePoints()
+        decimate.SetGridResolution(400, 400, 400)
+        for name, f in (("smooth k=25, 1 it.", smooth), ("decimate 400^3", decimate)):
+            f.SetInputData(data)
+            controller.Barrier()
+            start = time.perf_counter()
+            f.Update()
+            seconds = time.perf_counter() - start
+            local = vtkDoubleArray()
+            local.SetNumberOfComponents(5)
+            local.InsertNextTuple((seconds, data.GetNumberOfPoints(), f.GetHaloPointsReceived(),
+                                   f.GetHaloMessagesSent(), f.GetHaloBytesSent()))
+            every = vtkDoubleArray()
+            controller.AllGatherV(local, every)
+            if rank == 0:
+                rows = [every.GetTuple(r) for r in range(size)]
+                mean = [sum(row[c] for row in rows) / size for c in range(5)]
+                peak = [max(row[c] for row in rows) for c in range(5)]
+                own = max(mean[1], 1.0)
+                print(f"| {size} | {'spatial' if spatial else 'file order'} | {name} | "
+                      f"{peak[0]:.2f} s | {mean[1]:.0f} | {mean[2]:.0f} | {peak[2]:.0f} | "
+                      f"{100 * mean[2] / own:.1f}% | {mean[3]:.1f} | {peak[3]:.0f} | "
+                      f"{mean[4] / 2**20:.1f} MiB |", flush=True)
 
 
 def main():
     parser = argparse.ArgumentParser()
+    parser.add_argument("--ranks", default="1,2,4,8,16")
     parser.add_argument("--points", type=int, default=1000000)
+    parser.add_argument("--pvbatch", default="pvbatch")
+    parser.add_argument("--mpiexec", default="mpiexec")
+    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args, _ = parser.parse_known_args()
-    controller = vtkMultiProcessController.GetGlobalController()
-    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
-    cloud = slab(args.points, rank, size)
-    smooth = vtkRBFKNNSmoothFilter()
-    smooth.SetInputData(cloud)
-    decimate = vtkGridDecimatePoints()
-    decimate.SetInputData(cloud)
-    decimate.SetGridResolution(400, 400, 400)
-    seconds = (timed(controller, smooth), timed(controller, decimate))
-    if rank == 0:
-        print(f"{size} rank(s), {args.points} points: smoothing 1 iteration {seconds[0]:.2f} s, "
-              f"decimation 400^3 {seconds[1]:.2f} s", flush=True)
+    if args.child:
+        child(args)
+        return
+    print(f"RBFKNN MPI benchmark: {args.points} points, {os.cpu_count()} cores; "
+          "halo and bytes per rank and filter run; VTK_SMP_MAX_THREADS="
+          f"{os.environ.get('VTK_SMP_MAX_THREADS', 'unset')}\n")
+    print("| ranks | partition | work | slowest rank | points per rank | halo points per "
+          "rank, mean | max | halo / own points | messages per rank, mean | max | "
+          "bytes sent per rank, mean |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    for ranks in (int(r) for r in args.ranks.split(",")):
+        run = subprocess.run(
+            [args.mpiexec, "-n", str(ranks), "--oversubscribe", "--bind-to", "none",
+             args.pvbatch, "--mpi", "--symmetric", os.path.abspath(__file__), "--child",
+             "--points", str(args.points)],
+            env=env, capture_output=True, text=True)
+        rows = [line for line in run.stdout.splitlines() if line.startswith("|")]
+        print("\n".join(rows) if rows else f"| {ranks} | failed: {run.stderr[-300:]} |",
+              flush=True)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    # On success, end normally: sys.exit skips pvbatch's MPI finalize.
+    if main():
+        sys.exit(1)

@@ -108,6 +108,21 @@ if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
   endforeach ()
 endif ()
 
+# The client/server path: pvpython connected to `mpiexec -n 2 pvserver` on loopback.
+find_program(RBFKNN_PVSERVER NAMES pvserver)
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON AND RBFKNN_PVSERVER AND MPIEXEC_EXECUTABLE)
+  add_test(NAME "RBFKNN::PluginPvserver-2ranks"
+    COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPluginMPI.py"
+      --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
+      --pvserver "${MPIEXEC_EXECUTABLE}" "${RBFKNN_PVSERVER}")
+  set_tests_properties("RBFKNN::PluginPvserver-2ranks" PROPERTIES
+    LABELS "RBFKNN;python;mpi;plugin"
+    ENVIRONMENT "PYTHONPATH=${rbfknn_python_path}"
+    RESOURCE_LOCK x_display
+    PROCESSORS 2
+    TIMEOUT 300)
+endif ()
+
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
   foreach (interpreter IN ITEMS PVPYTHON PVBATCH)
     if (RBFKNN_${interpreter})
