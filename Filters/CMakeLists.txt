@@ -7,12 +7,14 @@ set(classes
 
 set(sources
   rbfknnDistributed.cxx
+  rbfknnNormals.cxx
   rbfknnPointCloud.cxx
   rbfknnPointDataReduction.cxx)
 
 set(private_headers
   rbfknnDistributed.h
   rbfknnNeighborhood.h
+  rbfknnNormals.h
   rbfknnPointCloud.h
   rbfknnPointDataReduction.h
   rbfknnSMPScope.h

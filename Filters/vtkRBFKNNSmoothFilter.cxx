@@ -4,13 +4,16 @@
 
 #include "rbfknnDistributed.h"
 #include "rbfknnNeighborhood.h"
+#include "rbfknnNormals.h"
 #include "rbfknnPointCloud.h"
 #include "rbfknnSMPScope.h"
 #include "rbfknnSpiralKernel.h"
 #include "rbfknnTangentFrame.h"
 
 #include "vtkAbstractPointLocator.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -21,9 +24,11 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 vtkStandardNewMacro(vtkRBFKNNSmoothFilter);
@@ -33,6 +38,66 @@ namespace
 using rbfknn::detail::NeighborScratch;
 using rbfknn::detail::NeighborSearch;
 using rbfknn::detail::SpiralKernel;
+
+/// visit(o, neighbors) for the slots o in [begin, end) of a sorted cloud, with
+/// neighbors = NNSearch of slot o; groups of consecutive slots (close in space) share
+/// one locator query.
+template <typename Visit>
+void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkIdType begin,
+  vtkIdType end, NeighborScratch& scratch, Visit&& visit)
+{
+  constexpr vtkIdType group = 8;
+  for (vtkIdType o = begin; o < end; o += group)
+  {
+    const int count = static_cast<int>(std::min(group, end - o));
+    search.FindGroup(sorted + 3 * o, count, scratch,
+      [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+      { visit(o + j, neighbors); });
+  }
+}
+
+/// The points one pass reads, sorted for locality, with a locator and NNSearch on
+/// them. Serial: the cloud itself. Under MPI: this rank's points and the other ranks'
+/// points within the radius of them (the halo), by global id; OwnSlot gives the slot
+/// of each of this rank's points.
+struct PassInput
+{
+  rbfknn::detail::Coordinates HaloXYZ;
+  std::vector<vtkIdType> HaloIds, OwnSlot;
+  const rbfknn::detail::Coordinates* Points = nullptr;
+  vtkIdType Size = 0;
+  rbfknn::detail::SortedCloud Sorted;
+  vtkSmartPointer<vtkAbstractPointLocator> Locator;
+  vtkSmartPointer<vtkPolyData> DataSet;
+  std::unique_ptr<NeighborSearch> Search;
+
+  /// Collective. `globalIds`: the global id of each point of q (MPI only).
+  PassInput(const rbfknn::detail::Distributed& distributed, const rbfknn::detail::Coordinates& q,
+    const vtkIdType* globalIds, double radius, int k, vtkAbstractPointLocator* prototype)
+    : Points(&q)
+  {
+    if (distributed.Active())
+    {
+      distributed.GatherHalo(q, globalIds, radius, this->HaloXYZ, this->HaloIds);
+      const vtkIdType count = static_cast<vtkIdType>(q.size() / 3);
+      this->OwnSlot.resize(count);
+      for (vtkIdType i = 0; i < count; ++i)
+      {
+        this->OwnSlot[i] =
+          std::lower_bound(this->HaloIds.begin(), this->HaloIds.end(), globalIds[i]) -
+          this->HaloIds.begin();
+      }
+      this->Points = &this->HaloXYZ;
+    }
+    this->Size = static_cast<vtkIdType>(this->Points->size() / 3);
+    this->Sorted = rbfknn::detail::SortedCopy(*this->Points);
+    this->Locator = rbfknn::detail::NewLocatorLike(prototype);
+    this->DataSet =
+      this->Size > 0 ? rbfknn::detail::BuildLocator(this->Locator, this->Sorted.XYZ) : nullptr;
+    this->Search.reset(new NeighborSearch(this->Locator, this->Sorted.XYZ.data(),
+      this->Sorted.Order.data(), radius, k, rbfknn::detail::MaxAbsCoordinate(this->Sorted.XYZ)));
+  }
+};
 
 /// One smoothing pass (ALGORITHM.md steps 3-5, and the class header's options) over
 /// n points, threaded.
@@ -68,15 +133,9 @@ public:
   void Run(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    // Groups of consecutive slots are close in space: one locator query each.
-    constexpr vtkIdType group = 8;
-    for (vtkIdType o = begin; o < end; o += group)
-    {
-      const int count = static_cast<int>(std::min(group, end - o));
-      this->Search->FindGroup(this->Sorted + 3 * o, count, scratch.Neighbors,
-        [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
-        { this->Smooth(o + j, neighbors, scratch); });
-    }
+    VisitNeighborhoods(*this->Search, this->Sorted, begin, end, scratch.Neighbors,
+      [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+      { this->Smooth(o, neighbors, scratch); });
   }
 
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
@@ -167,35 +226,9 @@ public:
     // Offsets from x, their mean c and covariance C.
     scratch.Offsets.resize(3 * static_cast<size_t>(kPrime));
     double* d = scratch.Offsets.data();
-    double c[3] = { 0.0, 0.0, 0.0 };
-    for (int j = 0; j < kPrime; ++j)
-    {
-      const double* p = this->Sorted + 3 * neighbors[j].Slot;
-      for (int a = 0; a < 3; ++a)
-      {
-        d[3 * j + a] = p[a] - x[a];
-        c[a] += d[3 * j + a];
-      }
-    }
-    for (double& ca : c)
-    {
-      ca /= kPrime;
-    }
-    double cov[3][3] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
-    for (int j = 0; j < kPrime; ++j)
-    {
-      const double e[3] = { d[3 * j] - c[0], d[3 * j + 1] - c[1], d[3 * j + 2] - c[2] };
-      for (int a = 0; a < 3; ++a)
-      {
-        for (int b = a; b < 3; ++b)
-        {
-          cov[a][b] += e[a] * e[b];
-        }
-      }
-    }
-    cov[1][0] = cov[0][1];
-    cov[2][0] = cov[0][2];
-    cov[2][1] = cov[1][2];
+    double cov[3][3];
+    rbfknn::detail::CenteredCovariance(
+      this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; }, x, d, cov);
     double lambda[3], t1[3], t2[3], n[3];
     if (!rbfknn::detail::TangentFrame(cov, lambda, t1, t2, n))
     {
@@ -250,6 +283,56 @@ private:
   vtkSMPThreadLocal<Scratch> Local;
 };
 
+/// ComputeNormals, threaded: the plane of each point's NNSearch(p_i, k, r) in the
+/// cloud the search was built on (rbfknnNormals.h); with Graph, also each
+/// neighbourhood's point indices for the CONSISTENT orientation.
+class NormalPass
+{
+public:
+  const double* Sorted = nullptr;   // the points in SortedCloud slots
+  const vtkIdType* Order = nullptr; // the point of each slot
+  const NeighborSearch* Search = nullptr;
+  double* Normals = nullptr;   // 3 a point
+  double* Curvature = nullptr; // 1 a point
+  vtkIdType* Graph = nullptr;  // Stride a point, or null
+  int* Degree = nullptr;
+  int Stride = 0;
+
+  struct Scratch
+  {
+    NeighborScratch Neighbors;
+    std::vector<double> Offsets;
+  };
+
+  void Run(vtkIdType begin, vtkIdType end)
+  {
+    Scratch& scratch = this->Local.Local();
+    VisitNeighborhoods(*this->Search, this->Sorted, begin, end, scratch.Neighbors,
+      [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+      {
+        const vtkIdType i = this->Order[o];
+        const int count = static_cast<int>(neighbors.size());
+        scratch.Offsets.resize(3 * static_cast<size_t>(count));
+        double cov[3][3];
+        rbfknn::detail::CenteredCovariance(
+          this->Sorted, count, [&](int j) { return neighbors[j].Slot; }, this->Sorted + 3 * o,
+          scratch.Offsets.data(), cov);
+        rbfknn::detail::PlaneNormal(cov, count, this->Normals + 3 * i, this->Curvature[i]);
+        if (this->Graph)
+        {
+          this->Degree[i] = count;
+          for (int j = 0; j < count; ++j)
+          {
+            this->Graph[i * this->Stride + j] = this->Order[neighbors[j].Slot];
+          }
+        }
+      });
+  }
+
+private:
+  vtkSMPThreadLocal<Scratch> Local;
+};
+
 /// The STATISTICAL rule: d_i > mean(d) + deviations * sd(d), over the entries `own`
 /// lists (all of them when null) summed over all ranks, serially in point order.
 void FlagStatisticalOutliers(const std::vector<double>& meanDistance, double deviations,
@@ -284,7 +367,7 @@ void FlagStatisticalOutliers(const std::vector<double>& meanDistance, double dev
 
 /// Drop the points whose flag is set from the arrays that follow the points.
 void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer& cloud,
-  std::vector<int>& counts, std::vector<unsigned char>& moved)
+  std::vector<int>& counts, std::vector<unsigned char>& moved, std::vector<unsigned char>& flagged)
 {
   if (std::find(drop.begin(), drop.end(), 1) == drop.end())
   {
@@ -303,13 +386,167 @@ void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer
     ids[kept] = ids[i];
     counts[kept] = counts[i];
     moved[kept] = moved[i];
+    flagged[kept] = flagged[i];
     std::copy_n(&q[3 * i], 3, &q[3 * kept]);
     ++kept;
   }
   ids.resize(kept);
   counts.resize(kept);
   moved.resize(kept);
+  flagged.resize(kept);
   q.resize(3 * kept);
+}
+/**
+ * ComputeNormals on the final normalized cloud q: NNSearch(p_i, k, r) on q (with the
+ * halo under MPI), the plane of each neighbourhood into normals (3 a point) and
+ * curvature, then the CONSISTENT orientation when asked (serial runs only). False
+ * when aborted (on any rank).
+ */
+bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distributed& distributed,
+  const rbfknn::detail::Coordinates& q, const vtkIdType* globalIds, double radius, double begin,
+  double span, std::vector<double>& normals, std::vector<double>& curvature)
+{
+  const int k = self->GetNumberOfNeighbors();
+  const PassInput input(distributed, q, globalIds, radius, k, self->GetLocator());
+  const bool consistent = self->GetNormalOrientationMode() == vtkRBFKNNSmoothFilter::CONSISTENT;
+  std::vector<double> all(3 * input.Size), allCurvature(input.Size);
+  std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(k) * input.Size : 0);
+  std::vector<int> degree(consistent ? input.Size : 0);
+  NormalPass work;
+  work.Sorted = input.Sorted.XYZ.data();
+  work.Order = input.Sorted.Order.data();
+  work.Search = input.Search.get();
+  work.Normals = all.data();
+  work.Curvature = allCurvature.data();
+  work.Graph = consistent ? graph.data() : nullptr;
+  work.Degree = degree.data();
+  work.Stride = k;
+  rbfknn::detail::ForWithProgress(
+    self, input.Size, begin, span, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+  if (distributed.Sum(self->GetAbortOutput() ? 1 : 0) > 0)
+  {
+    return false;
+  }
+  if (consistent) // serial: the working set is q itself
+  {
+    rbfknn::detail::OrientConsistently(
+      q.data(), input.Size, graph.data(), k, degree.data(), all.data());
+  }
+  if (!distributed.Active())
+  {
+    normals.swap(all);
+    curvature.swap(allCurvature);
+    return true;
+  }
+  const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
+  normals.resize(3 * n);
+  curvature.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const vtkIdType at = input.OwnSlot[i];
+    std::copy_n(&all[3 * at], 3, &normals[3 * i]);
+    curvature[i] = allCurvature[at];
+  }
+  return true;
+}
+
+/// The output's "Normals" (T like the output points, signed as the orientation mode
+/// says, on the stored values) and "Curvature".
+template <typename T, typename ArrayT>
+void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const std::vector<double>& normals,
+  const std::vector<double>& curvature, const T* points, vtkIdType n, vtkPointData* outPD)
+{
+  vtkNew<ArrayT> normalArray;
+  normalArray->SetName("Normals");
+  normalArray->SetNumberOfComponents(3);
+  normalArray->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> curvatureArray;
+  curvatureArray->SetName("Curvature");
+  curvatureArray->SetNumberOfValues(n);
+  T* out = normalArray->GetPointer(0);
+  float* c = curvatureArray->GetPointer(0);
+  const int mode = self->GetNormalOrientationMode();
+  const double* v = self->GetViewpoint();
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        T* m = out + 3 * i;
+        for (int a = 0; a < 3; ++a)
+        {
+          m[a] = static_cast<T>(normals[3 * i + a]);
+        }
+        c[i] = static_cast<float>(curvature[i]);
+        double facing = 0.0;
+        if (mode == vtkRBFKNNSmoothFilter::VIEWPOINT)
+        {
+          const T* p = points + 3 * i;
+          for (int a = 0; a < 3; ++a)
+          {
+            facing += static_cast<double>(m[a]) * (v[a] - static_cast<double>(p[a]));
+          }
+        }
+        if (facing < 0.0)
+        {
+          m[0] = -m[0];
+          m[1] = -m[1];
+          m[2] = -m[2];
+        }
+        else if (mode == vtkRBFKNNSmoothFilter::NONE ||
+          (mode == vtkRBFKNNSmoothFilter::VIEWPOINT && facing == 0.0))
+        {
+          rbfknn::detail::ApplySignRule(m);
+        }
+      }
+    });
+  outPD->SetNormals(normalArray);
+  outPD->AddArray(curvatureArray);
+}
+
+/// The output's "RBFKNNDisplacement": output minus input position (0 where unmoved).
+template <typename T, typename ArrayT>
+void AddDisplacement(const T* points, vtkPoints* inPoints, const rbfknn::detail::PointBuffer& cloud,
+  const std::vector<unsigned char>& moved, vtkPointData* outPD)
+{
+  const vtkIdType n = cloud.Size();
+  vtkNew<ArrayT> displacement;
+  displacement->SetName("RBFKNNDisplacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  T* out = displacement->GetPointer(0);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      double x[3];
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        inPoints->GetPoint(cloud.InputId(i), x);
+        for (int a = 0; a < 3; ++a)
+        {
+          out[3 * i + a] =
+            moved[i] ? static_cast<T>(static_cast<double>(points[3 * i + a]) - x[a]) : T(0);
+        }
+      }
+    });
+  outPD->AddArray(displacement);
+}
+
+/// The normal arrays and the displacement, for output points of type T.
+template <typename T, typename ArrayT>
+void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints* inPoints,
+  const rbfknn::detail::PointBuffer& cloud, const std::vector<unsigned char>& moved,
+  const std::vector<double>& normals, const std::vector<double>& curvature, vtkPointData* outPD)
+{
+  const T* points = ArrayT::SafeDownCast(outPoints->GetData())->GetPointer(0);
+  if (self->GetComputeNormals())
+  {
+    AddNormalArrays<T, ArrayT>(self, normals, curvature, points, cloud.Size(), outPD);
+  }
+  if (self->GetComputeDisplacement())
+  {
+    AddDisplacement<T, ArrayT>(points, inPoints, cloud, moved, outPD);
+  }
 }
 } // namespace
 
@@ -338,6 +575,20 @@ const char* vtkRBFKNNSmoothFilter::GetOutlierModeAsString()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkRBFKNNSmoothFilter::GetNormalOrientationModeAsString()
+{
+  switch (this->NormalOrientationMode)
+  {
+    case VIEWPOINT:
+      return "Viewpoint";
+    case CONSISTENT:
+      return "Consistent";
+    default:
+      return "None";
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
@@ -350,6 +601,13 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   // collective, so even an empty piece goes through all of them).
   const rbfknn::detail::Distributed distributed(this->GetController(), input->GetNumberOfPoints());
   const bool parallel = distributed.Active();
+  if (parallel && this->ComputeNormals && this->NormalOrientationMode == CONSISTENT)
+  {
+    // Every rank refuses, so no collective call is left waiting.
+    vtkErrorMacro("The CONSISTENT normal orientation needs the whole neighbour graph and "
+                  "runs on one process only; use VIEWPOINT or NONE under MPI.");
+    return 0;
+  }
   const vtkIdType globalN = distributed.Sum(n);
   const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
   if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
@@ -376,11 +634,12 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   // Points that no pass moved (outliers kept, zero iterations, all points equal) are
   // written back from the input, bit for bit.
   std::vector<unsigned char> moved(n, 0);
+  std::vector<unsigned char> flagged(n, 0); // an outlier in some pass
+  std::vector<double> normals, curvature;   // ComputeNormals
   bool aborted = false;
-  // Under MPI, the global ids of this rank's points, and the pass's working set: all
-  // points within the radius of them, sorted by global id.
-  std::vector<vtkIdType> ownIds, ownSlot, haloIds;
-  rbfknn::detail::Coordinates haloXYZ;
+  // Under MPI, the global ids of this rank's points, and the pass's output over its
+  // working set (all points within the radius of them, sorted by global id).
+  std::vector<vtkIdType> ownIds;
   std::vector<double> haloOut;
   std::vector<int> haloCounts;
   auto globalIds = [&]()
@@ -406,6 +665,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 
     const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
     const int passes = std::max(this->NumberOfIterations, 1);
+    const int stages = passes + (this->ComputeNormals ? 1 : 0); // for the progress
     std::vector<unsigned char> outlier;
     std::vector<unsigned char> movedNow;
     std::vector<double> meanDistance;
@@ -420,26 +680,16 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       }
       // Serial: the pass reads the points from a copy sorted for locality and writes
       // the new positions over q. Under MPI it reads the halo and writes haloOut.
-      const rbfknn::detail::Coordinates* points = &q;
+      const PassInput input(
+        distributed, q, parallel ? globalIds() : nullptr, radius, k, this->GetLocator());
+      const std::vector<vtkIdType>& ownSlot = input.OwnSlot;
       if (parallel)
       {
-        distributed.GatherHalo(q, globalIds(), radius, haloXYZ, haloIds);
-        ownSlot.resize(count);
-        for (vtkIdType i = 0; i < count; ++i)
-        {
-          ownSlot[i] =
-            std::lower_bound(haloIds.begin(), haloIds.end(), ownIds[i]) - haloIds.begin();
-        }
-        haloOut.assign(haloXYZ.begin(), haloXYZ.end());
-        haloCounts.assign(haloIds.size(), 0);
-        points = &haloXYZ;
+        haloOut.assign(input.HaloXYZ.begin(), input.HaloXYZ.end());
+        haloCounts.assign(input.HaloIds.size(), 0);
       }
-      const vtkIdType size = static_cast<vtkIdType>(points->size() / 3);
-      rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(*points);
-      auto locator = rbfknn::detail::NewLocatorLike(this->GetLocator());
-      auto dataSet = size > 0 ? rbfknn::detail::BuildLocator(locator, sorted.XYZ) : nullptr;
-      const NeighborSearch search(locator, sorted.XYZ.data(), sorted.Order.data(), radius, k,
-        rbfknn::detail::MaxAbsCoordinate(sorted.XYZ));
+      const vtkIdType size = input.Size;
+      const rbfknn::detail::SortedCloud& sorted = input.Sorted;
       outlier.assign(size, 0);
       movedNow.assign(size, 0);
       // STATISTICAL decides once, on the input: the first pass.
@@ -458,7 +708,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.MovedNow = movedNow.data();
       work.MeanDistance = testStatistical ? meanDistance.data() : nullptr;
       work.CountRule = !statistical;
-      work.Search = &search;
+      work.Search = input.Search.get();
       work.Kernel = &kernel;
       work.OutlierThreshold = this->OutlierThreshold;
       work.TangentPlane = this->MappingMode == TANGENT_PLANE;
@@ -466,8 +716,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.MatrixSide = side;
       work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
       work.Move = this->NumberOfIterations > 0;
-      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / passes,
-        1.0 / passes, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / stages, 1.0 / stages,
+        [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
       // Every rank stops when one does.
       if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
       {
@@ -490,6 +740,10 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
             if (outlier[i])
             {
               std::copy_n(&sorted.XYZ[3 * o], 3, out + 3 * i);
+              if (!parallel)
+              {
+                flagged[i] = 1;
+              }
             }
             else if (movedNow[i] && !parallel)
             {
@@ -507,14 +761,20 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
           std::copy_n(&haloOut[3 * at], 3, &q[3 * i]);
           counts[i] = haloCounts[at];
           ownOutlier[i] = outlier[at];
+          flagged[i] = flagged[i] || outlier[at] ? 1 : 0;
           moved[i] = moved[i] || (movedNow[at] && !outlier[at]) ? 1 : 0;
         }
         outlier.swap(ownOutlier);
       }
       if (work.Move && this->RemoveOutliers)
       {
-        Compact(outlier, cloud, counts, moved);
+        Compact(outlier, cloud, counts, moved, flagged);
       }
+    }
+    if (this->ComputeNormals && !aborted && distributed.Sum(cloud.Size()) > 0)
+    {
+      aborted = !EstimateNormals(this, distributed, q, parallel ? globalIds() : nullptr, radius,
+        static_cast<double>(passes) / stages, 1.0 / stages, normals, curvature);
     }
     // Back to data units.
     const vtkIdType kept = cloud.Size();
@@ -543,6 +803,17 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 
   // Assemble the output: kept points in input order, vertex cells, kept cells.
   const vtkIdType kept = cloud.Size();
+  if (this->ComputeNormals && normals.empty())
+  {
+    // No pass ran (all points equal, or no point): the fallback normal.
+    normals.resize(3 * kept);
+    curvature.assign(kept, 0.0);
+    for (vtkIdType i = 0; i < kept; ++i)
+    {
+      normals[3 * i] = normals[3 * i + 1] = 0.0;
+      normals[3 * i + 2] = 1.0;
+    }
+  }
   vtkNew<vtkPoints> points;
   points->SetDataType(
     rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()));
@@ -603,6 +874,24 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   countArray->SetNumberOfValues(kept);
   std::copy(counts.begin(), counts.begin() + kept, countArray->GetPointer(0));
   outPD->AddArray(countArray);
+  if (points->GetDataType() == VTK_FLOAT)
+  {
+    AddPointArrays<float, vtkFloatArray>(
+      this, points, inPoints, cloud, moved, normals, curvature, outPD);
+  }
+  else
+  {
+    AddPointArrays<double, vtkDoubleArray>(
+      this, points, inPoints, cloud, moved, normals, curvature, outPD);
+  }
+  if (this->ComputeOutlierFlags)
+  {
+    vtkNew<vtkUnsignedCharArray> flags;
+    flags->SetName("RBFKNNOutlier");
+    flags->SetNumberOfValues(kept);
+    std::copy(flagged.begin(), flagged.begin() + kept, flags->GetPointer(0));
+    outPD->AddArray(flags);
+  }
 
   output->GetFieldData()->PassData(input->GetFieldData());
   rbfknn::detail::AddFieldArray(output->GetFieldData(), "RBFKNNRadius", &this->ComputedRadius, 1);
@@ -625,5 +914,11 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MappingMode: " << this->GetMappingModeAsString() << "\n";
   os << indent << "OutlierMode: " << this->GetOutlierModeAsString() << "\n";
   os << indent << "OutlierDeviations: " << this->OutlierDeviations << "\n";
+  os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
+  os << indent << "NormalOrientationMode: " << this->GetNormalOrientationModeAsString() << "\n";
+  os << indent << "Viewpoint: (" << this->Viewpoint[0] << ", " << this->Viewpoint[1] << ", "
+     << this->Viewpoint[2] << ")\n";
+  os << indent << "ComputeDisplacement: " << (this->ComputeDisplacement ? "On" : "Off") << "\n";
+  os << indent << "ComputeOutlierFlags: " << (this->ComputeOutlierFlags ? "On" : "Off") << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
 }

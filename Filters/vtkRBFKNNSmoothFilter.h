@@ -314,6 +314,75 @@ public:
   vtkGetMacro(NumberOfIterations, int);
   ///@}
 
+  ///@{
+  /**
+   * Add the point-data array "Normals" (the active normals; float or double like the
+   * output points) and "Curvature" (float): the unit normal and the surface variation
+   * lambda_3 / (lambda_1 + lambda_2 + lambda_3) of each output point's neighbourhood
+   * in the output cloud (see the class documentation). Default off. With
+   * NumberOfIterations 0 the filter is a normal estimator.
+   */
+  vtkSetMacro(ComputeNormals, bool);
+  vtkGetMacro(ComputeNormals, bool);
+  vtkBooleanMacro(ComputeNormals, bool);
+  ///@}
+
+  /// Values of NormalOrientationMode.
+  enum NormalOrientationModes
+  {
+    NONE = 0,      ///< a local sign rule: the largest-magnitude component positive
+    VIEWPOINT = 1, ///< every normal faces Viewpoint
+    CONSISTENT = 2 ///< neighbours agree (minimum spanning tree), outward per connected part
+  };
+
+  ///@{
+  /**
+   * How the normals are signed (ComputeNormals only; see the class documentation).
+   * NONE (the default): the component of largest magnitude is positive. VIEWPOINT:
+   * n . (Viewpoint - p) >= 0, as for a range scan seen from its scanner. CONSISTENT:
+   * propagated over the neighbour graph so that neighbours agree, each connected part
+   * pointing outward at its point farthest from its centroid; serial runs only.
+   */
+  vtkSetClampMacro(NormalOrientationMode, int, NONE, CONSISTENT);
+  vtkGetMacro(NormalOrientationMode, int);
+  void SetNormalOrientationModeToNone() { this->SetNormalOrientationMode(NONE); }
+  void SetNormalOrientationModeToViewpoint() { this->SetNormalOrientationMode(VIEWPOINT); }
+  void SetNormalOrientationModeToConsistent() { this->SetNormalOrientationMode(CONSISTENT); }
+  const char* GetNormalOrientationModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The point the normals face in the VIEWPOINT orientation mode, in data units (a
+   * range scan's scanner position). Default (0, 0, 0).
+   */
+  vtkSetVector3Macro(Viewpoint, double);
+  vtkGetVector3Macro(Viewpoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Add the point-data array "RBFKNNDisplacement": output position minus input
+   * position, in data units (float or double like the output points; exactly 0 for
+   * points no pass moved). Default off.
+   */
+  vtkSetMacro(ComputeDisplacement, bool);
+  vtkGetMacro(ComputeDisplacement, bool);
+  vtkBooleanMacro(ComputeDisplacement, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Add the point-data array "RBFKNNOutlier" (vtkUnsignedCharArray): 1 for a point
+   * judged an outlier in at least one pass, 0 otherwise. Meant for RemoveOutliers off
+   * (outliers shown or thresholded instead of dropped); with RemoveOutliers on the
+   * outliers are gone and the kept points read 0. Default off.
+   */
+  vtkSetMacro(ComputeOutlierFlags, bool);
+  vtkGetMacro(ComputeOutlierFlags, bool);
+  vtkBooleanMacro(ComputeOutlierFlags, bool);
+  ///@}
+
   /**
    * The search radius of the last execution, in data units (also in the output's
    * field data "RBFKNNRadius"). 0 before the first execution.
@@ -348,6 +417,11 @@ private:
   int MappingMode = DISTANCE;
   int OutlierMode = NEIGHBOR_COUNT;
   double OutlierDeviations = 3.0;
+  bool ComputeNormals = false;
+  int NormalOrientationMode = NONE;
+  double Viewpoint[3] = { 0.0, 0.0, 0.0 };
+  bool ComputeDisplacement = false;
+  bool ComputeOutlierFlags = false;
 
   double ComputedRadius = 0.0;
 };

@@ -14,6 +14,8 @@ set(rbfknn_cxx_tests
   TestRBFKNNSmoothCells
   TestRBFKNNSmoothProgress
   TestRBFKNNSmoothTangentPlane
+  TestRBFKNNSmoothNormals
+  TestRBFKNNSmoothDiagnostics
   TestGridDecimateReference
   TestGridDecimateDegenerate
   TestGridDecimateProperties

@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 // The output does not depend on how neighbours are found: both filters give the same
-// bits with VTK's kd-tree, static, octree and bucket locators, and the decimation's
+// bits with VTK's kd-tree, static, octree and bucket locators (the smoothing's normals,
+// curvature, displacement and outlier flags included), and the decimation's
 // own binning path (no locator set) equals its locator path, point data included.
 #include "vtkGridDecimatePoints.h"
 #include "vtkRBFKNNSmoothFilter.h"
@@ -88,16 +89,31 @@ int TestRBFKNNLocators(int, char*[])
     vtkSmartPointer<vtkOctreePointLocator>::New(), vtkSmartPointer<vtkPointLocator>::New()
   };
 
-  vtkNew<vtkRBFKNNSmoothFilter> smooth;
-  smooth->SetNumberOfIterations(2);
-  const auto smoothDefault = Bits(rbfknn_test::Run(smooth, cloud));
-  for (auto& locator : locators)
+  // The default output, then every new array (each orientation mode).
+  for (int orientation : { -1, 0, 1, 2 })
   {
-    smooth->SetLocator(locator);
-    const bool same = Same(Bits(rbfknn_test::Run(smooth, cloud)), smoothDefault);
-    std::printf(
-      "smoothing with %-22s: %s\n", locator->GetClassName(), same ? "identical" : "DIFFERENT");
-    RBFKNN_CHECK(same);
+    vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetNumberOfIterations(2);
+    if (orientation >= 0)
+    {
+      smooth->SetMappingModeToTangentPlane();
+      smooth->ComputeNormalsOn();
+      smooth->SetNormalOrientationMode(orientation);
+      smooth->SetViewpoint(0.5, 3.0, -1.0);
+      smooth->ComputeDisplacementOn();
+      smooth->ComputeOutlierFlagsOn();
+      smooth->RemoveOutliersOff();
+    }
+    const auto smoothDefault = Bits(rbfknn_test::Run(smooth, cloud));
+    for (auto& locator : locators)
+    {
+      smooth->SetLocator(locator);
+      const bool same = Same(Bits(rbfknn_test::Run(smooth, cloud)), smoothDefault);
+      std::printf("smoothing with %-22s, normals %-10s: %s\n", locator->GetClassName(),
+        orientation >= 0 ? smooth->GetNormalOrientationModeAsString() : "off",
+        same ? "identical" : "DIFFERENT");
+      RBFKNN_CHECK(same);
+    }
   }
 
   for (int resolution : { 1, 7, 40, 200 })

@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Bit-identical output for 1, 2 and 4 threads (in the default modes and with
-// TANGENT_PLANE + STATISTICAL) and for the automatic backend switch;
+// Bit-identical output for 1, 2 and 4 threads (in the default modes, with
+// TANGENT_PLANE + STATISTICAL, and with every new array: CONSISTENT normals,
+// curvature, displacement, outlier flags) and for the automatic backend switch;
 // the switch itself: a parallel backend only where Sequential was not chosen, all
 // cores or VTK_SMP_MAX_THREADS of them.
 #include "vtkRBFKNNSmoothFilter.h"
@@ -22,14 +23,23 @@
 
 namespace
 {
+/// The points, then every point-data array (the counts, and the normals, curvature,
+/// displacement and outlier flags when asked for).
 std::vector<double> Bits(vtkPolyData* out)
 {
   auto* data = vtkDoubleArray::SafeDownCast(out->GetPoints()->GetData());
   std::vector<double> v(data->GetPointer(0), data->GetPointer(0) + 3 * out->GetNumberOfPoints());
-  auto* counts = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("RBFKNNNeighborCount"));
-  for (vtkIdType i = 0; i < counts->GetNumberOfValues(); ++i)
+  vtkPointData* pd = out->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
   {
-    v.push_back(counts->GetValue(i));
+    vtkDataArray* array = pd->GetArray(a);
+    for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      {
+        v.push_back(array->GetComponent(t, c));
+      }
+    }
   }
   return v;
 }
@@ -53,15 +63,22 @@ int TestRBFKNNSmoothThreads(int, char*[])
 
   const bool haveSTDThread = vtkSMPTools::SetBackend("STDThread");
   RBFKNN_CHECK(haveSTDThread);
-  // The paper's modes, then the tangent plane with the statistical outlier test (whose
-  // mean and deviation must not depend on how the points were split among threads).
+  // The normals with the CONSISTENT orientation and the diagnostics (outliers kept),
+  // the tangent plane with the statistical outlier test (whose mean and deviation must
+  // not depend on how the points were split among threads), then the paper's modes.
   std::vector<double> reference;
-  for (bool options : { true, false })
+  for (int config : { 2, 1, 0 })
   {
+    const bool options = config > 0;
     filter->SetMappingMode(
       options ? vtkRBFKNNSmoothFilter::TANGENT_PLANE : vtkRBFKNNSmoothFilter::DISTANCE);
     filter->SetOutlierMode(
-      options ? vtkRBFKNNSmoothFilter::STATISTICAL : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
+      config == 1 ? vtkRBFKNNSmoothFilter::STATISTICAL : vtkRBFKNNSmoothFilter::NEIGHBOR_COUNT);
+    filter->SetComputeNormals(config == 2);
+    filter->SetNormalOrientationModeToConsistent();
+    filter->SetComputeDisplacement(config == 2);
+    filter->SetComputeOutlierFlags(config == 2);
+    filter->SetRemoveOutliers(config != 2);
     reference.clear();
     for (int threads : { 1, 2, 4 })
     {
@@ -69,8 +86,9 @@ int TestRBFKNNSmoothThreads(int, char*[])
       RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr); // chosen: kept
       filter->Modified();
       const auto bits = Bits(rbfknn_test::Run(filter, cloud));
-      std::printf("STDThread, %d thread(s), %s mapping, %s outliers: %zu values\n", threads,
-        filter->GetMappingModeAsString(), filter->GetOutlierModeAsString(), bits.size());
+      std::printf("STDThread, %d thread(s), %s mapping, %s outliers, normals %d: %zu values\n",
+        threads, filter->GetMappingModeAsString(), filter->GetOutlierModeAsString(),
+        filter->GetComputeNormals() ? 1 : 0, bits.size());
       if (reference.empty())
       {
         reference = bits;

@@ -1,0 +1,232 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rbfknnNormals.h"
+
+#include "rbfknnTangentFrame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <tuple>
+#include <vector>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+bool PlaneNormal(const double cov[3][3], int count, double n[3], double& curvature)
+{
+  double lambda[3], t1[3], t2[3];
+  if (count >= 3 && TangentFrame(cov, lambda, t1, t2, n))
+  {
+    const double sum = lambda[0] + lambda[1] + lambda[2];
+    curvature = std::max(0.0, lambda[2]) / sum;
+    return true;
+  }
+  curvature = 0.0;
+  n[0] = 0.0;
+  n[1] = 0.0;
+  n[2] = 1.0;
+  const double trace = cov[0][0] + cov[1][1] + cov[2][2];
+  if (!(trace > 0.0))
+  {
+    return false; // one member, or all at one place
+  }
+  const double q = trace / 3.0;
+  const double spread = (cov[0][0] - q) * (cov[0][0] - q) + (cov[1][1] - q) * (cov[1][1] - q) +
+    (cov[2][2] - q) * (cov[2][2] - q) +
+    2.0 * (cov[0][1] * cov[0][1] + cov[0][2] * cov[0][2] + cov[1][2] * cov[1][2]);
+  if (!(spread > 0.0))
+  {
+    curvature = 1.0 / 3.0; // isotropic: lambda_1 = lambda_2 = lambda_3
+    return false;
+  }
+  // A line (or nearly one): its direction is C's longest row, C ~ lambda_1 d d^T.
+  int row = 0;
+  double best = Dot(cov[0], cov[0]);
+  for (int r = 1; r < 3; ++r)
+  {
+    const double norm = Dot(cov[r], cov[r]);
+    if (norm > best)
+    {
+      row = r;
+      best = norm;
+    }
+  }
+  double d[3];
+  const double inverse = 1.0 / std::sqrt(best);
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = cov[row][a] * inverse;
+  }
+  int least = std::abs(d[0]) <= std::abs(d[1]) ? 0 : 1;
+  least = std::abs(d[2]) < std::abs(d[least]) ? 2 : least;
+  double axis[3] = { 0.0, 0.0, 0.0 };
+  axis[least] = 1.0;
+  double perpendicular[3];
+  Cross(d, axis, perpendicular);
+  const double length = std::sqrt(Dot(perpendicular, perpendicular));
+  if (length > 0.0)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      n[a] = perpendicular[a] / length;
+    }
+  }
+  return false;
+}
+
+namespace
+{
+/// The symmetric neighbour graph in compressed rows, self-loops and repeats dropped.
+struct Adjacency
+{
+  std::vector<vtkIdType> Start, Targets;
+
+  Adjacency(vtkIdType n, const vtkIdType* graph, int stride, const int* degree)
+    : Start(n + 1, 0)
+  {
+    auto forEachEdge = [&](auto&& visit)
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < degree[i]; ++j)
+        {
+          const vtkIdType t = graph[i * stride + j];
+          if (t != i)
+          {
+            visit(i, t);
+          }
+        }
+      }
+    };
+    forEachEdge(
+      [&](vtkIdType a, vtkIdType b)
+      {
+        ++this->Start[a + 1];
+        ++this->Start[b + 1];
+      });
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      this->Start[i + 1] += this->Start[i];
+    }
+    this->Targets.resize(this->Start[n]);
+    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
+    forEachEdge(
+      [&](vtkIdType a, vtkIdType b)
+      {
+        this->Targets[fill[a]++] = b;
+        this->Targets[fill[b]++] = a;
+      });
+  }
+};
+} // namespace
+
+void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
+  const int* degree, double* normals)
+{
+  const Adjacency adjacency(n, graph, stride, degree);
+  auto flip = [&](vtkIdType i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      normals[3 * i + a] = -normals[3 * i + a];
+    }
+  };
+  // Prim's algorithm with a lazy heap of (weight, point, parent), smallest first; an
+  // entry is pushed only when it improves the point's best (weight, parent), which
+  // leaves the tree as the full heap would give it.
+  using Entry = std::tuple<double, vtkIdType, vtkIdType>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  std::vector<double> bestWeight(n, HUGE_VAL);
+  std::vector<vtkIdType> bestParent(n, -1);
+  std::vector<vtkIdType> part(n, -1);
+  std::vector<vtkIdType> members; // the points of the current part, in visiting order
+  for (vtkIdType root = 0; root < n; ++root)
+  {
+    if (part[root] >= 0)
+    {
+      continue;
+    }
+    members.clear();
+    heap.emplace(0.0, root, root);
+    while (!heap.empty())
+    {
+      const vtkIdType i = std::get<1>(heap.top());
+      const vtkIdType parent = std::get<2>(heap.top());
+      heap.pop();
+      if (part[i] >= 0)
+      {
+        continue;
+      }
+      part[i] = root;
+      members.push_back(i);
+      if (parent != i && Dot(normals + 3 * parent, normals + 3 * i) < 0.0)
+      {
+        flip(i);
+      }
+      for (vtkIdType e = adjacency.Start[i]; e < adjacency.Start[i + 1]; ++e)
+      {
+        const vtkIdType t = adjacency.Targets[e];
+        if (part[t] >= 0)
+        {
+          continue;
+        }
+        const double w = 1.0 - std::abs(Dot(normals + 3 * i, normals + 3 * t));
+        if (w < bestWeight[t] || (w == bestWeight[t] && i < bestParent[t]))
+        {
+          bestWeight[t] = w;
+          bestParent[t] = i;
+          heap.emplace(w, t, i);
+        }
+      }
+    }
+    // The part's sign: outward at its point farthest from its centroid (in point order,
+    // ties to the smallest index).
+    std::sort(members.begin(), members.end());
+    double centroid[3] = { 0.0, 0.0, 0.0 };
+    for (const vtkIdType i : members)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        centroid[a] += xyz[3 * i + a];
+      }
+    }
+    for (double& c : centroid)
+    {
+      c /= static_cast<double>(members.size());
+    }
+    vtkIdType farthest = members[0];
+    double farthest2 = -1.0;
+    for (const vtkIdType i : members)
+    {
+      double d[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        d[a] = xyz[3 * i + a] - centroid[a];
+      }
+      const double d2 = Dot(d, d);
+      if (d2 > farthest2)
+      {
+        farthest2 = d2;
+        farthest = i;
+      }
+    }
+    double away[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      away[a] = xyz[3 * farthest + a] - centroid[a];
+    }
+    if (Dot(normals + 3 * farthest, away) < 0.0)
+    {
+      for (const vtkIdType i : members)
+      {
+        flip(i);
+      }
+    }
+  }
+}
+
+} // namespace detail
+} // namespace rbfknn

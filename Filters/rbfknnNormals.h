@@ -1,0 +1,125 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnNormals.h
+ * @brief The normals of vtkRBFKNNSmoothFilter's ComputeNormals: one neighbourhood's
+ * plane (normal and surface variation, with the fallback where the plane is
+ * undefined), the sign rules of NONE and VIEWPOINT, and the CONSISTENT orientation
+ * over the neighbour graph.
+ *
+ * Documentation/Normals.md gives the user-facing account; the class documentation of
+ * vtkRBFKNNSmoothFilter the definitions. In short:
+ * - the plane: C = sum_j (n_j - c)(n_j - c)^T over the neighbourhood (c its mean),
+ *   lambda_1 >= lambda_2 >= lambda_3 its eigenvalues, the normal the eigenvector of
+ *   lambda_3, the curvature lambda_3 / (lambda_1 + lambda_2 + lambda_3);
+ * - undefined plane (the TangentFrame() test: fewer than 3 members, all at one place,
+ *   C a multiple of the identity, or lambda_2 <= 1e-12 lambda_1): members on a line
+ *   get the unit normal d x e / |d x e|, d the line's direction and e the coordinate
+ *   axis least aligned with it; otherwise (one place, isotropic) the normal is
+ *   (0, 0, 1). Curvature 0, or 1/3 for an isotropic neighbourhood;
+ * - NONE: the sign that makes the largest-magnitude component positive (the first
+ *   of equal ones);
+ * - CONSISTENT: a minimum spanning tree of the neighbour graph with the weights
+ *   1 - |n_i . n_j| (Hoppe et al. 1992), grown by Prim's algorithm from the smallest
+ *   index of each connected part, every normal flipped to agree with its parent's;
+ *   then each part's sign chosen so that the normal at its point farthest from the
+ *   part's centroid points away from the centroid.
+ */
+#ifndef rbfknnNormals_h
+#define rbfknnNormals_h
+
+#include "vtkType.h"
+
+#include <cmath>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+/**
+ * The covariance c of `count` points (3 doubles each, read as points + 3 * slot(j)),
+ * taken about their mean, with the offsets from x into d (3 * count doubles). The
+ * same arithmetic for the smoothing and the normals.
+ */
+template <typename SlotOf>
+inline void CenteredCovariance(
+  const double* points, int count, SlotOf&& slotOf, const double x[3], double* d, double cov[3][3])
+{
+  double c[3] = { 0.0, 0.0, 0.0 };
+  for (int j = 0; j < count; ++j)
+  {
+    const double* p = points + 3 * slotOf(j);
+    for (int a = 0; a < 3; ++a)
+    {
+      d[3 * j + a] = p[a] - x[a];
+      c[a] += d[3 * j + a];
+    }
+  }
+  for (double& ca : c)
+  {
+    ca /= count;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      cov[a][b] = 0.0;
+    }
+  }
+  for (int j = 0; j < count; ++j)
+  {
+    const double e[3] = { d[3 * j] - c[0], d[3 * j + 1] - c[1], d[3 * j + 2] - c[2] };
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = a; b < 3; ++b)
+      {
+        cov[a][b] += e[a] * e[b];
+      }
+    }
+  }
+  cov[1][0] = cov[0][1];
+  cov[2][0] = cov[0][2];
+  cov[2][1] = cov[1][2];
+}
+
+/**
+ * The unit normal n and the surface variation of a neighbourhood of `count` members
+ * with covariance `cov` (see the file documentation, fallback included). Returns
+ * false where the plane is undefined and the fallback was used.
+ */
+bool PlaneNormal(const double cov[3][3], int count, double n[3], double& curvature);
+
+/// NONE's sign rule on one normal, in place: the largest |component| positive.
+template <typename T>
+inline void ApplySignRule(T* n)
+{
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    if (std::abs(n[a]) > std::abs(n[axis]))
+    {
+      axis = a;
+    }
+  }
+  if (n[axis] < 0)
+  {
+    n[0] = -n[0];
+    n[1] = -n[1];
+    n[2] = -n[2];
+  }
+}
+
+/**
+ * CONSISTENT orientation of the unit normals `normals` (3 a point, flipped in place)
+ * of the points `xyz` (3 a point), over the graph in which point i is joined to
+ * graph[i * stride + j] for j < degree[i] (and the edges made symmetric). Serial and
+ * deterministic: no step depends on the order of the lists.
+ */
+void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
+  const int* degree, double* normals);
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif
