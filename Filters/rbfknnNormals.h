@@ -19,7 +19,8 @@
  *   (0, 0, 1). Curvature 0, or 1/3 for an isotropic neighbourhood;
  * - NONE: the sign that makes the largest-magnitude component positive (the first
  *   of equal ones);
- * - CONSISTENT: a minimum spanning tree of the neighbour graph with the weights
+ * - CONSISTENT: a minimum spanning tree of the neighbour graph (each point joined to
+ *   the nearest OrientationGraphDegree members of its neighbourhood) with the weights
  *   1 - |n_i . n_j| (Hoppe et al. 1992), grown by Prim's algorithm from the smallest
  *   index of each connected part, every normal flipped to agree with its parent's;
  *   then each part's sign chosen so that the normal at its point farthest from the
@@ -109,6 +110,10 @@ inline void ApplySignRule(T* n)
     n[2] = -n[2];
   }
 }
+
+/// CONSISTENT: the graph joins each point to the first this many members of its
+/// neighbourhood (all of them when k is smaller), the point itself being the first.
+constexpr int OrientationGraphDegree = 10;
 
 /**
  * CONSISTENT orientation of the unit normals `normals` (3 a point, flipped in place)

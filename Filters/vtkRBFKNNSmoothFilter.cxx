@@ -320,8 +320,8 @@ public:
         rbfknn::detail::PlaneNormal(cov, count, this->Normals + 3 * i, this->Curvature[i]);
         if (this->Graph)
         {
-          this->Degree[i] = count;
-          for (int j = 0; j < count; ++j)
+          this->Degree[i] = std::min(count, this->Stride);
+          for (int j = 0; j < this->Degree[i]; ++j)
           {
             this->Graph[i * this->Stride + j] = this->Order[neighbors[j].Slot];
           }
@@ -410,7 +410,10 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
   const PassInput input(distributed, q, globalIds, radius, k, self->GetLocator());
   const bool consistent = self->GetNormalOrientationMode() == vtkRBFKNNSmoothFilter::CONSISTENT;
   std::vector<double> all(3 * input.Size), allCurvature(input.Size);
-  std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(k) * input.Size : 0);
+  // The orientation graph: the first OrientationGraphDegree members of each
+  // neighbourhood (the point itself first); a k-graph costs about k / 10 times more.
+  const int stride = std::min(k, rbfknn::detail::OrientationGraphDegree);
+  std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(stride) * input.Size : 0);
   std::vector<int> degree(consistent ? input.Size : 0);
   NormalPass work;
   work.Sorted = input.Sorted.XYZ.data();
@@ -420,7 +423,7 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
   work.Curvature = allCurvature.data();
   work.Graph = consistent ? graph.data() : nullptr;
   work.Degree = degree.data();
-  work.Stride = k;
+  work.Stride = stride;
   rbfknn::detail::ForWithProgress(
     self, input.Size, begin, span, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
   if (distributed.Sum(self->GetAbortOutput() ? 1 : 0) > 0)
@@ -430,7 +433,7 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
   if (consistent) // serial: the working set is q itself
   {
     rbfknn::detail::OrientConsistently(
-      q.data(), input.Size, graph.data(), k, degree.data(), all.data());
+      q.data(), input.Size, graph.data(), stride, degree.data(), all.data());
   }
   if (!distributed.Active())
   {

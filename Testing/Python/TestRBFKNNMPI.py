@@ -9,7 +9,10 @@ of increasing x), takes an uneven contiguous piece of it (on 3 ranks and more, r
 holds nothing), and runs the filters on its piece with the global controller. The
 pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank 0,
 controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
-iterations in the default modes and with TangentPlane + Statistical; decimation on
+iterations in the default modes and with TangentPlane + Statistical; the normals
+(NONE and VIEWPOINT orientation), curvature, displacement and outlier flags, with
+outliers kept; the CONSISTENT orientation, refused with an error on more than one
+rank (and run on one); decimation on
 10^3 and 40^3 grids, with the grid and the density radius, point data included. A
 composite input with a block on rank 0 only: every rank walks every leaf, so nothing
 hangs, and each block equals its serial result.
@@ -67,10 +70,14 @@ def piece(pts, rank, size):
     return pts[lo:hi]
 
 
-def gather(controller, data):
+WIDTH = {"Value": 1, "Normals": 3, "Curvature": 1, "RBFKNNDisplacement": 3, "RBFKNNOutlier": 1}
+
+
+def gather(controller, data, arrays=("Value",)):
+    rows = sorted_points(data, *arrays)
     local = vtkDoubleArray()
-    local.SetNumberOfComponents(4)
-    for row in sorted_points(data, "Value"):
+    local.SetNumberOfComponents(3 + sum(WIDTH[a] for a in arrays))  # an empty piece has no arrays
+    for row in rows:
         local.InsertNextTuple(row)
     everything = vtkDoubleArray()
     controller.AllGatherV(local, everything)
@@ -84,6 +91,9 @@ def main():
     mine = polydata(piece(pts, rank, size))
     whole = polydata(pts)
     failures = 0
+    diagnostics = ("Value", "Normals", "Curvature", "RBFKNNDisplacement", "RBFKNNOutlier")
+    normals = {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetComputeNormals": 1,
+               "SetComputeDisplacement": 1, "SetComputeOutlierFlags": 1, "SetRemoveOutliers": 0}
     cases = [("smoothing, default modes, 1 iteration", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 1}),
              ("smoothing, default modes, 4 iterations", vtkRBFKNNSmoothFilter,
@@ -93,14 +103,26 @@ def main():
              ("decimation, 10^3", vtkGridDecimatePoints, {"SetGridResolution": (10, 10, 10)}),
              ("decimation, 40^3", vtkGridDecimatePoints, {"SetGridResolution": (40, 40, 40)}),
              ("decimation, 25^3, density radius", vtkGridDecimatePoints,
-              {"SetGridResolution": (25, 25, 25), "SetRadiusMode": 1})]
-    for name, cls, options in cases:
+              {"SetGridResolution": (25, 25, 25), "SetRadiusMode": 1}),
+             ("normals NONE, diagnostics, TangentPlane, 4 iterations", vtkRBFKNNSmoothFilter,
+              dict(normals, SetNormalOrientationMode=0), diagnostics),
+             ("normals VIEWPOINT, diagnostics, Distance, 1 iteration", vtkRBFKNNSmoothFilter,
+              dict(normals, SetNormalOrientationMode=1, SetViewpoint=(0.3, -4.0, 2.0),
+                   SetMappingMode=0, SetNumberOfIterations=1), diagnostics),
+             ("normals NONE, 0 iterations (estimator)", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 0, "SetComputeNormals": 1}, ("Value", "Normals"))]
+    if size == 1:
+        cases.append(("normals CONSISTENT, one rank", vtkRBFKNNSmoothFilter,
+                      dict(normals, SetNormalOrientationMode=2), diagnostics))
+    for case in cases:
+        name, cls, options = case[:3]
+        arrays = case[3] if len(case) > 3 else ("Value",)
         f = cls()
         for setter, value in options.items():
             getattr(f, setter)(*(value if isinstance(value, tuple) else (value,)))
         f.SetInputData(mine)
         f.Update()
-        got = gather(controller, f.GetOutput())
+        got = gather(controller, f.GetOutput(), arrays)
         if rank == 0:
             s = cls()
             s.SetController(None)
@@ -108,7 +130,7 @@ def main():
                 getattr(s, setter)(*(value if isinstance(value, tuple) else (value,)))
             s.SetInputData(whole)
             s.Update()
-            expected = sorted_points(s.GetOutput(), "Value")
+            expected = sorted_points(s.GetOutput(), *arrays)
             diff = max_difference(got, expected)
             radius_ok = abs(f.GetComputedRadius() - s.GetComputedRadius()) <= 1e-12
             ok = diff <= 1e-12 and radius_ok
@@ -116,6 +138,22 @@ def main():
             print(f"{size} rank(s), {name}: {len(got)} points (serial {len(expected)}), "
                   f"max difference {diff:.3g}, radius {f.GetComputedRadius():.6g} "
                   f"(serial {s.GetComputedRadius():.6g}): {'ok' if ok else 'FAILED'}", flush=True)
+    # CONSISTENT needs the whole graph: on several ranks every rank refuses, with an
+    # error and an empty output, and nothing hangs.
+    if size > 1:
+        from vtkmodules.vtkCommonCore import vtkCommand
+        f = vtkRBFKNNSmoothFilter()
+        f.SetComputeNormals(1)
+        f.SetNormalOrientationModeToConsistent()
+        errors = []
+        f.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+        f.SetInputData(mine)
+        f.Update()
+        ok = len(errors) == 1 and f.GetOutput().GetNumberOfPoints() == 0
+        failures += 0 if ok else 1
+        print(f"{size} rank(s), rank {rank}, CONSISTENT refused: {len(errors)} error(s), "
+              f"{f.GetOutput().GetNumberOfPoints()} points: {'ok' if ok else 'FAILED'}",
+              flush=True)
     # A composite input whose second block exists on rank 0 only: every rank walks
     # every leaf (collective calls meet, no hang); block 0 is the distributed cloud,
     # block 1 the cloud of rank 0's piece alone.

@@ -4,10 +4,10 @@
 
 
 def sorted_points(data, *arrays):
-    """The points of `data`, each followed by its values of the named point arrays,
-    sorted."""
+    """The points of `data`, each followed by its values (all components) of the named
+    point arrays, sorted."""
     columns = [data.GetPointData().GetArray(name) for name in arrays]
-    return sorted(data.GetPoint(i) + tuple(c.GetValue(i) for c in columns)
+    return sorted(data.GetPoint(i) + tuple(v for c in columns for v in c.GetTuple(i))
                   for i in range(data.GetNumberOfPoints()))
 
 
