@@ -8,7 +8,7 @@
 INPUT: .ply, .vtp, .vtk (legacy), .xyz (whitespace-separated x y z [more columns]),
 .csv (a header naming x, y and z columns; other numeric columns become point arrays),
 or .pts (Leica). OUTPUT: .ply (binary) or .vtp (XML Binary inline mode, which
-Debian 12's VTK reads back). With both --smooth and --decimate the cloud is smoothed,
+Debian 12's VTK reads back; .ply keeps the normals of --normals). With both --smooth and --decimate the cloud is smoothed,
 then decimated; with neither, --smooth is assumed. Every filter property is an
 option (see --help). Also runs with pvpython or /usr/bin/python3 when the `rbfknn`
 package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to
@@ -245,6 +245,7 @@ def run(algorithm, data, label):
 
 
 PRECISION = {"single": 0, "double": 1, "input": 2}
+ORIENTATION = {"none": 0, "viewpoint": 1, "consistent": 2}
 
 
 def build_parser():
@@ -282,6 +283,21 @@ def build_parser():
                    help="OutlierDeviations, --outliers statistical (3)")
     s.add_argument("--keep-outliers", action="store_true",
                    help="RemoveOutliers off: pass outliers through unmoved")
+    s.add_argument("--normals", action="store_true",
+                   help="ComputeNormals: add Normals and Curvature (with --iterations 0, only "
+                        "estimate normals)")
+    s.add_argument("--orientation", choices=ORIENTATION, default="none",
+                   help="NormalOrientationMode, with --normals: none (largest component "
+                        "positive), viewpoint (facing --viewpoint), consistent (neighbours "
+                        "agree, outward; one process only) (none)")
+    s.add_argument("--viewpoint", type=float, nargs=3, default=(0.0, 0.0, 0.0),
+                   metavar=("X", "Y", "Z"),
+                   help="Viewpoint, with --orientation viewpoint: the scanner position (0 0 0)")
+    s.add_argument("--displacement", action="store_true",
+                   help="ComputeDisplacement: add RBFKNNDisplacement (output - input position)")
+    s.add_argument("--outlier-flags", action="store_true",
+                   help="ComputeOutlierFlags: add RBFKNNOutlier (1 for outliers; with "
+                        "--keep-outliers)")
     d = parser.add_argument_group("decimation (vtkGridDecimatePoints)")
     d.add_argument("--grid", type=int, nargs=3, default=(50, 50, 50), metavar=("U", "V", "W"),
                    help="GridResolution (50 50 50)")
@@ -304,6 +320,8 @@ def main(argv=None):
     for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
         if os.path.splitext(path)[1].lower() not in (".ply", ".vtp"):
             fail(2, f"{path}: unknown output format (use .ply or .vtp)")
+    if (args.orientation != "none" or tuple(args.viewpoint) != (0.0, 0.0, 0.0)) and not args.normals:
+        fail(2, "--orientation and --viewpoint need --normals")
     data = read_cloud(args.input)
     rbfknn = import_filters()
     if data.GetNumberOfPoints() == 0:
@@ -313,6 +331,8 @@ def main(argv=None):
         lambda *a, **k: None)
     say(f"read      {args.input}: {data.GetNumberOfPoints()} points" +
         (f", {controller.GetNumberOfProcesses()} MPI ranks" if controller else ""))
+    if controller and args.normals and args.orientation == "consistent":
+        fail(2, "--orientation consistent needs the whole cloud: run it on one process")
     if controller:
         data = share(data, controller)
 
@@ -347,13 +367,20 @@ def main(argv=None):
         f.SetOutlierDeviations(args.outlier_deviations)
         f.SetRemoveOutliers(not args.keep_outliers)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
+        f.SetComputeNormals(args.normals)
+        f.SetNormalOrientationMode(ORIENTATION[args.orientation])
+        f.SetViewpoint(*args.viewpoint)
+        f.SetComputeDisplacement(args.displacement)
+        f.SetComputeOutlierFlags(args.outlier_flags)
         count = total(data.GetNumberOfPoints())
         data, seconds = run(f, data, "smoothing")
         kept = total(data.GetNumberOfPoints())
         say(f"smoothed  {kept} points ({count - kept} "
             f"outliers removed), {args.iterations} iteration(s), "
             f"{f.GetMappingModeAsString()} mapping, {f.GetOutlierModeAsString()} outliers, radius "
-            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms" +
+            (f", normals ({f.GetNormalOrientationModeAsString()} orientation)"
+             if args.normals else ""))
         if args.save_smoothed:
             write(data, args.save_smoothed)
     if args.decimate:

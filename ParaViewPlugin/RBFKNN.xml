@@ -24,7 +24,8 @@ The labels are the paraview.simple names: keep them stable.
         near the cloud's centre. Points with too few neighbours (or, in the Statistical
         outlier mode, too far from them) are outliers. Any point set is accepted; the output is a
         polygonal point cloud (one vertex per point) with the point data carried, the
-        array RBFKNNNeighborCount, and the radius in the field data RBFKNNRadius.
+        array RBFKNNNeighborCount, and the radius in the field data RBFKNNRadius; on
+        request also Normals and Curvature, RBFKNNDisplacement and RBFKNNOutlier.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -92,6 +93,53 @@ The labels are the paraview.simple names: keep them stable.
             property="OutlierMode" value="1" />
         </Hints>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="ComputeNormals" command="SetComputeNormals"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Add the point arrays Normals (the active normals: shade the cloud with them, or pass them to meshing) and Curvature (the surface variation lambda_3 / (lambda_1 + lambda_2 + lambda_3), 0 on flat parts, up to 1/3; threshold it to find edges and noise): the plane of each output point's k nearest output points within the radius. With NumberOfIterations 0 the filter only estimates normals.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NormalOrientationMode" command="SetNormalOrientationMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="Viewpoint" />
+          <Entry value="2" text="Consistent" />
+        </EnumerationDomain>
+        <Documentation>How the normals are signed. None: each on its own (its largest component positive), so neighbours may disagree. Viewpoint: every normal faces the Viewpoint, e.g. the scanner of a range scan. Consistent: propagated over the neighbour graph so that neighbours agree, each connected part pointing outward (closed surfaces); one process only.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="ComputeNormals" value="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="Viewpoint" command="SetViewpoint"
+        number_of_elements="3" default_values="0.0 0.0 0.0">
+        <Documentation>Viewpoint orientation: the point every normal faces, in data units (a range scan's scanner position).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="and">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="ComputeNormals" value="1" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="NormalOrientationMode" value="1" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ComputeDisplacement" command="SetComputeDisplacement"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Add the point array RBFKNNDisplacement, the vector from each point's input position to its output position (data units), to see how far the smoothing moved it.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ComputeOutlierFlags" command="SetComputeOutlierFlags"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Add the point array RBFKNNOutlier, 1 for the points judged outliers and 0 for the others. With RemoveOutliers off, colour or threshold by it instead of losing the outliers.</Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="KernelSize" command="SetKernelSize"
         number_of_elements="1" default_values="5" panel_visibility="advanced">

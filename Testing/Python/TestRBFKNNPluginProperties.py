@@ -115,7 +115,31 @@ def main():
         "NumberOfNeighbors": 16, "NumberOfIterations": 3, "RemoveOutliers": 0,
         "OutlierThreshold": 5, "KernelSize": 3, "SigmaScale": 0.75, "Radius": 0.05,
         "InitialRadius": 0.01, "RadiusStep": 0.2, "OutputPointsPrecision": "Double",
-        "MappingMode": "Tangent Plane", "OutlierMode": "Statistical", "OutlierDeviations": 2.5})
+        "MappingMode": "Tangent Plane", "OutlierMode": "Statistical", "OutlierDeviations": 2.5,
+        "ComputeNormals": 1, "NormalOrientationMode": "Consistent", "Viewpoint": [1.0, -2.0, 3.5],
+        "ComputeDisplacement": 1, "ComputeOutlierFlags": 1})
+    # The orientation shows with the normals only, the viewpoint for its mode only.
+    hints = smooth.SMProxy.GetProperty("NormalOrientationMode").GetHints()
+    decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+    check(decorator is not None and decorator.GetAttribute("property") == "ComputeNormals" and
+          decorator.GetAttribute("value") == "1", "NormalOrientationMode: shown with ComputeNormals")
+    hints = smooth.SMProxy.GetProperty("Viewpoint").GetHints()
+    composite = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+    expression = composite.FindNestedElementByName("Expression") if composite else None
+    gates = set()
+    for i in range(expression.GetNumberOfNestedElements() if expression else 0):
+        element = expression.GetNestedElement(i)
+        gates.add((element.GetAttribute("property"), element.GetAttribute("value")))
+    check(composite is not None and composite.GetAttribute("type") == "CompositeDecorator" and
+          expression.GetAttribute("type") == "and" and
+          gates == {("ComputeNormals", "1"), ("NormalOrientationMode", "1")},
+          f"Viewpoint: shown with ComputeNormals and Viewpoint orientation only ({gates})")
+    # The enumeration's values are the C++ constants.
+    domain = smooth.SMProxy.GetProperty("NormalOrientationMode").FindDomain("vtkSMEnumerationDomain")
+    entries = {domain.GetEntryText(i): domain.GetEntryValue(i) for i in range(domain.GetNumberOfEntries())}
+    check(entries == {"None": vtkRBFKNNSmoothFilter.NONE, "Viewpoint": vtkRBFKNNSmoothFilter.VIEWPOINT,
+                      "Consistent": vtkRBFKNNSmoothFilter.CONSISTENT},
+          f"NormalOrientationMode entries {entries}")
     # The outlier parameters show only for their own mode.
     for name, mode in (("OutlierThreshold", "0"), ("OutlierDeviations", "1")):
         hints = smooth.SMProxy.GetProperty(name).GetHints()
@@ -145,6 +169,18 @@ def main():
     d.SetGridResolution(30, 30, 30)
     d.Update()
     check((points_of(s.GetOutput()) == points_of(via_smooth)).all(), "smoothing equals the class")
+    smooth.ComputeNormals = 1
+    smooth.NormalOrientationMode = "Viewpoint"
+    smooth.Viewpoint = [0.0, 0.0, 5.0]
+    with_normals = servermanager.Fetch(smooth)
+    s.ComputeNormalsOn()
+    s.SetNormalOrientationModeToViewpoint()
+    s.SetViewpoint(0.0, 0.0, 5.0)
+    s.Update()
+    check((vtk_to_numpy(s.GetOutput().GetPointData().GetNormals()) ==
+           vtk_to_numpy(with_normals.GetPointData().GetNormals())).all(),
+          "normals through the proxy equal the class's")
+    smooth.ComputeNormals = 0
     check((points_of(d.GetOutput()) == points_of(via_proxy)).all(), "decimation equals the class")
     smooth.UpdatePropertyInformation()
     check(abs(smooth.ComputedRadius - s.GetComputedRadius()) < 1e-15, "ComputedRadius information")

@@ -83,7 +83,9 @@ def main():
         "RadiusStep": 0.1, "Radius": 0.0, "OutlierThreshold": 3, "RemoveOutliers": True,
         "NumberOfIterations": 1, "OutputPointsPrecision": 2, "MappingMode": 0,
         "OutlierMode": 0, "OutlierDeviations": 3.0, "MappingModeAsString": "Distance",
-        "OutlierModeAsString": "NeighborCount",
+        "OutlierModeAsString": "NeighborCount", "ComputeNormals": False,
+        "NormalOrientationMode": 0, "NormalOrientationModeAsString": "None",
+        "Viewpoint": (0.0, 0.0, 0.0), "ComputeDisplacement": False, "ComputeOutlierFlags": False,
     }
     for name, value in defaults.items():
         got = getattr(f, "Get" + name)()
@@ -124,6 +126,32 @@ def main():
           all(max(abs(c) for c in kept.GetPoint(i)) < 2 for i in range(kept.GetNumberOfPoints())),
           "Statistical removes the isolated point")
 
+    # Normals, oriented outward, and the diagnostics.
+    n = vtkRBFKNNSmoothFilter()
+    n.ComputeNormalsOn()
+    n.SetNormalOrientationModeToConsistent()
+    n.ComputeDisplacementOn()
+    n.ComputeOutlierFlagsOn()
+    n.RemoveOutliersOff()
+    n.SetInputData(cloud)
+    n.Update()
+    pd = n.GetOutput().GetPointData()
+    normals = pd.GetNormals()
+    check(normals is not None and normals.GetName() == "Normals" and
+          pd.GetArray("Curvature") is not None, "Normals (active) and Curvature")
+    outward = sum(1 for i in range(2000)
+                  if sum(a * b for a, b in zip(normals.GetTuple3(i), cloud.GetPoint(i))) > 0)
+    check(outward == 2000, f"CONSISTENT: {outward} of 2000 sphere normals outward")
+    flags = pd.GetArray("RBFKNNOutlier")
+    check(flags.GetValue(2000) == 1 and sum(flags.GetValue(i) for i in range(2000)) == 0,
+          "RBFKNNOutlier flags the isolated point only")
+    check(pd.GetArray("RBFKNNDisplacement").GetTuple3(2000) == (0.0, 0.0, 0.0),
+          "RBFKNNDisplacement: the kept outlier did not move")
+    for mode, helper in ((0, "None"), (1, "Viewpoint"), (2, "Consistent")):
+        getattr(n, "SetNormalOrientationModeTo" + helper)()
+        check(n.GetNormalOrientationMode() == mode and n.GetNormalOrientationModeAsString() == helper,
+              f"orientation helper {helper}")
+
     d = vtkGridDecimatePoints()
     check(d.GetGridResolution() == (50, 50, 50), "GridResolution default")
     for name, value in {"NumberOfNeighbors": 25, "Radius": 0.0, "MinimumSupport": 1,
@@ -154,14 +182,23 @@ def main():
         g.SetGridResolution(200, 200, 200)
         return g
 
+    def normal_estimator():
+        s = vtkRBFKNNSmoothFilter()
+        s.SetNumberOfIterations(1)
+        s.ComputeNormalsOn()
+        s.SetNormalOrientationModeToConsistent()
+        return s
+
     smooth_events = check_progress(smoother, big, 60000)
+    normal_events = check_progress(normal_estimator, big, 60000)
     decimator_probe = decimator()
     decimator_probe.SetInputData(big)
     decimator_probe.Update()
     decimate_events = check_progress(decimator, big, decimator_probe.GetOutput().GetNumberOfPoints())
-    print(f"progress observers: {smooth_events} and {decimate_events} events inside (0, 1), "
-          "all on the calling thread; abort and rerun work")
-    print("3 passed, 0 failed")
+    print(f"progress observers: {smooth_events}, {normal_events} (with normals) and "
+          f"{decimate_events} events inside (0, 1), all on the calling thread; abort and rerun "
+          "work")
+    print("4 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
 """The pvbatch command-line tool Examples/rbfknn_tool.py, run as a user would:
-on a PLY written here (smooth, decimate, both), on XYZ and CSV text files, with
+on a PLY written here (smooth, decimate, both; normals in each orientation mode, the
+diagnostics), on XYZ and CSV text files, with
 --help, on a missing file, on files with no points, and with a bad output format;
 with --mpiexec, also on 3 MPI ranks, whose files must equal the serial ones.
 
@@ -108,6 +109,51 @@ def main():
     check(code == 0 and 0 < count_points(both) < 3000 and count_points(middle) == 3000,
           "smooth then decimate a PLY into PLY, saving the smoothed cloud")
 
+    def read(path):
+        reader = vtkPLYReader() if path.endswith(".ply") else vtkXMLPolyDataReader()
+        reader.SetFileName(path)
+        reader.Update()
+        return reader.GetOutput()
+
+    def facing(data, eye):
+        """The fraction of normals n with n . (eye - p) >= 0 (eye None: n . p > 0)."""
+        normals = data.GetPointData().GetNormals()
+        good = 0
+        for i in range(data.GetNumberOfPoints()):
+            n, p = normals.GetTuple3(i), data.GetPoint(i)
+            d = [e - c for e, c in zip(eye, p)] if eye else [-c for c in p]
+            dot = sum(a * b for a, b in zip(n, d))
+            good += 1 if (dot >= 0 if eye else dot < 0) else 0
+        return good / max(data.GetNumberOfPoints(), 1)
+
+    estimated = os.path.join(args.temp, "normals.vtp")
+    code, out = tool(ply, estimated, "--iterations", "0", "--normals", "--orientation",
+                     "viewpoint", "--viewpoint", "0", "0", "5")
+    data = read(estimated)
+    check(code == 0 and "normals (Viewpoint orientation)" in out and
+          data.GetPointData().GetArray("Curvature") is not None and
+          facing(data, (0.0, 0.0, 5.0)) == 1.0 and
+          sorted_points(estimated) == sorted_points(ply),
+          f"--iterations 0 --normals --orientation viewpoint: unmoved, all facing ({out.strip()})")
+
+    outward = os.path.join(args.temp, "outward.ply")
+    code, out = tool(ply, outward, "--iterations", "2", "--mapping", "tangent-plane",
+                     "--normals", "--orientation", "consistent")
+    check(code == 0 and read(outward).GetPointData().GetNormals() is not None and
+          facing(read(outward), None) == 1.0,
+          f"--normals --orientation consistent into PLY: every normal outward ({out.strip()})")
+
+    diagnostics = os.path.join(args.temp, "diagnostics.vtp")
+    code, out = tool(ply, diagnostics, "--keep-outliers", "--displacement", "--outlier-flags")
+    data = read(diagnostics)
+    check(code == 0 and data.GetPointData().GetArray("RBFKNNDisplacement") is not None and
+          data.GetPointData().GetArray("RBFKNNOutlier") is not None and
+          data.GetPointData().GetNormals() is None and data.GetNumberOfPoints() == 3000,
+          "--displacement --outlier-flags --keep-outliers")
+
+    code, out = tool(ply, os.path.join(args.temp, "x.vtp"), "--orientation", "consistent")
+    check(code == 2 and "need --normals" in out, f"--orientation without --normals: exit 2")
+
     xyz = os.path.join(args.temp, "sphere.xyz")
     with open(xyz, "w", encoding="utf-8") as handle:
         handle.write("# x y z intensity\n")
@@ -145,9 +191,17 @@ def main():
     code, out = tool(ply, os.path.join(args.temp, "x.stl"))
     check(code == 2 and "unknown output format" in out, "an unknown output format: exit 2")
 
-    checks = 10
+    checks = 14
     if args.mpiexec:
-        checks += 1
+        checks += 2
+        run = subprocess.run(
+            [args.mpiexec, "-n", "2", "--oversubscribe", args.pvbatch, "--mpi", "--symmetric",
+             args.tool, ply, os.path.join(args.temp, "x.vtp"), "--normals", "--orientation",
+             "consistent"],
+            capture_output=True, text=True, timeout=300,
+            env=dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1"))
+        check(run.returncode != 0 and "one process" in run.stdout + run.stderr,
+              "--orientation consistent on 2 MPI ranks: a usage error")
         parallel = os.path.join(args.temp, "both-mpi.ply")
         parallel_middle = os.path.join(args.temp, "middle-mpi.vtp")
         run = subprocess.run(
