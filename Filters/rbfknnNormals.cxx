@@ -124,73 +124,96 @@ struct Adjacency
 } // namespace
 
 void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
-  const int* degree, double* normals)
+  const int* degree, const vtkIdType* ids, double* normals)
 {
   const Adjacency adjacency(n, graph, stride, degree);
-  auto flip = [&](vtkIdType i)
+  auto id = [ids](vtkIdType v) { return ids ? ids[v] : v; };
+  auto flip = [&](vtkIdType v)
   {
     for (int a = 0; a < 3; ++a)
     {
-      normals[3 * i + a] = -normals[3 * i + a];
+      normals[3 * v + a] = -normals[3 * v + a];
     }
   };
-  // Prim's algorithm with a lazy heap of (weight, point, parent), smallest first; an
-  // entry is pushed only when it improves the point's best (weight, parent), which
-  // leaves the tree as the full heap would give it.
-  using Entry = std::tuple<double, vtkIdType, vtkIdType>;
+  // The vertices by increasing point id: the roots are taken in this order.
+  std::vector<vtkIdType> byId(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    byId[v] = v;
+  }
+  if (ids)
+  {
+    std::sort(
+      byId.begin(), byId.end(), [ids](vtkIdType a, vtkIdType b) { return ids[a] < ids[b]; });
+  }
+  // Prim's algorithm with a lazy heap of (weight, point id, parent id), smallest first;
+  // an entry is pushed only when it improves the vertex's best (weight, parent id),
+  // which leaves the tree as the full heap would give it.
+  struct Entry
+  {
+    double Weight;
+    vtkIdType Id, ParentId, Vertex, Parent;
+    bool operator>(const Entry& other) const
+    {
+      return std::tie(this->Weight, this->Id, this->ParentId) >
+        std::tie(other.Weight, other.Id, other.ParentId);
+    }
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
   std::vector<double> bestWeight(n, HUGE_VAL);
-  std::vector<vtkIdType> bestParent(n, -1);
-  std::vector<vtkIdType> part(n, -1);
-  std::vector<vtkIdType> members; // the points of the current part, in visiting order
-  for (vtkIdType root = 0; root < n; ++root)
+  std::vector<vtkIdType> bestParent(n, -1); // the id of the best parent so far
+  std::vector<unsigned char> visited(n, 0);
+  std::vector<vtkIdType> members; // the vertices of the current part
+  for (const vtkIdType root : byId)
   {
-    if (part[root] >= 0)
+    if (visited[root])
     {
       continue;
     }
     members.clear();
-    heap.emplace(0.0, root, root);
+    heap.push(Entry{ 0.0, id(root), id(root), root, root });
     while (!heap.empty())
     {
-      const vtkIdType i = std::get<1>(heap.top());
-      const vtkIdType parent = std::get<2>(heap.top());
+      const Entry top = heap.top();
       heap.pop();
-      if (part[i] >= 0)
+      const vtkIdType v = top.Vertex;
+      if (visited[v])
       {
         continue;
       }
-      part[i] = root;
-      members.push_back(i);
-      if (parent != i && Dot(normals + 3 * parent, normals + 3 * i) < 0.0)
+      visited[v] = 1;
+      members.push_back(v);
+      if (top.Parent != v && Dot(normals + 3 * top.Parent, normals + 3 * v) < 0.0)
       {
-        flip(i);
+        flip(v);
       }
-      for (vtkIdType e = adjacency.Start[i]; e < adjacency.Start[i + 1]; ++e)
+      const vtkIdType vId = id(v);
+      for (vtkIdType e = adjacency.Start[v]; e < adjacency.Start[v + 1]; ++e)
       {
         const vtkIdType t = adjacency.Targets[e];
-        if (part[t] >= 0)
+        if (visited[t])
         {
           continue;
         }
-        const double w = 1.0 - std::abs(Dot(normals + 3 * i, normals + 3 * t));
-        if (w < bestWeight[t] || (w == bestWeight[t] && i < bestParent[t]))
+        const double w = 1.0 - std::abs(Dot(normals + 3 * v, normals + 3 * t));
+        if (w < bestWeight[t] || (w == bestWeight[t] && vId < bestParent[t]))
         {
           bestWeight[t] = w;
-          bestParent[t] = i;
-          heap.emplace(w, t, i);
+          bestParent[t] = vId;
+          heap.push(Entry{ w, id(t), vId, t, v });
         }
       }
     }
-    // The part's sign: outward at its point farthest from its centroid (in point order,
-    // ties to the smallest index).
-    std::sort(members.begin(), members.end());
+    // The part's sign: outward at its point farthest from its centroid (summed in point
+    // id order, ties to the smallest id).
+    std::sort(
+      members.begin(), members.end(), [&](vtkIdType a, vtkIdType b) { return id(a) < id(b); });
     double centroid[3] = { 0.0, 0.0, 0.0 };
-    for (const vtkIdType i : members)
+    for (const vtkIdType v : members)
     {
       for (int a = 0; a < 3; ++a)
       {
-        centroid[a] += xyz[3 * i + a];
+        centroid[a] += xyz[3 * v + a];
       }
     }
     for (double& c : centroid)
@@ -199,18 +222,18 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
     }
     vtkIdType farthest = members[0];
     double farthest2 = -1.0;
-    for (const vtkIdType i : members)
+    for (const vtkIdType v : members)
     {
       double d[3];
       for (int a = 0; a < 3; ++a)
       {
-        d[a] = xyz[3 * i + a] - centroid[a];
+        d[a] = xyz[3 * v + a] - centroid[a];
       }
       const double d2 = Dot(d, d);
       if (d2 > farthest2)
       {
         farthest2 = d2;
-        farthest = i;
+        farthest = v;
       }
     }
     double away[3];
@@ -220,9 +243,9 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
     }
     if (Dot(normals + 3 * farthest, away) < 0.0)
     {
-      for (const vtkIdType i : members)
+      for (const vtkIdType v : members)
       {
-        flip(i);
+        flip(v);
       }
     }
   }

@@ -116,13 +116,15 @@ inline void ApplySignRule(T* n)
 constexpr int OrientationGraphDegree = 10;
 
 /**
- * CONSISTENT orientation of the unit normals `normals` (3 a point, flipped in place)
- * of the points `xyz` (3 a point), over the graph in which point i is joined to
- * graph[i * stride + j] for j < degree[i] (and the edges made symmetric). Serial and
- * deterministic: no step depends on the order of the lists.
+ * CONSISTENT orientation of the unit normals `normals` (3 a vertex, flipped in place)
+ * of the points `xyz` (3 a vertex), over the graph in which vertex v is joined to
+ * graph[v * stride + j] for j < degree[v] (and the edges made symmetric). `ids` gives
+ * each vertex's point id (null: the vertex itself), which alone breaks ties and picks
+ * the roots, so vertices may be stored in any order (a spatial one is faster) with the
+ * same result. Serial and deterministic: no step depends on the order of the lists.
  */
 void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
-  const int* degree, double* normals);
+  const int* degree, const vtkIdType* ids, double* normals);
 
 } // namespace detail
 } // namespace rbfknn

@@ -294,7 +294,7 @@ public:
   const NeighborSearch* Search = nullptr;
   double* Normals = nullptr;   // 3 a point
   double* Curvature = nullptr; // 1 a point
-  vtkIdType* Graph = nullptr;  // Stride a point, or null
+  vtkIdType* Graph = nullptr;  // Stride a slot (neighbour slots), or null
   int* Degree = nullptr;
   int Stride = 0;
 
@@ -318,12 +318,12 @@ public:
           this->Sorted, count, [&](int j) { return neighbors[j].Slot; }, this->Sorted + 3 * o,
           scratch.Offsets.data(), cov);
         rbfknn::detail::PlaneNormal(cov, count, this->Normals + 3 * i, this->Curvature[i]);
-        if (this->Graph)
+        if (this->Graph) // by slot: Prim's walk then reads nearby memory
         {
-          this->Degree[i] = std::min(count, this->Stride);
-          for (int j = 0; j < this->Degree[i]; ++j)
+          this->Degree[o] = std::min(count, this->Stride);
+          for (int j = 0; j < this->Degree[o]; ++j)
           {
-            this->Graph[i * this->Stride + j] = this->Order[neighbors[j].Slot];
+            this->Graph[o * this->Stride + j] = neighbors[j].Slot;
           }
         }
       });
@@ -432,8 +432,27 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
   }
   if (consistent) // serial: the working set is q itself
   {
-    rbfknn::detail::OrientConsistently(
-      q.data(), input.Size, graph.data(), stride, degree.data(), all.data());
+    // In slot (spatial) order, with the point ids breaking the ties.
+    const vtkIdType* order = input.Sorted.Order.data();
+    std::vector<double> bySlot(3 * input.Size);
+    vtkSMPTools::For(0, input.Size,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType o = b; o < e; ++o)
+        {
+          std::copy_n(&all[3 * order[o]], 3, &bySlot[3 * o]);
+        }
+      });
+    rbfknn::detail::OrientConsistently(input.Sorted.XYZ.data(), input.Size, graph.data(), stride,
+      degree.data(), order, bySlot.data());
+    vtkSMPTools::For(0, input.Size,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType o = b; o < e; ++o)
+        {
+          std::copy_n(&bySlot[3 * o], 3, &all[3 * order[o]]);
+        }
+      });
   }
   if (!distributed.Active())
   {

@@ -34,7 +34,7 @@ add_custom_target(benchmark
 add_executable(RBFKNNQuality RBFKNNQuality.cxx)
 target_link_libraries(RBFKNNQuality PRIVATE
   RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel
-  VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources VTK::IOPLY)
+  VTK::FiltersCore VTK::FiltersModeling VTK::FiltersPoints VTK::FiltersSources VTK::IOPLY)
 add_custom_target(quality
   COMMAND RBFKNNQuality ${RBFKNN_BENCHMARK_FILES}
   USES_TERMINAL

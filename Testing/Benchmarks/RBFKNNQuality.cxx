@@ -27,16 +27,23 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkCylinderSource.h"
+#include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkKdTreePointLocator.h"
 #include "vtkLinearExtrusionFilter.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPCANormalEstimation.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
 #include "vtkSphereSource.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkTriangleFilter.h"
@@ -140,11 +147,14 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   return triangles->GetOutput();
 }
 
-/// n points uniform by area on the mesh's triangles.
-std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
+/// n points uniform by area on the mesh's triangles; with `normals`, also the unit
+/// normal of each point's triangle.
+std::vector<double> Sample(
+  vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng, std::vector<double>* normals = nullptr)
 {
   std::vector<double> tri;
   std::vector<double> area;
+  std::vector<double> triNormal;
   auto iter = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
   double total = 0.0;
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
@@ -171,8 +181,13 @@ std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
     c[0] = e1[1] * e2[2] - e1[2] * e2[1];
     c[1] = e1[2] * e2[0] - e1[0] * e2[2];
     c[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    total += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const double length = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    total += 0.5 * length;
     area.push_back(total);
+    for (int a = 0; a < 3 && normals; ++a)
+    {
+      triNormal.push_back(length > 0 ? c[a] / length : 0.0);
+    }
   }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> out(3 * n);
@@ -188,6 +203,10 @@ std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
     {
       out[3 * i + a] = b0 * tri[9 * t + a] + b1 * tri[9 * t + 3 + a] + b2 * tri[9 * t + 6 + a];
     }
+    if (normals)
+    {
+      normals->insert(normals->end(), &triNormal[3 * t], &triNormal[3 * t] + 3);
+    }
   }
   return out;
 }
@@ -195,11 +214,16 @@ std::vector<double> Sample(vtkPolyData* mesh, vtkIdType n, std::mt19937_64& rng)
 /// A noisy cloud with an "Outlier" point array: 0 for the true points, 1 for the
 /// uniform outliers (relabelled 2 by Truth::FarOutliers when farther than 3 noise sd
 /// from the surface).
-vtkSmartPointer<vtkPolyData> NoisyCloud(
-  vtkPolyData* mesh, vtkIdType n, bool outliers, std::uint64_t seed)
+/// With `clean` and `normals`: the samples before the noise and their triangles' normals.
+vtkSmartPointer<vtkPolyData> NoisyCloud(vtkPolyData* mesh, vtkIdType n, bool outliers,
+  std::uint64_t seed, std::vector<double>* clean = nullptr, std::vector<double>* normals = nullptr)
 {
   std::mt19937_64 rng(seed);
-  std::vector<double> xyz = Sample(mesh, n, rng);
+  std::vector<double> xyz = Sample(mesh, n, rng, normals);
+  if (clean)
+  {
+    *clean = xyz;
+  }
   double b[6];
   mesh->GetBounds(b);
   const double diagonal = std::sqrt(
@@ -344,6 +368,234 @@ std::string Percent(vtkIdType part, vtkIdType whole)
   std::snprintf(text, sizeof(text), "%.1f%%", 100.0 * part / whole);
   return text;
 }
+
+/// The median of `repeats` runs of `filter`, in seconds.
+double MedianSeconds(vtkAlgorithm* filter, int repeats)
+{
+  std::vector<double> seconds;
+  for (int r = 0; r < repeats; ++r)
+  {
+    filter->Modified();
+    const auto start = Clock::now();
+    filter->Update();
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
+/// The true normals of a surface's noisy cloud: the sampled triangles' normals, signed
+/// outward (by the closest cell of the mesh with vtkPolyDataNormals' auto-oriented cell
+/// normals) when the mesh is closed.
+struct NormalTruth
+{
+  std::vector<double> Normals; // unit, one per cloud point
+  bool Closed = false;
+
+  NormalTruth(vtkPolyData* mesh, const std::vector<double>& clean, std::vector<double> normals)
+    : Normals(std::move(normals))
+  {
+    vtkNew<vtkCleanPolyData> merge;
+    merge->SetInputData(mesh);
+    vtkNew<vtkFeatureEdges> edges;
+    edges->SetInputConnection(merge->GetOutputPort());
+    edges->BoundaryEdgesOn();
+    edges->NonManifoldEdgesOn();
+    edges->FeatureEdgesOff();
+    edges->ManifoldEdgesOff();
+    edges->Update();
+    this->Closed = edges->GetOutput()->GetNumberOfLines() == 0;
+    if (!this->Closed)
+    {
+      return;
+    }
+    vtkNew<vtkPolyDataNormals> oriented;
+    oriented->SetInputConnection(merge->GetOutputPort());
+    oriented->SplittingOff();
+    oriented->ConsistencyOn();
+    oriented->AutoOrientNormalsOn();
+    oriented->ComputeCellNormalsOn();
+    oriented->ComputePointNormalsOff();
+    oriented->Update();
+    vtkPolyData* surface = oriented->GetOutput();
+    vtkDataArray* cellNormals = surface->GetCellData()->GetNormals();
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(surface);
+    locator->BuildLocator();
+    vtkNew<vtkGenericCell> cell;
+    for (size_t i = 0; i < clean.size() / 3; ++i)
+    {
+      double closest[3], d2, outward[3];
+      vtkIdType cellId;
+      int subId;
+      locator->FindClosestPoint(&clean[3 * i], closest, cell, cellId, subId, d2);
+      cellNormals->GetTuple(cellId, outward);
+      if (vtkMath::Dot(outward, &this->Normals[3 * i]) < 0)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          this->Normals[3 * i + a] = -this->Normals[3 * i + a];
+        }
+      }
+    }
+  }
+};
+
+/// Angle errors and orientation of an output's normals against the truth.
+struct NormalScore
+{
+  double Mean = 0, P95 = 0, Outward = 0, Facing = 0;
+
+  NormalScore(vtkPolyData* out, const NormalTruth& truth, const double viewpoint[3])
+  {
+    vtkDataArray* normals = out->GetPointData()->GetNormals();
+    vtkDataArray* index = out->GetPointData()->GetArray("TrueIndex");
+    const vtkIdType m = out->GetNumberOfPoints();
+    std::vector<double> errors(m);
+    vtkIdType outward = 0, facing = 0;
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      double n[3], p[3];
+      normals->GetTuple(i, n);
+      out->GetPoint(i, p);
+      const double* t = &truth.Normals[3 * static_cast<vtkIdType>(index->GetTuple1(i))];
+      const double dot = vtkMath::Dot(n, t) / vtkMath::Norm(n);
+      errors[i] = vtkMath::DegreesFromRadians(std::acos(std::min(1.0, std::abs(dot))));
+      outward += dot > 0 ? 1 : 0;
+      const double toViewpoint[3] = { viewpoint[0] - p[0], viewpoint[1] - p[1],
+        viewpoint[2] - p[2] };
+      facing += vtkMath::Dot(n, toViewpoint) >= 0 ? 1 : 0;
+    }
+    for (double e : errors)
+    {
+      this->Mean += e / std::max<vtkIdType>(m, 1);
+    }
+    std::sort(errors.begin(), errors.end());
+    this->P95 = m > 0 ? errors[static_cast<size_t>(0.95 * (m - 1))] : 0.0;
+    this->Outward = static_cast<double>(outward) / std::max<vtkIdType>(m, 1);
+    this->Facing = static_cast<double>(facing) / std::max<vtkIdType>(m, 1);
+  }
+};
+
+/// The normals table: vtkPCANormalEstimation (same k, graph-traversal orientation) on
+/// the noisy input against ComputeNormals (estimator, and TangentPlane 4 iterations in
+/// each orientation mode), with the cost relative to the same smoothing without
+/// normals; then the normals targets. False when a target is missed.
+bool NormalsTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& surfaces,
+  vtkIdType n, int repeats, std::uint64_t seed)
+{
+  std::printf("\nNormals: angle to the sampled triangle's normal (unoriented, degrees; mean and "
+              "95th percentile), share agreeing with the outward normal (closed meshes), share "
+              "facing the viewpoint, time (median of %d) and its cost relative to the same "
+              "smoothing without ComputeNormals; k = 25, noise cloud.\n\n",
+    repeats);
+  std::printf("| surface | closed | method | mean error | p95 error | outward | facing viewpoint "
+              "| time | cost |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  bool errorOk = true, outwardOk = true, facingOk = true, costOk = true;
+  double worstError = 0, worstOutward = 1, worstFacing = 1, worstCost = 0;
+  for (const auto& surface : surfaces)
+  {
+    std::vector<double> clean, normals;
+    auto noisy = NoisyCloud(surface.second, n, false, seed, &clean, &normals);
+    const NormalTruth truth(surface.second, clean, std::move(normals));
+    vtkNew<vtkPolyData> cloud;
+    cloud->ShallowCopy(noisy);
+    vtkNew<vtkIdTypeArray> index;
+    index->SetName("TrueIndex");
+    index->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      index->SetValue(i, i);
+    }
+    cloud->GetPointData()->AddArray(index);
+    double bounds[6];
+    cloud->GetBounds(bounds);
+    const double diagonal = cloud->GetLength();
+    const double viewpoint[3] = { bounds[1] + diagonal, bounds[3] + 0.5 * diagonal,
+      0.5 * (bounds[4] + bounds[5]) };
+    auto row = [&](const char* method, vtkPolyData* out, double seconds, double cost)
+    {
+      const NormalScore score(out, truth, viewpoint);
+      char costText[32] = "-";
+      if (cost > 0)
+      {
+        std::snprintf(costText, sizeof(costText), "%.2fx", cost);
+      }
+      std::printf("| %s | %s | %s | %.2f | %.2f | %s | %.2f%% | %.0f ms | %s |\n",
+        surface.first.c_str(), truth.Closed ? "yes" : "no", method, score.Mean, score.P95,
+        truth.Closed
+          ? Percent(static_cast<vtkIdType>(std::llround(score.Outward * 1e6)), 1000000).c_str()
+          : "-",
+        100 * score.Facing, 1e3 * seconds, costText);
+      std::fflush(stdout);
+      return score;
+    };
+
+    vtkNew<vtkPCANormalEstimation> pca;
+    pca->SetInputData(cloud);
+    pca->SetSampleSize(25);
+    pca->SetNormalOrientationToGraphTraversal();
+    const double pcaSeconds = MedianSeconds(pca, repeats);
+    const NormalScore reference =
+      row("vtkPCANormalEstimation (graph traversal)", pca->GetOutput(), pcaSeconds, 0);
+
+    vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetInputData(cloud);
+    filter->SetNumberOfIterations(0);
+    filter->ComputeNormalsOn();
+    row("RBFKNN estimator (0 iterations, None)", filter->GetOutput(),
+      MedianSeconds(filter, repeats), 0);
+
+    filter->SetMappingModeToTangentPlane();
+    filter->SetNumberOfIterations(4);
+    filter->ComputeNormalsOff();
+    const double base = MedianSeconds(filter, repeats);
+    filter->ComputeNormalsOn();
+    for (int mode : { vtkRBFKNNSmoothFilter::NONE, vtkRBFKNNSmoothFilter::VIEWPOINT,
+           vtkRBFKNNSmoothFilter::CONSISTENT })
+    {
+      filter->SetNormalOrientationMode(mode);
+      filter->SetViewpoint(viewpoint[0], viewpoint[1], viewpoint[2]);
+      const double seconds = MedianSeconds(filter, repeats);
+      const std::string method =
+        std::string("TangentPlane, 4 it., ") + filter->GetNormalOrientationModeAsString();
+      const NormalScore score = row(method.c_str(), filter->GetOutput(), seconds, seconds / base);
+      worstCost = std::max(worstCost, seconds / base);
+      costOk = costOk && seconds <= 1.3 * base;
+      if (mode == vtkRBFKNNSmoothFilter::NONE)
+      {
+        worstError = std::max(worstError, score.Mean / reference.Mean);
+        errorOk = errorOk && score.Mean <= 0.8 * reference.Mean;
+      }
+      else if (mode == vtkRBFKNNSmoothFilter::VIEWPOINT)
+      {
+        worstFacing = std::min(worstFacing, score.Facing);
+        facingOk = facingOk && score.Facing == 1.0;
+      }
+      else if (truth.Closed)
+      {
+        worstOutward = std::min(worstOutward, score.Outward);
+        outwardOk = outwardOk && score.Outward >= 0.99;
+      }
+    }
+    std::printf("| %s | %s | TangentPlane, 4 it., no normals | - | - | - | - | %.0f ms | 1.00x |\n",
+      surface.first.c_str(), truth.Closed ? "yes" : "no", 1e3 * base);
+  }
+  auto verdict = [](bool ok) { return ok ? "holds" : "MISSED"; };
+  std::printf("\nNormals targets, on every surface (worst case in brackets):\n");
+  std::printf(
+    "- TangentPlane 4 it. mean angle error <= 0.8x vtkPCANormalEstimation's: %s (%.2fx)\n",
+    verdict(errorOk), worstError);
+  std::printf("- CONSISTENT outward on >= 99%% of the points of closed meshes: %s (%.2f%%)\n",
+    verdict(outwardOk), 100 * worstOutward);
+  std::printf("- VIEWPOINT facing the viewpoint on 100%% of the points: %s (%.4f%%)\n",
+    verdict(facingOk), 100 * worstFacing);
+  std::printf("- cost of ComputeNormals (each orientation) <= 1.3x the smoothing without: %s "
+              "(%.2fx)\n",
+    verdict(costOk), worstCost);
+  return errorOk && outwardOk && facingOk && costOk;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -352,10 +604,15 @@ int main(int argc, char* argv[])
   int repeats = 3;
   std::uint64_t seed = 1;
   std::vector<std::string> meshes;
+  bool normalsOnly = false;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
-    if (arg == "--points" && a + 1 < argc)
+    if (arg == "--normals-only")
+    {
+      normalsOnly = true;
+    }
+    else if (arg == "--points" && a + 1 < argc)
     {
       n = std::atoll(argv[++a]);
     }
@@ -369,7 +626,9 @@ int main(int argc, char* argv[])
     }
     else if (arg == "--help" || arg == "-h")
     {
-      std::printf("usage: %s [--points N] [--repeats R] [--seed S] [mesh.ply ...]\n", argv[0]);
+      std::printf(
+        "usage: %s [--points N] [--repeats R] [--seed S] [--normals-only] [mesh.ply ...]\n",
+        argv[0]);
       return EXIT_SUCCESS;
     }
     else
@@ -392,6 +651,14 @@ int main(int argc, char* argv[])
     surfaces.emplace_back(path.substr(path.find_last_of('/') + 1), mesh);
   }
 
+  if (normalsOnly)
+  {
+    std::printf("RBFKNN quality benchmark, VTK %s: %lld points per cloud, noise sd = 0.5%% of "
+                "the bounding-box diagonal.\n",
+      vtkVersion::GetVTKVersion(), static_cast<long long>(n));
+    NormalsTable(surfaces, n, repeats, seed);
+    return EXIT_SUCCESS;
+  }
   std::printf("RBFKNN quality benchmark, VTK %s: %lld points per cloud, noise sd = 0.5%% of the "
               "bounding-box diagonal, outliers 1%% uniform in the bounding box; default "
               "parameters (k = 25); ratios relative to the noisy input; time: median of %d.\n\n",
@@ -538,5 +805,6 @@ int main(int argc, char* argv[])
     100 * nearShare, verdict(farOk), 100 * worstFar);
   std::printf("- time <= 1.5x Distance (noise, NeighborCount, 4 iterations): %s (%.2fx)\n",
     verdict(timeOk), worstTime);
+  NormalsTable(surfaces, n, repeats, seed);
   return EXIT_SUCCESS;
 }
