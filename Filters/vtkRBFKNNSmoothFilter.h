@@ -110,6 +110,46 @@
  * 0.0-0.1%). Outliers are removed or passed through unmoved as RemoveOutliers says;
  * with one point (K = 1) nothing is flagged.
  *
+ * ComputeNormals (off by default; Documentation/Normals.md gives the full account)
+ * adds point data "Normals" (the active normals, float or double like the output
+ * points) and "Curvature" (float). After the last pass and the outlier removal, one
+ * closing neighbour pass takes, for every output point p_i, N_i = NNSearch(p_i, k, r)
+ * in the output cloud (same k, same r; the halo under MPI); its covariance about its
+ * mean C = sum_j (n_j - c)(n_j - c)^T, with eigenvalues lambda_1 >= lambda_2 >=
+ * lambda_3, gives the normal (the eigenvector of lambda_3, in the closed form of the
+ * TANGENT_PLANE mode) and the curvature lambda_3 / (lambda_1 + lambda_2 + lambda_3)
+ * (0 on a plane, 1/3 at most). So the normal describes the points the filter returns,
+ * in either mapping mode, and NumberOfIterations 0 makes the filter a normal
+ * estimator of its input. Where the plane is undefined (the TANGENT_PLANE test: fewer
+ * than 3 members, all at one place, C a multiple of the identity, lambda_2 <=
+ * 1e-12 lambda_1) the normal is a defined unit vector, never NaN: for members on a line
+ * (two distinct members included), d x e / |d x e|, d the line's direction and e the
+ * coordinate axis least aligned with it; otherwise (0, 0, 1). Their curvature is 0, or
+ * 1/3 when isotropic. The sign, by NormalOrientationMode:
+ * - NONE: the component of largest magnitude is positive (the first of equal ones);
+ * - VIEWPOINT: n . (Viewpoint - p) >= 0, tested on the stored (float or double)
+ *   values, so a check of the output holds on every point; NONE's rule where it is 0;
+ * - CONSISTENT (in the spirit of Hoppe et al. 1992): a minimum spanning tree of the
+ *   graph joining each point to the 10 nearest members of N_i (itself included;
+ *   symmetric), weights 1 - |n_i . n_j|, grown by Prim's algorithm from the smallest
+ *   point id of each connected part, each normal flipped to agree with its parent's;
+ *   then each part flipped so that the normal at its point farthest from the part's
+ *   centroid points away from it (outward on closed surfaces). O(n k log n), serial,
+ *   with ties broken by point id: the same for any thread count. Under MPI with more
+ *   than one rank it is refused with an error (and an empty output): the tree needs
+ *   the whole graph. NONE and VIEWPOINT are exact under MPI: each rank's normals are
+ *   those of its points in the serial run, with the same signs, to about 1e-13 (the
+ *   coordinates already differ by the rounding of the distributed frame's sums).
+ * vtkGridDecimatePoints averages "Normals" and re-normalizes them, which keeps
+ * oriented normals (VIEWPOINT, CONSISTENT) on their side; NONE's may cancel.
+ *
+ * Diagnostics, each off by default: ComputeDisplacement adds "RBFKNNDisplacement"
+ * (output minus input position, data units, float or double like the points; 0 for
+ * points no pass moved); ComputeOutlierFlags adds "RBFKNNOutlier" (vtkUnsignedCharArray,
+ * 1 for a point judged an outlier in at least one pass): with RemoveOutliers off the
+ * outliers can be shown or thresholded instead of dropped (with it on, the kept
+ * points all read 0).
+ *
  * Input: any vtkPointSet. Points with a NaN or infinite coordinate are skipped with
  * a warning: they take no part in any step and are left out of the output, like
  * removed outliers. An input that is not a vtkPointSet is refused by the pipeline
@@ -126,9 +166,9 @@
  * or strips, those cells are kept with remapped point ids, and a cell that uses a
  * removed point is dropped; the input's own vertex cells and all cell data are
  * replaced by the vertex cells. Point data of the kept points is copied unchanged
- * (normals are not recomputed). Added arrays: point data "RBFKNNNeighborCount"
- * (vtkIntArray, k'_i of the last iteration), field data "RBFKNNRadius" (r in data
- * units). Points are float or double as OutputPointsPrecision says
+ * (input normals are not recomputed; ComputeNormals replaces them). Added arrays:
+ * point data "RBFKNNNeighborCount" (vtkIntArray, k'_i of the last iteration), field
+ * data "RBFKNNRadius" (r in data units). Points are float or double as OutputPointsPrecision says
  * (DEFAULT_PRECISION: float for float input, double otherwise); all arithmetic is
  * in double, on the normalized coordinates, so clouds far from the origin keep
  * their precision.

@@ -56,6 +56,10 @@ if (RBFKNN_PVBATCH)
     "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_decimated.vtp"
     --output "${temp_dir}/demo/scan_three_clouds.png"
     LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
+  # The normals picture of the README (Documentation/sample_normals.png).
+  rbfknn_add_python_test(NormalsPicture COMMAND "${RBFKNN_PVBATCH}"
+    "${PROJECT_SOURCE_DIR}/Examples/render_normals.py" "${sample}"
+    --output "${temp_dir}/demo/scan_normals.png" LABELS rendering)
 endif ()
 
 # Both filters under MPI, 1 to 4 pvbatch ranks (more ranks than cores: oversubscribed),
