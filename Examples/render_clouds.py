@@ -70,11 +70,17 @@ def render(clouds, png_path, panel_size=(300, 600), titles=(), zoom=1.9, point_s
             renderer.AddActor2D(text)
         window.AddRenderer(renderer)
         renderers.append(renderer)
+    write_png(window, renderers, png_path, azimuth=-45, elevation=10, zoom=zoom)
+
+
+def write_png(window, renderers, png_path, azimuth, elevation, zoom):
+    """One camera for all `renderers`, fitted to the first and turned by `azimuth`
+    and `elevation` (degrees); render `window` into the PNG `png_path`."""
     first = renderers[0]
     first.ResetCamera()
     camera = first.GetActiveCamera()
-    camera.Azimuth(-45)
-    camera.Elevation(10)
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
     camera.Zoom(zoom)
     first.ResetCameraClippingRange()
     for renderer in renderers[1:]:

@@ -18,16 +18,15 @@ import argparse
 import os
 import sys
 
-from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
-                                         vtkRenderer, vtkRenderWindow, vtkTextActor,
-                                         vtkWindowToImageFilter)
+                                         vtkRenderer, vtkRenderWindow, vtkTextActor)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401 (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL factories)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from rbfknn_tool import import_filters  # noqa: E402 (the package, or the build tree's)
+from render_clouds import write_png  # noqa: E402
 
 
 def panel(window, index, count, cloud, title, curvature=False):
@@ -96,23 +95,8 @@ def main():
     renderers = [panel(window, 0, 3, cloud, "input (no normals)"),
                  panel(window, 1, 3, smoothed, "smoothed, lit by its Normals"),
                  panel(window, 2, 3, smoothed, "coloured by Curvature", curvature=True)]
-    first = renderers[0]
-    first.ResetCamera()
-    camera = first.GetActiveCamera()
-    camera.Azimuth(20)  # towards the scanner, which looks from +x +z
-    camera.Elevation(10)
-    camera.Zoom(1.5)
-    first.ResetCameraClippingRange()
-    for renderer in renderers[1:]:
-        renderer.SetActiveCamera(camera)
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(args.output)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    # Towards the scanner, which looks from +x +z.
+    write_png(window, renderers, args.output, azimuth=20, elevation=10, zoom=1.5)
     print(f"wrote     {args.output}")
     return 0
 

@@ -43,17 +43,8 @@ bool PlaneNormal(const double cov[3][3], int count, double n[3], double& curvatu
     return false;
   }
   // A line (or nearly one): its direction is C's longest row, C ~ lambda_1 d d^T.
-  int row = 0;
-  double best = Dot(cov[0], cov[0]);
-  for (int r = 1; r < 3; ++r)
-  {
-    const double norm = Dot(cov[r], cov[r]);
-    if (norm > best)
-    {
-      row = r;
-      best = norm;
-    }
-  }
+  double best;
+  const int row = Longest(cov, best);
   double d[3];
   const double inverse = 1.0 / std::sqrt(best);
   for (int a = 0; a < 3; ++a)

@@ -42,6 +42,24 @@ inline double Dot(const double a[3], const double b[3])
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/// The index of the longest of three vectors (the first of equal ones) and its
+/// squared length.
+inline int Longest(const double v[3][3], double& norm2)
+{
+  int best = 0;
+  norm2 = Dot(v[0], v[0]);
+  for (int k = 1; k < 3; ++k)
+  {
+    const double norm = Dot(v[k], v[k]);
+    if (norm > norm2)
+    {
+      best = k;
+      norm2 = norm;
+    }
+  }
+  return best;
+}
+
 /**
  * The principal axes of the symmetric matrix c: lambda (decreasing), t1, t2 and the
  * normal n (orthonormal). False, with nothing else defined, when the plane is
@@ -95,17 +113,8 @@ inline bool TangentFrame(
   Cross(rows[0], rows[1], candidates[0]);
   Cross(rows[0], rows[2], candidates[1]);
   Cross(rows[1], rows[2], candidates[2]);
-  int best = 0;
-  double bestNorm = Dot(candidates[0], candidates[0]);
-  for (int k = 1; k < 3; ++k)
-  {
-    const double norm = Dot(candidates[k], candidates[k]);
-    if (norm > bestNorm)
-    {
-      best = k;
-      bestNorm = norm;
-    }
-  }
+  double bestNorm;
+  const int best = Longest(candidates, bestNorm);
   if (!(bestNorm > 0.0))
   {
     return false;

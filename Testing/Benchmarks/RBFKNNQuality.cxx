@@ -697,15 +697,7 @@ int main(int argc, char* argv[])
             filter->SetMappingMode(mapping);
             filter->SetOutlierMode(outlierMode);
             filter->SetNumberOfIterations(iterations);
-            std::vector<double> seconds;
-            for (int r = 0; r < repeats; ++r)
-            {
-              filter->Modified();
-              const auto start = Clock::now();
-              filter->Update();
-              seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-            }
-            std::sort(seconds.begin(), seconds.end());
+            const double seconds = MedianSeconds(filter, repeats);
             vtkPolyData* out = filter->GetOutput();
             Row row;
             row.Surface = surface.first;
@@ -715,7 +707,7 @@ int main(int argc, char* argv[])
             row.Iterations = iterations;
             row.RMS = truth.RMS(out->GetPoints()) / rms0;
             row.Coverage = truth.Coverage(out) / coverage0;
-            row.Seconds = seconds[seconds.size() / 2];
+            row.Seconds = seconds;
             row.Removed = n - out->GetNumberOfPoints();
             row.OutlierCount = outlierCount;
             row.TrueCount = n - outlierCount;

@@ -35,18 +35,7 @@ std::vector<double> Bits(vtkPolyData* out)
     out->GetPoint(i, p);
     v.insert(v.end(), p, p + 3);
   }
-  vtkPointData* pd = out->GetPointData();
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-  {
-    vtkDataArray* array = pd->GetArray(a);
-    for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
-    {
-      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
-      {
-        v.push_back(array->GetComponent(t, c));
-      }
-    }
-  }
+  rbfknn_test::AppendPointData(out, v);
   return v;
 }
 

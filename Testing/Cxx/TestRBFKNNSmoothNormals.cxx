@@ -194,6 +194,23 @@ double Outward(vtkPolyData* out, const Point& centre)
   return static_cast<double>(good) / std::max<vtkIdType>(out->GetNumberOfPoints(), 1);
 }
 
+/// The points of two spheres (centres 0 and (4, 0, 0)) whose normal is not a unit
+/// vector pointing away from its sphere's centre.
+vtkIdType NotOutwardOfTwoSpheres(vtkPolyData* out)
+{
+  vtkIdType wrong = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double n[3], p[3];
+    Normals(out)->GetTuple(i, n);
+    out->GetPoint(i, p);
+    const double centre = p[0] > 2.0 ? 4.0 : 0.0;
+    const double d[3] = { p[0] - centre, p[1], p[2] };
+    wrong += vtkMath::Dot(n, d) > 0.0 && std::abs(vtkMath::Norm(n) - 1.0) < 1e-6 ? 0 : 1;
+  }
+  return wrong;
+}
+
 int TestReference()
 {
   auto pts = rbfknn_test::NoisySphere(3000, 1.0, 0.02, 401);
@@ -316,16 +333,7 @@ int TestExactShapes()
   auto both = two;
   both.insert(both.end(), other.begin(), other.end());
   auto parts = WithNormals(both, 2, vtkRBFKNNSmoothFilter::CONSISTENT);
-  vtkIdType wrong = 0;
-  for (vtkIdType i = 0; i < parts->GetNumberOfPoints(); ++i)
-  {
-    double n[3], p[3];
-    Normals(parts)->GetTuple(i, n);
-    parts->GetPoint(i, p);
-    const double centre = p[0] > 2.0 ? 4.0 : 0.0;
-    const double d[3] = { p[0] - centre, p[1], p[2] };
-    wrong += vtkMath::Dot(n, d) > 0.0 ? 0 : 1;
-  }
+  const vtkIdType wrong = NotOutwardOfTwoSpheres(parts);
   std::printf("two noisy spheres, CONSISTENT: %lld of %lld inward\n", static_cast<long long>(wrong),
     static_cast<long long>(parts->GetNumberOfPoints()));
   RBFKNN_CHECK(wrong == 0);
@@ -333,15 +341,7 @@ int TestExactShapes()
   decimate->SetGridResolution(20, 20, 20);
   auto decimated = rbfknn_test::Run(decimate, parts);
   RBFKNN_CHECK(decimated->GetNumberOfPoints() > 100 && Normals(decimated));
-  for (vtkIdType i = 0; i < decimated->GetNumberOfPoints(); ++i)
-  {
-    double n[3], p[3];
-    Normals(decimated)->GetTuple(i, n);
-    decimated->GetPoint(i, p);
-    const double centre = p[0] > 2.0 ? 4.0 : 0.0;
-    const double d[3] = { p[0] - centre, p[1], p[2] };
-    RBFKNN_CHECK(vtkMath::Dot(n, d) > 0.0 && std::abs(vtkMath::Norm(n) - 1.0) < 1e-6);
-  }
+  RBFKNN_CHECK(NotOutwardOfTwoSpheres(decimated) == 0);
   std::printf("decimated to %lld points: every normal outward\n",
     static_cast<long long>(decimated->GetNumberOfPoints()));
   return EXIT_SUCCESS;

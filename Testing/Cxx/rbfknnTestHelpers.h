@@ -135,6 +135,23 @@ inline double MaxDifference(const std::vector<Point>& a, const std::vector<Point
   return worst;
 }
 
+/// Every component of every point-data array of `data`, appended to `v` as doubles.
+inline void AppendPointData(vtkPolyData* data, std::vector<double>& v)
+{
+  vtkPointData* pd = data->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      {
+        v.push_back(array->GetComponent(t, c));
+      }
+    }
+  }
+}
+
 /// Run `filter` on `input` and return its polydata output.
 inline vtkSmartPointer<vtkPolyData> Run(vtkAlgorithm* filter, vtkDataObject* input)
 {
