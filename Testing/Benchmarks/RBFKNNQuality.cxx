@@ -547,17 +547,39 @@ bool NormalsTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
     row("RBFKNN estimator (0 iterations, None)", filter->GetOutput(),
       MedianSeconds(filter, repeats), 0);
 
-    filter->SetMappingModeToTangentPlane();
-    filter->SetNumberOfIterations(4);
-    filter->ComputeNormalsOff();
-    const double base = MedianSeconds(filter, repeats);
-    filter->ComputeNormalsOn();
+    // The smoothing without normals (0) and with each orientation mode (1 + mode), the
+    // repeats interleaved so that a change of the machine's load hits all alike.
+    vtkSmartPointer<vtkRBFKNNSmoothFilter> runs[4];
+    std::vector<double> times[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      runs[c] = vtkSmartPointer<vtkRBFKNNSmoothFilter>::New();
+      runs[c]->SetInputData(cloud);
+      runs[c]->SetMappingModeToTangentPlane();
+      runs[c]->SetNumberOfIterations(4);
+      runs[c]->SetComputeNormals(c > 0);
+      runs[c]->SetNormalOrientationMode(std::max(c - 1, 0));
+      runs[c]->SetViewpoint(viewpoint[0], viewpoint[1], viewpoint[2]);
+    }
+    for (int r = 0; r < repeats; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        times[c].push_back(MedianSeconds(runs[c], 1));
+      }
+    }
+    double median[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      std::sort(times[c].begin(), times[c].end());
+      median[c] = times[c][times[c].size() / 2];
+    }
+    const double base = median[0];
     for (int mode : { vtkRBFKNNSmoothFilter::NONE, vtkRBFKNNSmoothFilter::VIEWPOINT,
            vtkRBFKNNSmoothFilter::CONSISTENT })
     {
-      filter->SetNormalOrientationMode(mode);
-      filter->SetViewpoint(viewpoint[0], viewpoint[1], viewpoint[2]);
-      const double seconds = MedianSeconds(filter, repeats);
+      vtkRBFKNNSmoothFilter* filter = runs[mode + 1];
+      const double seconds = median[mode + 1];
       const std::string method =
         std::string("TangentPlane, 4 it., ") + filter->GetNormalOrientationModeAsString();
       const NormalScore score = row(method.c_str(), filter->GetOutput(), seconds, seconds / base);
