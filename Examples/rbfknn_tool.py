@@ -8,7 +8,7 @@
 INPUT: .ply, .vtp, .vtk (legacy), .xyz (whitespace-separated x y z [more columns]),
 .csv (a header naming x, y and z columns; other numeric columns become point arrays),
 or .pts (Leica). OUTPUT: .ply (binary) or .vtp (XML Binary inline mode, which
-Debian 12's VTK reads back). With both --smooth and --decimate the cloud is smoothed,
+Debian 12's VTK reads back; .ply keeps the normals of --normals). With both --smooth and --decimate the cloud is smoothed,
 then decimated; with neither, --smooth is assumed. Every filter property is an
 option (see --help). Also runs with pvpython or /usr/bin/python3 when the `rbfknn`
 package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to
@@ -212,13 +212,14 @@ def gather(data, controller):
 class Progress:
     """Progress of one stage on standard error, once it has run `delay` seconds: a
     percentage updated in place on a terminal, a plain line every 10% otherwise.
-    `passes` > 1 names the pass (the smoothing's progress covers its passes evenly).
+    `stages` names the equal parts of the filter's progress (the smoothing's passes,
+    then its normals), shown beside the percentage when there are several.
     The filters fire progress from the calling thread only, so this Python observer
     is safe on every ParaView."""
 
-    def __init__(self, label, passes=1, enabled=True, delay=1.0):
+    def __init__(self, label, stages=(), enabled=True, delay=1.0):
         self.label = label
-        self.passes = passes
+        self.stages = list(stages)
         self.enabled = enabled
         self.terminal = sys.stderr.isatty()
         self.step = 1 if self.terminal else 10
@@ -233,9 +234,9 @@ class Progress:
             return
         self.last = percent - percent % self.step
         text = f"{self.label}: {percent:3d}%"
-        if self.passes > 1:
-            current = min(self.passes, int(algorithm.GetProgress() * self.passes) + 1)
-            text += f" (pass {current} of {self.passes})"
+        if len(self.stages) > 1:
+            current = min(len(self.stages) - 1, int(algorithm.GetProgress() * len(self.stages)))
+            text += f" ({self.stages[current]})"
         if self.terminal:
             print(f"\r{text}\033[K", end="", file=sys.stderr, flush=True)
         else:
@@ -250,10 +251,10 @@ class Progress:
 PROGRESS_DELAY = {"auto": 1.0, "always": 0.0, "never": None}
 
 
-def run(algorithm, data, label, args, passes=1, report=True):
+def run(algorithm, data, label, args, stages=(), report=True):
     from vtkmodules.vtkCommonCore import vtkCommand
     delay = PROGRESS_DELAY[args.progress]
-    progress = Progress(label, passes, report and delay is not None, delay or 0.0)
+    progress = Progress(label, stages, report and delay is not None, delay or 0.0)
     algorithm.AddObserver(vtkCommand.ProgressEvent, progress)
     errors = []
     algorithm.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
@@ -268,6 +269,7 @@ def run(algorithm, data, label, args, passes=1, report=True):
 
 
 PRECISION = {"single": 0, "double": 1, "input": 2}
+ORIENTATION = {"none": 0, "viewpoint": 1, "consistent": 2}
 
 
 def build_parser():
@@ -309,6 +311,21 @@ def build_parser():
                    help="OutlierDeviations, --outliers statistical (3)")
     s.add_argument("--keep-outliers", action="store_true",
                    help="RemoveOutliers off: pass outliers through unmoved")
+    s.add_argument("--normals", action="store_true",
+                   help="ComputeNormals: add Normals and Curvature (with --iterations 0, only "
+                        "estimate normals)")
+    s.add_argument("--orientation", choices=ORIENTATION, default="none",
+                   help="NormalOrientationMode, with --normals: none (largest component "
+                        "positive), viewpoint (facing --viewpoint), consistent (neighbours "
+                        "agree, outward; one process only) (none)")
+    s.add_argument("--viewpoint", type=float, nargs=3, default=(0.0, 0.0, 0.0),
+                   metavar=("X", "Y", "Z"),
+                   help="Viewpoint, with --orientation viewpoint: the scanner position (0 0 0)")
+    s.add_argument("--displacement", action="store_true",
+                   help="ComputeDisplacement: add RBFKNNDisplacement (output - input position)")
+    s.add_argument("--outlier-flags", action="store_true",
+                   help="ComputeOutlierFlags: add RBFKNNOutlier (1 for outliers; with "
+                        "--keep-outliers)")
     d = parser.add_argument_group("decimation (vtkGridDecimatePoints)")
     d.add_argument("--grid", type=int, nargs=3, default=(50, 50, 50), metavar=("U", "V", "W"),
                    help="GridResolution (50 50 50)")
@@ -331,6 +348,8 @@ def main(argv=None):
     for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
         if os.path.splitext(path)[1].lower() not in (".ply", ".vtp"):
             fail(2, f"{path}: unknown output format (use .ply or .vtp)")
+    if (args.orientation != "none" or tuple(args.viewpoint) != (0.0, 0.0, 0.0)) and not args.normals:
+        fail(2, "--orientation and --viewpoint need --normals")
     data = read_cloud(args.input)
     rbfknn = import_filters()
     if data.GetNumberOfPoints() == 0:
@@ -340,6 +359,8 @@ def main(argv=None):
     say = print if rank0 else (lambda *a, **k: None)
     say(f"read      {args.input}: {data.GetNumberOfPoints()} points" +
         (f", {controller.GetNumberOfProcesses()} MPI ranks" if controller else ""))
+    if controller and args.normals and args.orientation == "consistent":
+        fail(2, "--orientation consistent needs the whole cloud: run it on one process")
     if controller:
         data = share(data, controller)
 
@@ -374,13 +395,23 @@ def main(argv=None):
         f.SetOutlierDeviations(args.outlier_deviations)
         f.SetRemoveOutliers(not args.keep_outliers)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
+        f.SetComputeNormals(args.normals)
+        f.SetNormalOrientationMode(ORIENTATION[args.orientation])
+        f.SetViewpoint(*args.viewpoint)
+        f.SetComputeDisplacement(args.displacement)
+        f.SetComputeOutlierFlags(args.outlier_flags)
         count = total(data.GetNumberOfPoints())
-        data, seconds = run(f, data, "smoothing", args, max(1, args.iterations), rank0)
+        passes = max(1, args.iterations)
+        stages = [f"pass {i} of {passes}" for i in range(1, passes + 1)]
+        stages += ["normals"] if args.normals else []
+        data, seconds = run(f, data, "smoothing", args, stages, rank0)
         kept = total(data.GetNumberOfPoints())
         say(f"smoothed  {kept} points ({count - kept} "
             f"outliers removed), {args.iterations} iteration(s), "
             f"{f.GetMappingModeAsString()} mapping, {f.GetOutlierModeAsString()} outliers, radius "
-            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms" +
+            (f", normals ({f.GetNormalOrientationModeAsString()} orientation)"
+             if args.normals else ""))
         if args.save_smoothed:
             write(data, args.save_smoothed)
     if args.decimate:
@@ -393,7 +424,7 @@ def main(argv=None):
         f.SetRadiusStep(args.radius_step)
         f.SetMinimumSupport(args.minimum_support)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
-        data, seconds = run(f, data, "decimating", args, 1, rank0)
+        data, seconds = run(f, data, "decimating", args, (), rank0)
         grid = " x ".join(str(v) for v in f.GetGridResolution())
         say(f"decimated {total(data.GetNumberOfPoints())} points on a {grid} grid, radius "
             f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")

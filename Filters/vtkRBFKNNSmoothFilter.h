@@ -110,6 +110,46 @@
  * 0.0-0.1%). Outliers are removed or passed through unmoved as RemoveOutliers says;
  * with one point (K = 1) nothing is flagged.
  *
+ * ComputeNormals (off by default; Documentation/Normals.md gives the full account)
+ * adds point data "Normals" (the active normals, float or double like the output
+ * points) and "Curvature" (float). After the last pass and the outlier removal, one
+ * closing neighbour pass takes, for every output point p_i, N_i = NNSearch(p_i, k, r)
+ * in the output cloud (same k, same r; the halo under MPI); its covariance about its
+ * mean C = sum_j (n_j - c)(n_j - c)^T, with eigenvalues lambda_1 >= lambda_2 >=
+ * lambda_3, gives the normal (the eigenvector of lambda_3, in the closed form of the
+ * TANGENT_PLANE mode) and the curvature lambda_3 / (lambda_1 + lambda_2 + lambda_3)
+ * (0 on a plane, 1/3 at most). So the normal describes the points the filter returns,
+ * in either mapping mode, and NumberOfIterations 0 makes the filter a normal
+ * estimator of its input. Where the plane is undefined (the TANGENT_PLANE test: fewer
+ * than 3 members, all at one place, C a multiple of the identity, lambda_2 <=
+ * 1e-12 lambda_1) the normal is a defined unit vector, never NaN: for members on a line
+ * (two distinct members included), d x e / |d x e|, d the line's direction and e the
+ * coordinate axis least aligned with it; otherwise (0, 0, 1). Their curvature is 0, or
+ * 1/3 when isotropic. The sign, by NormalOrientationMode:
+ * - NONE: the component of largest magnitude is positive (the first of equal ones);
+ * - VIEWPOINT: n . (Viewpoint - p) >= 0, tested on the stored (float or double)
+ *   values, so a check of the output holds on every point; NONE's rule where it is 0;
+ * - CONSISTENT (in the spirit of Hoppe et al. 1992): a minimum spanning tree of the
+ *   graph joining each point to the 10 nearest members of N_i (itself included;
+ *   symmetric), weights 1 - |n_i . n_j|, grown by Prim's algorithm from the smallest
+ *   point id of each connected part, each normal flipped to agree with its parent's;
+ *   then each part flipped so that the normal at its point farthest from the part's
+ *   centroid points away from it (outward on closed surfaces). O(n k log n), serial,
+ *   with ties broken by point id: the same for any thread count. Under MPI with more
+ *   than one rank it is refused with an error (and an empty output): the tree needs
+ *   the whole graph. NONE and VIEWPOINT are exact under MPI: each rank's normals are
+ *   those of its points in the serial run, with the same signs, to about 1e-13 (the
+ *   coordinates already differ by the rounding of the distributed frame's sums).
+ * vtkGridDecimatePoints averages "Normals" and re-normalizes them, which keeps
+ * oriented normals (VIEWPOINT, CONSISTENT) on their side; NONE's may cancel.
+ *
+ * Diagnostics, each off by default: ComputeDisplacement adds "RBFKNNDisplacement"
+ * (output minus input position, data units, float or double like the points; 0 for
+ * points no pass moved); ComputeOutlierFlags adds "RBFKNNOutlier" (vtkUnsignedCharArray,
+ * 1 for a point judged an outlier in at least one pass): with RemoveOutliers off the
+ * outliers can be shown or thresholded instead of dropped (with it on, the kept
+ * points all read 0).
+ *
  * Input: any vtkPointSet. Points with a NaN or infinite coordinate are skipped with
  * a warning: they take no part in any step and are left out of the output, like
  * removed outliers. An input that is not a vtkPointSet is refused by the pipeline
@@ -126,9 +166,9 @@
  * or strips, those cells are kept with remapped point ids, and a cell that uses a
  * removed point is dropped; the input's own vertex cells and all cell data are
  * replaced by the vertex cells. Point data of the kept points is copied unchanged
- * (normals are not recomputed). Added arrays: point data "RBFKNNNeighborCount"
- * (vtkIntArray, k'_i of the last iteration), field data "RBFKNNRadius" (r in data
- * units). Points are float or double as OutputPointsPrecision says
+ * (input normals are not recomputed; ComputeNormals replaces them). Added arrays:
+ * point data "RBFKNNNeighborCount" (vtkIntArray, k'_i of the last iteration), field
+ * data "RBFKNNRadius" (r in data units). Points are float or double as OutputPointsPrecision says
  * (DEFAULT_PRECISION: float for float input, double otherwise); all arithmetic is
  * in double, on the normalized coordinates, so clouds far from the origin keep
  * their precision.
@@ -314,6 +354,75 @@ public:
   vtkGetMacro(NumberOfIterations, int);
   ///@}
 
+  ///@{
+  /**
+   * Add the point-data array "Normals" (the active normals; float or double like the
+   * output points) and "Curvature" (float): the unit normal and the surface variation
+   * lambda_3 / (lambda_1 + lambda_2 + lambda_3) of each output point's neighbourhood
+   * in the output cloud (see the class documentation). Default off. With
+   * NumberOfIterations 0 the filter is a normal estimator.
+   */
+  vtkSetMacro(ComputeNormals, bool);
+  vtkGetMacro(ComputeNormals, bool);
+  vtkBooleanMacro(ComputeNormals, bool);
+  ///@}
+
+  /// Values of NormalOrientationMode.
+  enum NormalOrientationModes
+  {
+    NONE = 0,      ///< a local sign rule: the largest-magnitude component positive
+    VIEWPOINT = 1, ///< every normal faces Viewpoint
+    CONSISTENT = 2 ///< neighbours agree (minimum spanning tree), outward per connected part
+  };
+
+  ///@{
+  /**
+   * How the normals are signed (ComputeNormals only; see the class documentation).
+   * NONE (the default): the component of largest magnitude is positive. VIEWPOINT:
+   * n . (Viewpoint - p) >= 0, as for a range scan seen from its scanner. CONSISTENT:
+   * propagated over the neighbour graph so that neighbours agree, each connected part
+   * pointing outward at its point farthest from its centroid; serial runs only.
+   */
+  vtkSetClampMacro(NormalOrientationMode, int, NONE, CONSISTENT);
+  vtkGetMacro(NormalOrientationMode, int);
+  void SetNormalOrientationModeToNone() { this->SetNormalOrientationMode(NONE); }
+  void SetNormalOrientationModeToViewpoint() { this->SetNormalOrientationMode(VIEWPOINT); }
+  void SetNormalOrientationModeToConsistent() { this->SetNormalOrientationMode(CONSISTENT); }
+  const char* GetNormalOrientationModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The point the normals face in the VIEWPOINT orientation mode, in data units (a
+   * range scan's scanner position). Default (0, 0, 0).
+   */
+  vtkSetVector3Macro(Viewpoint, double);
+  vtkGetVector3Macro(Viewpoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Add the point-data array "RBFKNNDisplacement": output position minus input
+   * position, in data units (float or double like the output points; exactly 0 for
+   * points no pass moved). Default off.
+   */
+  vtkSetMacro(ComputeDisplacement, bool);
+  vtkGetMacro(ComputeDisplacement, bool);
+  vtkBooleanMacro(ComputeDisplacement, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Add the point-data array "RBFKNNOutlier" (vtkUnsignedCharArray): 1 for a point
+   * judged an outlier in at least one pass, 0 otherwise. Meant for RemoveOutliers off
+   * (outliers shown or thresholded instead of dropped); with RemoveOutliers on the
+   * outliers are gone and the kept points read 0. Default off.
+   */
+  vtkSetMacro(ComputeOutlierFlags, bool);
+  vtkGetMacro(ComputeOutlierFlags, bool);
+  vtkBooleanMacro(ComputeOutlierFlags, bool);
+  ///@}
+
   /**
    * The search radius of the last execution, in data units (also in the output's
    * field data "RBFKNNRadius"). 0 before the first execution.
@@ -348,6 +457,11 @@ private:
   int MappingMode = DISTANCE;
   int OutlierMode = NEIGHBOR_COUNT;
   double OutlierDeviations = 3.0;
+  bool ComputeNormals = false;
+  int NormalOrientationMode = NONE;
+  double Viewpoint[3] = { 0.0, 0.0, 0.0 };
+  bool ComputeDisplacement = false;
+  bool ComputeOutlierFlags = false;
 
   double ComputedRadius = 0.0;
 };

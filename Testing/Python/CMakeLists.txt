@@ -56,6 +56,10 @@ if (RBFKNN_PVBATCH)
     "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_decimated.vtp"
     --output "${temp_dir}/demo/scan_three_clouds.png"
     LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
+  # The normals picture of the README (Documentation/sample_normals.png).
+  rbfknn_add_python_test(NormalsPicture COMMAND "${RBFKNN_PVBATCH}"
+    "${PROJECT_SOURCE_DIR}/Examples/render_normals.py" "${sample}"
+    --output "${temp_dir}/demo/scan_normals.png" LABELS rendering)
 elseif (RBFKNN_SYSTEM_PYTHON)
   # Without ParaView the tool runs in Debian's python3 with plain VTK's vtkmodules.
   rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"

@@ -12,7 +12,10 @@ as RedistributeDataSet does in ParaView; then rank 1's piece is emptied and the 
 rank's made all NaN, and the serial reference is the pieces in rank order. The
 pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank 0,
 controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
-iterations in the default modes and with TangentPlane + Statistical; decimation on
+iterations in the default modes and with TangentPlane + Statistical; the normals
+(NONE and VIEWPOINT orientation), curvature, displacement and outlier flags, with
+outliers kept; the CONSISTENT orientation, refused with an error on more than one
+rank (and run on one); decimation on
 10^3 and 40^3 grids, with the grid and the density radius, point data included. A
 composite input with a block on rank 0 only: every rank walks every leaf, so nothing
 hangs, and each block equals its serial result.
@@ -112,10 +115,14 @@ def redistribute(data, controller):
     return cloud(pts), cloud(rows), out.GetNumberOfPoints()
 
 
-def gather(controller, data):
+WIDTH = {"Value": 1, "Normals": 3, "Curvature": 1, "RBFKNNDisplacement": 3, "RBFKNNOutlier": 1}
+
+
+def gather(controller, data, arrays=("Value",)):
+    rows = sorted_points(data, *arrays)
     local = vtkDoubleArray()
-    local.SetNumberOfComponents(4)
-    for row in sorted_points(data, "Value"):
+    local.SetNumberOfComponents(3 + sum(WIDTH[a] for a in arrays))  # an empty piece has no arrays
+    for row in rows:
         local.InsertNextTuple(row)
     everything = vtkDoubleArray()
     controller.AllGatherV(local, everything)
@@ -133,6 +140,9 @@ def main():
         mine, whole, received = redistribute(mine, controller)
         print(f"rank {rank}: {received} points after the redistribution", flush=True)
     failures = 0
+    diagnostics = ("Value", "Normals", "Curvature", "RBFKNNDisplacement", "RBFKNNOutlier")
+    normals = {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetComputeNormals": 1,
+               "SetComputeDisplacement": 1, "SetComputeOutlierFlags": 1, "SetRemoveOutliers": 0}
     cases = [("smoothing, default modes, 1 iteration", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 1}),
              ("smoothing, default modes, 4 iterations", vtkRBFKNNSmoothFilter,
@@ -146,14 +156,26 @@ def main():
              ("decimation, 10^3", vtkGridDecimatePoints, {"SetGridResolution": (10, 10, 10)}),
              ("decimation, 40^3", vtkGridDecimatePoints, {"SetGridResolution": (40, 40, 40)}),
              ("decimation, 25^3, density radius", vtkGridDecimatePoints,
-              {"SetGridResolution": (25, 25, 25), "SetRadiusMode": 1})]
-    for name, cls, options in cases:
+              {"SetGridResolution": (25, 25, 25), "SetRadiusMode": 1}),
+             ("normals NONE, diagnostics, TangentPlane, 4 iterations", vtkRBFKNNSmoothFilter,
+              dict(normals, SetNormalOrientationMode=0), diagnostics),
+             ("normals VIEWPOINT, diagnostics, Distance, 1 iteration", vtkRBFKNNSmoothFilter,
+              dict(normals, SetNormalOrientationMode=1, SetViewpoint=(0.3, -4.0, 2.0),
+                   SetMappingMode=0, SetNumberOfIterations=1), diagnostics),
+             ("normals NONE, 0 iterations (estimator)", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 0, "SetComputeNormals": 1}, ("Value", "Normals"))]
+    if size == 1:
+        cases.append(("normals CONSISTENT, one rank", vtkRBFKNNSmoothFilter,
+                      dict(normals, SetNormalOrientationMode=2), diagnostics))
+    for case in cases:
+        name, cls, options = case[:3]
+        arrays = case[3] if len(case) > 3 else ("Value",)
         f = cls()
         for setter, value in options.items():
             getattr(f, setter)(*(value if isinstance(value, tuple) else (value,)))
         f.SetInputData(mine)
         f.Update()
-        got = gather(controller, f.GetOutput())
+        got = gather(controller, f.GetOutput(), arrays)
         traffic = vtkDoubleArray()
         traffic.SetNumberOfComponents(2)
         traffic.InsertNextTuple2(f.GetHaloMessagesSent(), f.GetHaloPointsReceived())
@@ -166,7 +188,7 @@ def main():
                 getattr(s, setter)(*(value if isinstance(value, tuple) else (value,)))
             s.SetInputData(whole)
             s.Update()
-            expected = sorted_points(s.GetOutput(), "Value")
+            expected = sorted_points(s.GetOutput(), *arrays)
             diff = max_difference(got, expected)
             radius_ok = abs(f.GetComputedRadius() - s.GetComputedRadius()) <= 1e-12
             ok = diff <= 1e-12 and radius_ok
@@ -176,6 +198,22 @@ def main():
                   f"(serial {s.GetComputedRadius():.6g}); halo messages per rank "
                   f"{[int(traffics.GetComponent(r, 0)) for r in range(size)]}: "
                   f"{'ok' if ok else 'FAILED'}", flush=True)
+    # CONSISTENT needs the whole graph: on several ranks every rank refuses, with an
+    # error and an empty output, and nothing hangs.
+    if size > 1:
+        from vtkmodules.vtkCommonCore import vtkCommand
+        f = vtkRBFKNNSmoothFilter()
+        f.SetComputeNormals(1)
+        f.SetNormalOrientationModeToConsistent()
+        errors = []
+        f.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+        f.SetInputData(mine)
+        f.Update()
+        ok = len(errors) == 1 and f.GetOutput().GetNumberOfPoints() == 0
+        failures += 0 if ok else 1
+        print(f"{size} rank(s), rank {rank}, CONSISTENT refused: {len(errors)} error(s), "
+              f"{f.GetOutput().GetNumberOfPoints()} points: {'ok' if ok else 'FAILED'}",
+              flush=True)
     if spread:
         finish(controller, rank, mine, failures)
         return
