@@ -6,6 +6,7 @@
  *
  *   RBFKNNBenchmark [--sizes 40000,400000,4000000] [--repeats 5] [--full]
  *                   [--only smooth|decimate] [--ours-only] [file.ply ...]
+ *   RBFKNNBenchmark --adversarial [--sizes 200000] [--repeats 3] [--timeout 600]
  *
  * For each cloud it times (median of --repeats runs; one run when a run takes over
  * 10 s) our smoothing (k = 25, 1 iteration) and vtkPointSmoothingFilter (k = 25, 1
@@ -17,11 +18,23 @@
  * its peak memory is the growth of its resident high-water mark over the loaded cloud.
  * Slow VTK cases are skipped unless --full: vtkPointSmoothingFilter beyond 500,000
  * points and vtkVoxelGrid beyond 1e8 bins (it allocates every bin).
+ *
+ * --adversarial: the clouds real scans produce that could make a filter quadratic
+ * (Documentation/Robustness.md), each against the noisy surface of the same size:
+ * exact duplicates (n / m locations of the surface, m copies each, shuffled, for m
+ * from 2 to 100,000), the surface quantized to a lattice (a file format's fixed
+ * point), half the points in a ball of radius 1e-4 off the surface, everything but
+ * one far point in a ball of radius 1e-3, a line and a plane (uniform, no noise).
+ * Each runs our smoothing in both mapping modes and our decimation (50^3) on both
+ * neighbour-search paths (its own binning, and a vtkKdTreePointLocator set), on all
+ * cores, and prints the median time and peak memory with their ratios to the
+ * surface's. A case that exceeds --timeout seconds is stopped and reported as such.
  */
 #include "vtkGridDecimatePoints.h"
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
@@ -181,12 +194,149 @@ vtkIdType NanoflannPass(vtkPolyData* cloud, int k)
 }
 #endif
 
-/// "surface:N" (a generated sample of N points) or a PLY file: its points, in double.
+/// A cloud of n points, point i at f(i, rng) (3 doubles).
+template <typename F>
+vtkSmartPointer<vtkPolyData> GeneratedCloud(vtkIdType n, unsigned seed, F&& f)
+{
+  std::mt19937_64 rng(seed);
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    f(i, rng, p);
+    xyz->SetTuple(i, p);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  return cloud;
+}
+
+/**
+ * The adversarial clouds of --adversarial (see the file documentation), n points each:
+ * "dup:n:m", "lattice:n:h", "halfball:n", "farball:n", "line:n", "plane:n".
+ */
+vtkSmartPointer<vtkPolyData> AdversarialCloud(const std::string& kind, vtkIdType n, double arg)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // A point uniform in the ball of radius r around c.
+  auto inBall = [&u](std::mt19937_64& rng, const double c[3], double r, double* p)
+  {
+    double d[3], d2;
+    do
+    {
+      for (double& a : d)
+      {
+        a = 2.0 * u(rng) - 1.0;
+      }
+      d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    } while (d2 > 1.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = c[a] + r * d[a];
+    }
+  };
+  if (kind == "dup")
+  {
+    const vtkIdType copies = std::max<vtkIdType>(1, static_cast<vtkIdType>(arg));
+    auto locations = NoisySurface(std::max<vtkIdType>(1, n / copies), 7);
+    const vtkIdType m = locations->GetNumberOfPoints();
+    std::vector<vtkIdType> which(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      which[i] = i % m;
+    }
+    std::shuffle(which.begin(), which.end(), std::mt19937_64(8));
+    return GeneratedCloud(
+      n, 9, [&](vtkIdType i, std::mt19937_64&, double* p) { locations->GetPoint(which[i], p); });
+  }
+  if (kind == "lattice")
+  {
+    auto surface = NoisySurface(n, 7);
+    return GeneratedCloud(n, 9,
+      [&](vtkIdType i, std::mt19937_64&, double* p)
+      {
+        surface->GetPoint(i, p);
+        for (int a = 0; a < 3; ++a)
+        {
+          p[a] = arg * std::round(p[a] / arg);
+        }
+      });
+  }
+  if (kind == "halfball")
+  {
+    auto surface = NoisySurface(n - n / 2, 7);
+    const double centre[3] = { 0.0, 0.0, 1.3 };
+    return GeneratedCloud(n, 9,
+      [&](vtkIdType i, std::mt19937_64& rng, double* p)
+      {
+        if (i % 2 == 0)
+        {
+          surface->GetPoint(i / 2, p);
+        }
+        else
+        {
+          inBall(rng, centre, 1e-4, p);
+        }
+      });
+  }
+  if (kind == "farball")
+  {
+    const double centre[3] = { 0.0, 0.0, 0.0 };
+    return GeneratedCloud(n, 9,
+      [&](vtkIdType i, std::mt19937_64& rng, double* p)
+      {
+        if (i == n / 2)
+        {
+          p[0] = 1000.0;
+          p[1] = p[2] = 0.0;
+        }
+        else
+        {
+          inBall(rng, centre, 1e-3, p);
+        }
+      });
+  }
+  if (kind == "line")
+  {
+    return GeneratedCloud(
+      n, 9, [&](vtkIdType, std::mt19937_64& rng, double* p) { p[0] = p[1] = p[2] = u(rng); });
+  }
+  if (kind == "plane")
+  {
+    return GeneratedCloud(n, 9,
+      [&](vtkIdType, std::mt19937_64& rng, double* p)
+      {
+        p[0] = u(rng);
+        p[1] = u(rng);
+        p[2] = 0.0;
+      });
+  }
+  return nullptr;
+}
+
+/// "surface:N" (a generated sample of N points), an adversarial cloud "kind:N[:arg]"
+/// or a PLY file: its points, in double.
 vtkSmartPointer<vtkPolyData> LoadCloud(const std::string& spec)
 {
   if (spec.rfind("surface:", 0) == 0)
   {
     return NoisySurface(std::atoll(spec.c_str() + 8), 7);
+  }
+  const size_t colon = spec.find(':');
+  if (colon != std::string::npos && spec.find('/') == std::string::npos)
+  {
+    const char* rest = spec.c_str() + colon + 1;
+    char* end = nullptr;
+    const vtkIdType n = std::strtoll(rest, &end, 10);
+    const double arg = (end && *end == ':') ? std::atof(end + 1) : 0.0;
+    if (auto cloud = AdversarialCloud(spec.substr(0, colon), n, arg))
+    {
+      return cloud;
+    }
   }
   vtkNew<vtkPLYReader> reader;
   reader->SetFileName(spec.c_str());
@@ -239,6 +389,21 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   {
     timing = TimeFilter<vtkRBFKNNSmoothFilter>(cloud, repeats, [](vtkRBFKNNSmoothFilter*) {});
   }
+  else if (work == "smooth-tangent")
+  {
+    timing = TimeFilter<vtkRBFKNNSmoothFilter>(
+      cloud, repeats, [](vtkRBFKNNSmoothFilter* f) { f->SetMappingModeToTangentPlane(); });
+  }
+  else if (work == "decimate-locator")
+  {
+    timing = TimeFilter<vtkGridDecimatePoints>(cloud, repeats,
+      [d](vtkGridDecimatePoints* f)
+      {
+        f->SetGridResolution(d, d, d);
+        vtkNew<vtkKdTreePointLocator> locator;
+        f->SetLocator(locator);
+      });
+  }
   else if (work == "vtk-smooth")
   {
     timing = TimeFilter<vtkPointSmoothingFilter>(cloud, repeats,
@@ -278,13 +443,14 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   return EXIT_SUCCESS;
 }
 
-/// Parent mode: run one case in a child process.
+/// Parent mode: run one case in a child process, stopped after `timeout` seconds
+/// (0: never); a case that gives no result has Seconds < 0.
 Timing Spawn(const std::string& self, const std::string& work, const std::string& spec, int threads,
-  int repeats, int d, vtkIdType* points = nullptr)
+  int repeats, int d, vtkIdType* points = nullptr, int timeout = 0)
 {
-  std::string command = "'" + self + "' --case " + work + " --cloud '" + spec + "' --threads " +
-    std::to_string(threads) + " --repeats " + std::to_string(repeats) + " --grid " +
-    std::to_string(d);
+  std::string command = (timeout > 0 ? "timeout " + std::to_string(timeout) + " " : "") + "'" +
+    self + "' --case " + work + " --cloud '" + spec + "' --threads " + std::to_string(threads) +
+    " --repeats " + std::to_string(repeats) + " --grid " + std::to_string(d);
   Timing timing;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   char line[512];
@@ -354,6 +520,80 @@ std::string Memory(const Timing& t)
   std::snprintf(text, sizeof(text), "%.0f MiB", t.PeakMiB);
   return text;
 }
+
+/**
+ * --adversarial: every adversarial cloud of each size against the noisy surface of
+ * that size, for each of our works (see the file documentation).
+ */
+int RunAdversarial(const std::string& self, const std::vector<vtkIdType>& sizes, int repeats,
+  int timeout, int threads)
+{
+  std::printf("RBFKNN adversarial benchmark, %d thread(s) (vtkSMPTools STDThread), VTK %s; median "
+              "of %d runs (1 when a run takes over 10 s), each case in its own process, stopped "
+              "after %d s; peak memory = resident-set growth over the loaded cloud; ratios against "
+              "the noisy surface of the same size\n\n",
+    threads, vtkVersion::GetVTKVersion(), repeats, timeout);
+  std::printf(
+    "| cloud | points | work | time | vs surface | peak memory | vs surface | output |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  const char* works[][2] = { { "smooth", "smooth k=25, distance" },
+    { "smooth-tangent", "smooth k=25, tangent plane" }, { "decimate", "decimate 50^3, binning" },
+    { "decimate-locator", "decimate 50^3, kd-tree" } };
+  double worst[2] = { 0.0, 0.0 }; // time and memory ratios
+  for (vtkIdType n : sizes)
+  {
+    const std::string count = std::to_string(n);
+    std::vector<std::pair<std::string, std::string>> clouds{ { "surface", "surface:" + count } };
+    for (int copies : { 2, 10, 100, 1000, 10000, 100000 })
+    {
+      if (copies < n)
+      {
+        clouds.emplace_back(
+          std::to_string(copies) + " copies", "dup:" + count + ":" + std::to_string(copies));
+      }
+    }
+    clouds.emplace_back("lattice 1e-3", "lattice:" + count + ":0.001");
+    clouds.emplace_back("lattice 2e-2", "lattice:" + count + ":0.02");
+    clouds.emplace_back("half in a 1e-4 ball", "halfball:" + count);
+    clouds.emplace_back("1e-3 ball + 1 far", "farball:" + count);
+    clouds.emplace_back("line", "line:" + count);
+    clouds.emplace_back("plane", "plane:" + count);
+    for (const auto& work : works)
+    {
+      Timing reference;
+      for (const auto& cloud : clouds)
+      {
+        vtkIdType points = 0;
+        const Timing t = Spawn(self, work[0], cloud.second, threads, repeats, 50, &points, timeout);
+        if (&cloud == &clouds.front())
+        {
+          reference = t;
+        }
+        const bool done = t.Seconds >= 0;
+        char memoryRatio[32] = "-";
+        if (done && reference.Seconds >= 0 && reference.PeakMiB > 0)
+        {
+          std::snprintf(memoryRatio, sizeof(memoryRatio), "%.2fx", t.PeakMiB / reference.PeakMiB);
+        }
+        if (done && &cloud != &clouds.front())
+        {
+          worst[0] = std::max(worst[0], t.Seconds / reference.Seconds);
+          worst[1] = std::max(worst[1], t.PeakMiB / std::max(reference.PeakMiB, 1e-9));
+        }
+        std::printf("| %s | %lld | %s | %s | %s | %s | %s | %lld |\n", cloud.first.c_str(),
+          static_cast<long long>(n), work[1],
+          done ? Seconds(t.Seconds).c_str() : ("> " + std::to_string(timeout) + " s").c_str(),
+          done ? Ratio(t.Seconds, reference.Seconds).c_str() : "-", Memory(t).c_str(), memoryRatio,
+          static_cast<long long>(t.Output));
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::printf("\nWorst ratio to the surface of the same size: time %.2fx, peak memory %.2fx "
+              "(cases stopped by the timeout left out).\n",
+    worst[0], worst[1]);
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -362,7 +602,10 @@ int main(int argc, char* argv[])
   int repeats = 5;
   bool full = false;
   bool oursOnly = false; // for profiling: no VTK filters, no floor
-  std::string only;      // "smooth" or "decimate": that work alone
+  bool adversarial = false;
+  bool sizesGiven = false, repeatsGiven = false;
+  int timeout = 600;
+  std::string only; // "smooth" or "decimate": that work alone
   std::vector<std::string> files;
   std::string caseWork, caseCloud;
   int caseThreads = 1, caseGrid = 50;
@@ -377,10 +620,20 @@ int main(int argc, char* argv[])
       {
         sizes.push_back(std::atoll(item.c_str()));
       }
+      sizesGiven = true;
     }
     else if (arg == "--repeats" && a + 1 < argc)
     {
       repeats = std::max(1, std::atoi(argv[++a]));
+      repeatsGiven = true;
+    }
+    else if (arg == "--adversarial")
+    {
+      adversarial = true;
+    }
+    else if (arg == "--timeout" && a + 1 < argc)
+    {
+      timeout = std::max(0, std::atoi(argv[++a]));
     }
     else if (arg == "--full")
     {
@@ -413,8 +666,9 @@ int main(int argc, char* argv[])
     else if (arg == "-h" || arg == "--help")
     {
       std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--full] [--only smooth|decimate] "
-                  "[--ours-only] [file.ply ...]\n",
-        argv[0]);
+                  "[--ours-only] [file.ply ...]\n       %s --adversarial [--sizes N,...] "
+                  "[--repeats R] [--timeout seconds]\n",
+        argv[0], argv[0]);
       return EXIT_SUCCESS;
     }
     else
@@ -425,6 +679,11 @@ int main(int argc, char* argv[])
   if (!caseWork.empty())
   {
     return RunCase(caseWork, caseCloud, caseThreads, repeats, caseGrid);
+  }
+  if (adversarial)
+  {
+    return RunAdversarial(argv[0], sizesGiven ? sizes : std::vector<vtkIdType>{ 200000 },
+      repeatsGiven ? repeats : 3, timeout, static_cast<int>(std::thread::hardware_concurrency()));
   }
 
   std::vector<std::pair<std::string, std::string>> clouds; // name, spec
