@@ -24,7 +24,16 @@
  * - FindGroup() answers a few nearby queries (consecutive in a spatial order) with one
  *   locator query: the ball of radius rho + g around their centre, rho their spread,
  *   holds the ball of radius g around each of them, so each is then filtered exactly
- *   as above from that shared candidate list. One locator call serves the group.
+ *   as above from that shared candidate list. One locator call serves the group, and
+ *   a query at the position of the one before it reuses its answer;
+ * - exact duplicates count once (Documentation/Robustness.md): the locator holds each
+ *   distinct position (a location, CollapseDuplicates()) once, and a location within
+ *   g contributes at most k of its points, those with the smallest ids (its slots are
+ *   in id order). All its points lie at the same distance, so the others can never
+ *   be among the k nearest. A query thus costs O(locations within g * k), never the
+ *   number of copies: a cloud of 2 positions x 100,000 copies is not quadratic;
+ * - every query counts the candidates it examines (NeighborScratch::Examined), so
+ *   tests can bound the search's work without timing it.
  *
  * Concurrency: Find() is const and takes its scratch space from the caller, so
  * threads may share one NeighborSearch. The locator must answer FindPointsWithinRadius
@@ -50,7 +59,7 @@ namespace detail
 {
 
 /// One member of a neighbourhood: squared distance to the query, point id (which
-/// breaks ties), and its slot in the coordinate buffer the search was built on.
+/// breaks ties), and its slot in the sorted coordinate buffer.
 struct Neighbor
 {
   double Dist2;
@@ -68,19 +77,23 @@ struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
   std::vector<Neighbor> Neighbors;
-  std::vector<double> Gathered; ///< a group's candidates: x, y, z, slot (FindGroup)
+  std::vector<double> Gathered; ///< a group's candidates: x, y, z, location (FindGroup)
+  std::vector<double> Window;   ///< squared distances (BoundGuess)
   double Guess = 0.0;           ///< the first query radius of the next Find(); 0: the full radius
+  vtkTypeInt64 Examined = 0;    ///< candidates examined: locator results and duplicates taken
 
   NeighborScratch() = default;
   NeighborScratch(const NeighborScratch& other)
     : Neighbors(other.Neighbors)
     , Guess(other.Guess)
+    , Examined(other.Examined)
   {
   }
   NeighborScratch& operator=(const NeighborScratch& other)
   {
     this->Neighbors = other.Neighbors;
     this->Guess = other.Guess;
+    this->Examined = other.Examined;
     return *this;
   }
 };
@@ -90,22 +103,81 @@ class NeighborSearch
 public:
   /**
    * `locator` must already be built on a point set whose coordinates are `xyz`
-   * (3 doubles a slot, slots as the locator's point ids). `slotIds` gives the point id
-   * of each slot (null: the slot itself), so that a buffer sorted for locality
-   * (SortedCloud) still breaks ties by the points' own ids. `maxAbsCoordinate` bounds
-   * |coordinate| over the points and the queries; it sizes the query margin.
+   * (3 doubles a location, locations as the locator's point ids). `start` lists the
+   * slots of each location (Locations::Start: location u holds slots start[u] ..
+   * start[u + 1] - 1, in id order); null: each slot is its own location. `slotIds`
+   * gives the point id of each slot (null: the slot itself), so that a buffer sorted
+   * for locality (SortedCloud) still breaks ties by the points' own ids.
    */
-  NeighborSearch(vtkAbstractPointLocator* locator, const double* xyz, const vtkIdType* slotIds,
-    double radius, int numberOfNeighbors, double maxAbsCoordinate)
+  NeighborSearch(vtkAbstractPointLocator* locator, const double* xyz, const vtkIdType* start,
+    const vtkIdType* slotIds, double radius, int numberOfNeighbors)
     : Locator(locator)
     , Points(xyz)
+    , Start(start)
     , SlotIds(slotIds)
     , Radius(radius)
     , K(numberOfNeighbors)
   {
-    // float has 24 significant bits: a stored coordinate is off by at most
-    // 2^-24 |c|, a distance by sqrt(3) times twice that. Ask for 1e-6 more.
-    this->Margin = 1e-6 * maxAbsCoordinate;
+  }
+
+  int GetNumberOfNeighbors() const { return this->K; }
+
+  /**
+   * The radius to ask the locator for, so that it returns every point within g of x
+   * even when it stores its points in float (vtkKdTree does): float has 24
+   * significant bits, so a point p within g of x is stored off by at most
+   * sqrt(3) 2^-24 max|p_c| <= 1.1e-7 (max|x_c| + g); ask for 1e-6 (max|x_c| + g)
+   * more. The margin follows the query, not the cloud's extent: a tiny cluster near
+   * the origin next to one far point keeps a tiny margin.
+   */
+  static double LocatorRadius(const double x[3], double g)
+  {
+    const double size = std::max({ std::abs(x[0]), std::abs(x[1]), std::abs(x[2]) }) + g;
+    return g * (1.0 + 1e-6) + 1e-6 * size;
+  }
+
+  /**
+   * Make scratch.Guess no larger than 1.25 times an upper bound of the k-th distance
+   * from x: the k-th smallest distance from x to the `count` points at `window` (any
+   * k points bound it), typically x's neighbours in a spatial order. It resets a
+   * guess carried over from a region of other density (a thread's previous chunk, a
+   * tiny cluster next to a sparse surface) before it gathers far more candidates than
+   * the query needs. Nothing when count < k.
+   */
+  void BoundGuess(
+    const double x[3], const double* window, vtkIdType count, NeighborScratch& scratch) const
+  {
+    if (count < this->K)
+    {
+      return;
+    }
+    std::vector<double>& d2s = scratch.Window;
+    d2s.resize(count);
+    double smallest = HUGE_VAL; // the smallest positive one
+    for (vtkIdType c = 0; c < count; ++c)
+    {
+      const double* p = window + 3 * c;
+      const double dx = p[0] - x[0], dy = p[1] - x[1], dz = p[2] - x[2];
+      d2s[c] = dx * dx + dy * dy + dz * dz;
+      smallest = d2s[c] > 0.0 ? std::min(smallest, d2s[c]) : smallest;
+    }
+    scratch.Examined += count;
+    std::nth_element(d2s.begin(), d2s.begin() + (this->K - 1), d2s.end());
+    double bound = d2s[this->K - 1];
+    if (bound <= 0.0)
+    {
+      // k copies of x: any radius serves x; keep a known guess, else take a scale.
+      if (scratch.Guess > 0.0 || smallest == HUGE_VAL)
+      {
+        return;
+      }
+      bound = smallest;
+    }
+    bound = 1.25 * std::sqrt(bound);
+    if (scratch.Guess <= 0.0 || bound < scratch.Guess)
+    {
+      scratch.Guess = bound;
+    }
   }
 
   /**
@@ -141,6 +213,10 @@ public:
   template <typename Visit>
   void FindGroup(const double* xs, int count, NeighborScratch& scratch, Visit&& visit) const
   {
+    if (count < 1)
+    {
+      return;
+    }
     double center[3] = { 0.0, 0.0, 0.0 };
     for (int j = 0; j < count; ++j)
     {
@@ -164,17 +240,20 @@ public:
     {
       for (int j = 0; j < count; ++j)
       {
-        this->Find(xs + 3 * j, scratch);
+        if (j == 0 || !SamePosition(xs + 3 * j, xs + 3 * (j - 1)))
+        {
+          this->Find(xs + 3 * j, scratch);
+        }
         visit(j, scratch.Neighbors);
       }
       return;
     }
     // One query for the group, its candidates gathered next to each other.
     vtkIdList* candidates = scratch.Candidates;
-    this->Locator->FindPointsWithinRadius(
-      (spread + g) * (1.0 + 1e-6) + 2.0 * this->Margin, center, candidates);
+    this->Locator->FindPointsWithinRadius(LocatorRadius(center, spread + g), center, candidates);
     const vtkIdType n = candidates->GetNumberOfIds();
     const vtkIdType* ids = candidates->GetPointer(0);
+    scratch.Examined += n;
     std::vector<double>& gathered = scratch.Gathered;
     gathered.resize(4 * n);
     for (vtkIdType c = 0; c < n; ++c)
@@ -190,6 +269,11 @@ public:
     for (int j = 0; j < count; ++j)
     {
       const double* x = xs + 3 * j;
+      if (j > 0 && SamePosition(x, x - 3))
+      {
+        visit(j, scratch.Neighbors); // a duplicate of the query before: the same answer
+        continue;
+      }
       neighbors.clear();
       for (vtkIdType c = 0; c < n; ++c)
       {
@@ -200,8 +284,7 @@ public:
         const double d2 = dx * dx + dy * dy + dz * dz;
         if (d2 <= g2)
         {
-          const vtkIdType slot = static_cast<vtkIdType>(p[3]);
-          neighbors.push_back(this->MakeNeighbor(d2, slot));
+          this->Add(d2, static_cast<vtkIdType>(p[3]), scratch);
         }
       }
       if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
@@ -217,10 +300,34 @@ public:
   }
 
 private:
+  static bool SamePosition(const double* a, const double* b)
+  {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  }
+
   /// The neighbour in `slot`, with the point id that breaks ties.
   Neighbor MakeNeighbor(double d2, vtkIdType slot) const
   {
     return Neighbor{ d2, this->SlotIds ? this->SlotIds[slot] : slot, slot };
+  }
+
+  /// Append the points of `location`, at squared distance d2, to scratch.Neighbors:
+  /// at most K of them, the first in id order (the others cannot be among the K
+  /// nearest, since these K tie with them at a smaller id).
+  void Add(double d2, vtkIdType location, NeighborScratch& scratch) const
+  {
+    if (!this->Start)
+    {
+      scratch.Neighbors.push_back(this->MakeNeighbor(d2, location));
+      return;
+    }
+    const vtkIdType begin = this->Start[location];
+    const vtkIdType end = std::min(this->Start[location + 1], begin + this->K);
+    scratch.Examined += end - begin - 1;
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      scratch.Neighbors.push_back(this->MakeNeighbor(d2, slot));
+    }
   }
 
   /// Keep the K nearest of `neighbors`, sorted, and update the guess.
@@ -232,7 +339,8 @@ private:
       neighbors.resize(this->K);
     }
     std::sort(neighbors.begin(), neighbors.end());
-    if (neighbors.size() == static_cast<size_t>(this->K))
+    // A k-th distance of 0 (k copies at the query) says nothing of the next query.
+    if (neighbors.size() == static_cast<size_t>(this->K) && neighbors.back().Dist2 > 0.0)
     {
       scratch.Guess = 1.25 * std::sqrt(neighbors.back().Dist2);
     }
@@ -242,12 +350,12 @@ private:
   void Collect(const double x[3], double g, NeighborScratch& scratch) const
   {
     vtkIdList* candidates = scratch.Candidates;
-    this->Locator->FindPointsWithinRadius(g * (1.0 + 1e-6) + this->Margin, x, candidates);
+    this->Locator->FindPointsWithinRadius(LocatorRadius(x, g), x, candidates);
     const vtkIdType n = candidates->GetNumberOfIds();
     const vtkIdType* ids = candidates->GetPointer(0);
+    scratch.Examined += n;
     const double g2 = g * g;
-    std::vector<Neighbor>& neighbors = scratch.Neighbors;
-    neighbors.clear();
+    scratch.Neighbors.clear();
     for (vtkIdType c = 0; c < n; ++c)
     {
       const double* p = this->Points + 3 * ids[c];
@@ -257,16 +365,16 @@ private:
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 <= g2)
       {
-        neighbors.push_back(this->MakeNeighbor(d2, ids[c]));
+        this->Add(d2, ids[c], scratch);
       }
     }
   }
 
   vtkAbstractPointLocator* Locator;
-  const double* Points;
+  const double* Points;   ///< by location
+  const vtkIdType* Start; ///< the slots of each location; null: one slot each
   const vtkIdType* SlotIds;
   double Radius;
-  double Margin;
   int K;
 };
 

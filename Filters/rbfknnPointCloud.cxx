@@ -268,9 +268,24 @@ Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
         order[i] = i;
       }
     });
+  // Within a code, by coordinates: exact duplicates end up next to each other, in
+  // index order (CollapseDuplicates). Codes rarely tie except at duplicates.
   vtkSMPTools::Sort(order.begin(), order.end(),
     [&](vtkIdType a, vtkIdType b)
-    { return codes[a] < codes[b] || (codes[a] == codes[b] && a < b); });
+    {
+      if (codes[a] != codes[b])
+      {
+        return codes[a] < codes[b];
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        if (xyz[3 * a + c] != xyz[3 * b + c])
+        {
+          return xyz[3 * a + c] < xyz[3 * b + c];
+        }
+      }
+      return a < b;
+    });
   return order;
 }
 
@@ -291,14 +306,51 @@ SortedCloud SortedCopy(const Coordinates& xyz)
   return sorted;
 }
 
-double MaxAbsCoordinate(const Coordinates& xyz)
+Locations CollapseDuplicates(const Coordinates& xyz)
 {
-  double m = 0.0;
-  for (double v : xyz)
+  Locations locations;
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  auto same = [&](vtkIdType a, vtkIdType b)
   {
-    m = std::max(m, std::abs(v));
+    return xyz[3 * a] == xyz[3 * b] && xyz[3 * a + 1] == xyz[3 * b + 1] &&
+      xyz[3 * a + 2] == xyz[3 * b + 2];
+  };
+  vtkIdType count = n > 0 ? 1 : 0;
+  for (vtkIdType j = 1; j < n; ++j)
+  {
+    count += same(j, j - 1) ? 0 : 1;
   }
-  return m;
+  if (count == n)
+  {
+    return locations; // no duplicates: each slot is its own location
+  }
+  locations.XYZ.resize(3 * count);
+  locations.Start.resize(count + 1);
+  vtkIdType u = 0;
+  for (vtkIdType j = 0; j < n; ++j)
+  {
+    if (j == 0 || !same(j, j - 1))
+    {
+      std::copy_n(&xyz[3 * j], 3, &locations.XYZ[3 * u]);
+      locations.Start[u++] = j;
+    }
+  }
+  locations.Start[count] = n;
+  return locations;
+}
+
+SearchCloud MakeSearchCloud(const Coordinates& xyz, vtkAbstractPointLocator* prototype)
+{
+  SearchCloud cloud;
+  cloud.Sorted = SortedCopy(xyz);
+  cloud.Unique = CollapseDuplicates(cloud.Sorted.XYZ);
+  cloud.Locator = NewLocatorLike(prototype);
+  if (!xyz.empty())
+  {
+    cloud.DataSet =
+      BuildLocator(cloud.Locator, cloud.Unique.Empty() ? cloud.Sorted.XYZ : cloud.Unique.XYZ);
+  }
+  return cloud;
 }
 
 double EstimateDensityRadius(

@@ -121,8 +121,10 @@ void ToFrame(const Frame& frame, Coordinates& xyz);
 /**
  * The point indices of `xyz` in Morton (Z-curve) order of their position in the
  * bounding box, 21 bits an axis: consecutive indices are close in space, so a pass
- * that visits the points in this order finds its neighbours in the caches. The order
- * changes no result; it only makes the queries of a thread spatially coherent.
+ * that visits the points in this order finds its neighbours in the caches. Points of
+ * one Morton cell follow by coordinates, then index, so exact duplicates are
+ * consecutive and in index order. The order changes no result; it only makes the
+ * queries of a thread spatially coherent.
  */
 Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz);
 
@@ -135,8 +137,47 @@ struct SortedCloud
 };
 SortedCloud SortedCopy(const Coordinates& xyz);
 
-/// Largest |coordinate| of xyz, 0 when empty.
-double MaxAbsCoordinate(const Coordinates& xyz);
+/**
+ * The distinct positions of a SortedCloud's coordinates (whose exact duplicates are
+ * consecutive): location u holds the slots Start[u] .. Start[u + 1] - 1, all with the
+ * coordinates XYZ[3u .. 3u + 2]. Both empty when there is no duplicate (each slot
+ * is its own location), so clouds without duplicates pay no memory for it.
+ */
+struct Locations
+{
+  Coordinates XYZ;
+  Buffer<vtkIdType> Start;
+  bool Empty() const { return this->Start.empty(); }
+};
+Locations CollapseDuplicates(const Coordinates& sortedXYZ);
+
+/**
+ * What a NeighborSearch reads: a cloud's SortedCopy, its distinct positions, and a
+ * locator of the prototype's class built on those positions (the slots themselves
+ * when there is no duplicate). DataSet holds the locator's points; it references the
+ * buffers, which a move keeps in place.
+ */
+struct SearchCloud
+{
+  SortedCloud Sorted;
+  Locations Unique;
+  vtkSmartPointer<vtkAbstractPointLocator> Locator;
+  vtkSmartPointer<vtkPolyData> DataSet;
+
+  /// The locator's points: the distinct positions, 3 doubles each.
+  const double* LocationXYZ() const
+  {
+    return this->Unique.Empty() ? this->Sorted.XYZ.data() : this->Unique.XYZ.data();
+  }
+  /// Locations::Start, or null when each slot is its own location.
+  const vtkIdType* LocationStart() const
+  {
+    return this->Unique.Empty() ? nullptr : this->Unique.Start.data();
+  }
+};
+/// The SearchCloud of `xyz`, its locator like `prototype` (NewLocatorLike), built
+/// when xyz is not empty.
+SearchCloud MakeSearchCloud(const Coordinates& xyz, vtkAbstractPointLocator* prototype);
 
 /**
  * ALGORITHM.md step 2 in the units of `xyz`: seed = the point nearest to `center`

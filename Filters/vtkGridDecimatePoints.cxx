@@ -115,12 +115,16 @@ struct NodeStage
 
   bool Mine(vtkIdType first) const { return !this->Owned || this->Owned[first]; }
 
+  /// The candidates examined (GetNumberOfCandidatesExamined): the point-node pairs
+  /// tested by CountPairs(offsets, true), or the searches' of ByLocator().
+  vtkTypeInt64 Examined = 0;
+
   /**
    * offsets[i + 1] - offsets[i] = the number of nodes in point i's box, or, with
    * `withinRadius`, of those nodes within r of it (the exact count ByBinning needs);
    * false when the boxes hold more than MaximumCandidatePairs nodes in all.
    */
-  bool CountPairs(rbfknn::detail::Buffer<std::int64_t>& offsets, bool withinRadius) const
+  bool CountPairs(rbfknn::detail::Buffer<std::int64_t>& offsets, bool withinRadius)
   {
     const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
     offsets.resize(n + 1);
@@ -158,6 +162,10 @@ struct NodeStage
     if (boxes.load() > MaximumCandidatePairs)
     {
       return false;
+    }
+    if (withinRadius)
+    {
+      this->Examined += boxes.load();
     }
     for (vtkIdType i = 0; i < n; ++i)
     {
@@ -239,16 +247,11 @@ struct NodeStage
     const vtkIdType candidates = static_cast<vtkIdType>(nodes.size());
 
     // The search reads the points from a copy sorted for locality.
-    rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(this->Q);
-    auto locator = rbfknn::detail::NewLocatorLike(prototype);
-    auto dataSet = rbfknn::detail::BuildLocator(locator, sorted.XYZ);
-    double extent = rbfknn::detail::MaxAbsCoordinate(sorted.XYZ);
-    for (int a = 0; a < 3; ++a)
-    {
-      extent = std::max(extent, this->G.Spacing[a] * static_cast<double>(this->G.Count[a] - 1));
-    }
-    const NeighborSearch search(
-      locator, sorted.XYZ.data(), sorted.Order.data(), this->G.Radius, this->K, extent);
+    const rbfknn::detail::SearchCloud cloudSearch =
+      rbfknn::detail::MakeSearchCloud(this->Q, prototype);
+    const rbfknn::detail::SortedCloud& sorted = cloudSearch.Sorted;
+    const NeighborSearch search(cloudSearch.Locator, cloudSearch.LocationXYZ(),
+      cloudSearch.LocationStart(), sorted.Order.data(), this->G.Radius, this->K);
     const bool withArrays = this->InPD->GetNumberOfArrays() > 0;
     vtkSMPThreadLocal<NeighborScratch> scratch;
 
@@ -289,8 +292,16 @@ struct NodeStage
         }
       });
     Decimation result;
+    auto countExamined = [&]()
+    {
+      for (const NeighborScratch& local : scratch)
+      {
+        this->Examined += local.Examined;
+      }
+    };
     if (this->Filter->GetAbortOutput())
     {
+      countExamined();
       return result;
     }
     std::vector<vtkIdType> outputIds(candidates, -1);
@@ -317,6 +328,7 @@ struct NodeStage
         reduction.Finish();
       }
     }
+    countExamined();
     return result;
   }
 
@@ -583,6 +595,7 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
       return 0;
     }
     result = ownLocator ? stage.ByBinning(offsets) : stage.ByLocator(offsets, this->GetLocator());
+    this->AddCandidatesExamined(stage.Examined);
   }
   if (this->GetAbortOutput())
   {

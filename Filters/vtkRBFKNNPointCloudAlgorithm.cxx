@@ -110,6 +110,7 @@ int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyDa
 int vtkRBFKNNPointCloudAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->NumberOfCandidatesExamined = 0;
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
   auto* composite = vtkCompositeDataSet::SafeDownCast(inputObject);
   auto* compositeOutput = vtkCompositeDataSet::GetData(outputVector);

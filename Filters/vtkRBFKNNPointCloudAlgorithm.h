@@ -74,6 +74,17 @@ public:
   /// Includes the locator's modification time.
   vtkMTimeType GetMTime() override;
 
+  /**
+   * The number of neighbour candidates the last execution examined, over all its
+   * passes and blocks: points or positions a locator returned and tested against the
+   * radius, duplicates taken from a position, and (decimation binning path) the
+   * point-node pairs tested. A measure of the search's work that does not depend on
+   * the machine, for tests and benchmarks; with exact duplicates it grows with the
+   * number of distinct positions times k, not with the number of copies
+   * (Documentation/Robustness.md). 0 before the first execution.
+   */
+  vtkTypeInt64 GetNumberOfCandidatesExamined() const { return this->NumberOfCandidatesExamined; }
+
 protected:
   vtkRBFKNNPointCloudAlgorithm();
   ~vtkRBFKNNPointCloudAlgorithm() override;
@@ -84,6 +95,9 @@ protected:
   /// The work of RequestData, run on a parallel vtkSMPTools backend; input and
   /// output are never null.
   virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
+
+  /// For Execute(): add to GetNumberOfCandidatesExamined() (reset by RequestData).
+  void AddCandidatesExamined(vtkTypeInt64 count) { this->NumberOfCandidatesExamined += count; }
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   /// vtkPolyData, or a composite for a composite input (RequestDataObject).
@@ -103,6 +117,7 @@ private:
   vtkAbstractPointLocator* Locator = nullptr;
   vtkAbstractPointLocator* DefaultLocator = nullptr;
   vtkMultiProcessController* Controller = nullptr;
+  vtkTypeInt64 NumberOfCandidatesExamined = 0;
 };
 
 #endif

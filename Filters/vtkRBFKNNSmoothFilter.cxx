@@ -40,6 +40,7 @@ class SmoothPass
 {
 public:
   const double* Sorted = nullptr;   // the current normalized points in SortedCloud slots
+  vtkIdType Size = 0;               // the number of slots
   const vtkIdType* Order = nullptr; // the point of each slot
   double* Out = nullptr;            // the smoothed positions, by point
   int* Counts = nullptr;            // k'_i
@@ -68,11 +69,17 @@ public:
   void Run(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    // Groups of consecutive slots are close in space: one locator query each.
+    // Groups of consecutive slots are close in space: one locator query each. The
+    // slots around a group bound its k-th distance (NeighborSearch::BoundGuess).
     constexpr vtkIdType group = 8;
+    const vtkIdType k = this->Search->GetNumberOfNeighbors();
     for (vtkIdType o = begin; o < end; o += group)
     {
       const int count = static_cast<int>(std::min(group, end - o));
+      const vtkIdType first = std::max<vtkIdType>(0, o - k);
+      const vtkIdType last = std::min(this->Size, o + count + k);
+      this->Search->BoundGuess(
+        this->Sorted + 3 * o, this->Sorted + 3 * first, last - first, scratch.Neighbors);
       this->Search->FindGroup(this->Sorted + 3 * o, count, scratch.Neighbors,
         [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
         { this->Smooth(o + j, neighbors, scratch); });
@@ -237,6 +244,17 @@ public:
     y[1] = x[1] + height * n[1];
     y[2] = x[2] + height * n[2];
     return true;
+  }
+
+  /// The candidates the pass's searches examined (NeighborScratch::Examined).
+  vtkTypeInt64 CandidatesExamined()
+  {
+    vtkTypeInt64 total = 0;
+    for (const Scratch& scratch : this->Local)
+    {
+      total += scratch.Neighbors.Examined;
+    }
+    return total;
   }
 
   /// The matrix row or column, from the centre, of a tangent coordinate in cells.
@@ -435,11 +453,11 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
         points = &haloXYZ;
       }
       const vtkIdType size = static_cast<vtkIdType>(points->size() / 3);
-      rbfknn::detail::SortedCloud sorted = rbfknn::detail::SortedCopy(*points);
-      auto locator = rbfknn::detail::NewLocatorLike(this->GetLocator());
-      auto dataSet = size > 0 ? rbfknn::detail::BuildLocator(locator, sorted.XYZ) : nullptr;
-      const NeighborSearch search(locator, sorted.XYZ.data(), sorted.Order.data(), radius, k,
-        rbfknn::detail::MaxAbsCoordinate(sorted.XYZ));
+      const rbfknn::detail::SearchCloud cloudSearch =
+        rbfknn::detail::MakeSearchCloud(*points, this->GetLocator());
+      const rbfknn::detail::SortedCloud& sorted = cloudSearch.Sorted;
+      const NeighborSearch search(cloudSearch.Locator, cloudSearch.LocationXYZ(),
+        cloudSearch.LocationStart(), sorted.Order.data(), radius, k);
       outlier.assign(size, 0);
       movedNow.assign(size, 0);
       // STATISTICAL decides once, on the input: the first pass.
@@ -451,6 +469,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 
       SmoothPass work;
       work.Sorted = sorted.XYZ.data();
+      work.Size = size;
       work.Order = sorted.Order.data();
       work.Out = parallel ? haloOut.data() : q.data();
       work.Counts = parallel ? haloCounts.data() : counts.data();
@@ -466,8 +485,9 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.MatrixSide = side;
       work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
       work.Move = this->NumberOfIterations > 0;
-      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / passes,
-        1.0 / passes, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / passes, 1.0 / passes,
+        [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      this->AddCandidatesExamined(work.CandidatesExamined());
       // Every rank stops when one does.
       if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
       {
