@@ -12,9 +12,10 @@
  * - the first query uses a guess g <= r: the k-th distance of the thread's previous
  *   query, plus a quarter. When at least k points lie within g, they include the k
  *   nearest (every point outside g is farther than all of them), so the answer is
- *   exact; otherwise g doubles, up to r. The paper's radius is rounded up to a coarse
- *   step and is often several times the k-th distance, so this saves most of the
- *   candidates on dense clouds without changing a single result;
+ *   exact; otherwise g grows (by the density seen, at least twice), up to r. The
+ *   paper's radius is rounded up to a coarse step and is often several times the
+ *   k-th distance, so this saves most of the candidates on dense clouds without
+ *   changing a single result;
  * - the locator is asked for a slightly larger radius, because vtkKdTree stores its
  *   points in float and so may miss a point whose double distance is exactly g;
  * - every candidate's squared distance is recomputed in double from the coordinates
@@ -192,14 +193,29 @@ public:
     {
       g = scratch.Guess;
     }
+    double empty = 2.0; // the growth after a query that found nothing, doubled each time
     for (;;)
     {
       this->Collect(x, g, scratch);
-      if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
+      const size_t found = neighbors.size();
+      if (found >= static_cast<size_t>(this->K) || g >= this->Radius)
       {
         break;
       }
-      g = std::min(2.0 * g, this->Radius);
+      // Grow by the density seen (k points need sqrt(k / found) times the radius on
+      // a surface), or faster and faster while there is nothing: a query far from
+      // the previous one's region takes a few steps, not one per factor of 2.
+      double factor = 2.0;
+      if (found > 0)
+      {
+        factor = std::max(2.0, 1.25 * std::sqrt(static_cast<double>(this->K) / found));
+      }
+      else
+      {
+        factor = empty;
+        empty *= 2.0;
+      }
+      g = std::min(factor * g, this->Radius);
     }
     this->Select(neighbors, scratch);
   }
