@@ -22,6 +22,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -89,15 +90,22 @@ struct Decimation
   rbfknn::detail::Coordinates Means;
 };
 
+/// Boxes holding more than this many nodes per point on average make the binning
+/// path's point-node pairs redundant (a dense cluster seen by the same nodes over
+/// and over): the candidate nodes then come from the occupied grid cells instead.
+constexpr std::int64_t DenseBoxes = 32;
+
 /**
  * Steps 3-5 of ALGORITHM.md on the candidate nodes, by either of two exact paths:
- * - ByLocator: the candidate nodes (from the points' boxes) each query NNSearch
- *   through a locator;
+ * - ByLocator: the candidate nodes (CandidateNodes(): from the points' boxes, or
+ *   from the occupied cells' boxes where the points' boxes overlap massively) each
+ *   query NNSearch through a locator;
  * - ByBinning: every point is binned to the nodes within r of it, with its exact
  *   distance; sorting the (node, distance, id) triples makes each node's run its
  *   support set in NNSearch order. No search structure, one sort.
  * Both compute each distance as (point - node) in the frame of p_min, so they give
- * the same bits.
+ * the same bits. A node with no point within r yields nothing on either path, so a
+ * superset of the candidate nodes changes nothing but the work.
  */
 struct NodeStage
 {
@@ -119,16 +127,24 @@ struct NodeStage
   /// tested by CountPairs(offsets, true), or the searches' of ByLocator().
   vtkTypeInt64 Examined = 0;
 
-  /**
-   * offsets[i + 1] - offsets[i] = the number of nodes in point i's box, or, with
-   * `withinRadius`, of those nodes within r of it (the exact count ByBinning needs);
-   * false when the boxes hold more than MaximumCandidatePairs nodes in all.
-   */
-  bool CountPairs(rbfknn::detail::Buffer<std::int64_t>& offsets, bool withinRadius)
+  /// The number of nodes in the box of point i (per axis, the nodes within r).
+  std::int64_t BoxVolume(vtkIdType i) const
+  {
+    std::int64_t volume = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      std::int64_t lo, hi;
+      this->G.Range(a, this->Q[3 * i + a], lo, hi);
+      volume = hi < lo ? 0 : std::min(volume * (hi - lo + 1), MaximumCandidatePairs + 1);
+    }
+    return volume;
+  }
+
+  /// The nodes in all the points' boxes, counted with repetition, at most
+  /// MaximumCandidatePairs + 1.
+  std::int64_t TotalBoxVolume() const
   {
     const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    offsets.resize(n + 1);
-    offsets[0] = 0;
     std::atomic<std::int64_t> boxes{ 0 };
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
@@ -136,41 +152,170 @@ struct NodeStage
         std::int64_t local = 0;
         for (vtkIdType i = b; i < e; ++i)
         {
-          std::int64_t volume = 1;
-          for (int a = 0; a < 3; ++a)
-          {
-            std::int64_t lo, hi;
-            this->G.Range(a, this->Q[3 * i + a], lo, hi);
-            volume = hi < lo ? 0 : std::min(volume * (hi - lo + 1), MaximumCandidatePairs + 1);
-          }
-          local = std::min(local + volume, MaximumCandidatePairs + 1);
-          std::int64_t count = volume;
-          if (withinRadius && volume > 0 && volume <= MaximumCandidatePairs)
-          {
-            count = 0;
-            this->ForEachBoxNode(i,
-              [&](std::int64_t, const double* x)
-              {
-                double d2;
-                count += this->Within(i, x, d2) ? 1 : 0;
-              });
-          }
-          offsets[i + 1] = count;
+          local = std::min(local + this->BoxVolume(i), MaximumCandidatePairs + 1);
         }
         boxes += local;
       });
-    if (boxes.load() > MaximumCandidatePairs)
-    {
-      return false;
-    }
-    if (withinRadius)
-    {
-      this->Examined += boxes.load();
-    }
+    return std::min(boxes.load(), MaximumCandidatePairs + 1);
+  }
+
+  /**
+   * offsets[i + 1] - offsets[i] = the number of nodes within r of point i (the exact
+   * count ByBinning needs), after TotalBoxVolume() <= MaximumCandidatePairs.
+   */
+  void CountPairs(rbfknn::detail::Buffer<std::int64_t>& offsets)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    offsets.resize(n + 1);
+    offsets[0] = 0;
+    std::atomic<std::int64_t> tested{ 0 };
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        std::int64_t local = 0;
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          std::int64_t count = 0;
+          this->ForEachBoxNode(i,
+            [&](std::int64_t, const double* x)
+            {
+              double d2;
+              count += this->Within(i, x, d2) ? 1 : 0;
+              ++local;
+            });
+          offsets[i + 1] = count;
+        }
+        tested += local;
+      });
+    this->Examined += tested.load();
     for (vtkIdType i = 0; i < n; ++i)
     {
       offsets[i + 1] += offsets[i];
     }
+  }
+
+  /**
+   * A superset of the nodes within r of some point, each once, from the occupied
+   * grid cells (cell c spans [h c, h (c + 1)] per axis): a point in cell c lies
+   * within r only of nodes c - A .. c + 1 + A along each axis, A = ceil(r / h) + 1
+   * (one more for rounding). Their union is the occupied cells dilated by that
+   * range, one axis after the other; each pass merges the ranges along each line of
+   * the axis, so its cost is that of its output, however many points share a cell
+   * and however far r reaches. False when the union exceeds MaximumCandidatePairs.
+   */
+  bool DilatedCells(rbfknn::detail::Buffer<std::int64_t>& nodes) const
+  {
+    using Cell = std::array<std::int64_t, 3>;
+    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    std::vector<Cell> cells(n);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          for (int a = 0; a < 3; ++a)
+          {
+            const double h = this->G.Spacing[a];
+            const double index = h > 0.0 ? std::floor(this->Q[3 * i + a] / h) : 0.0;
+            cells[i][a] = static_cast<std::int64_t>(
+              std::max(0.0, std::min(index, static_cast<double>(this->G.Count[a] - 1))));
+          }
+        }
+      });
+    std::vector<Cell> dilated;
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t last = this->G.Count[a] - 1;
+      const double h = this->G.Spacing[a];
+      const std::int64_t reach = h > 0.0
+        ? static_cast<std::int64_t>(
+            std::min(std::ceil(this->G.Radius / h) + 1.0, static_cast<double>(last + 1)))
+        : 0;
+      // Lines along axis a: sorted by the two other axes, then a.
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      vtkSMPTools::Sort(cells.begin(), cells.end(),
+        [&](const Cell& x, const Cell& y)
+        { return x[b] != y[b] ? x[b] < y[b] : (x[c] != y[c] ? x[c] < y[c] : x[a] < y[a]); });
+      dilated.clear();
+      for (size_t k = 0; k < cells.size();)
+      {
+        // One line: merge the ranges [index - reach, index + 1 + reach].
+        size_t end = k;
+        std::int64_t lo = std::max<std::int64_t>(0, cells[k][a] - reach), hi = -1;
+        for (; end < cells.size() && cells[end][b] == cells[k][b] && cells[end][c] == cells[k][c];
+             ++end)
+        {
+          const std::int64_t from = std::max<std::int64_t>(0, cells[end][a] - reach);
+          const std::int64_t to = std::min(last, cells[end][a] + 1 + reach);
+          if (from > hi + 1 && hi >= lo)
+          {
+            for (std::int64_t v = lo; v <= hi; ++v)
+            {
+              dilated.push_back(cells[k]);
+              dilated.back()[a] = v;
+            }
+            lo = from;
+          }
+          hi = std::max(hi, to);
+        }
+        for (std::int64_t v = lo; v <= hi; ++v)
+        {
+          dilated.push_back(cells[k]);
+          dilated.back()[a] = v;
+        }
+        if (static_cast<std::int64_t>(dilated.size()) > MaximumCandidatePairs)
+        {
+          return false;
+        }
+        k = end;
+      }
+      cells.swap(dilated);
+    }
+    nodes.resize(cells.size());
+    for (size_t k = 0; k < cells.size(); ++k)
+    {
+      nodes[k] = cells[k][0] + this->G.Count[0] * (cells[k][1] + this->G.Count[1] * cells[k][2]);
+    }
+    return true;
+  }
+
+  /**
+   * The candidate nodes of ByLocator, sorted and distinct: the nodes in the points'
+   * boxes, or with `byCells` the superset of DilatedCells(), which a dense cluster
+   * occupies few times. False when they hold more than MaximumCandidatePairs nodes.
+   */
+  bool CandidateNodes(rbfknn::detail::Buffer<std::int64_t>& nodes, bool byCells) const
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    if (!byCells)
+    {
+      rbfknn::detail::Buffer<std::int64_t> offsets(n + 1);
+      offsets[0] = 0;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        offsets[i + 1] = offsets[i] + this->BoxVolume(i);
+        if (offsets[i + 1] > MaximumCandidatePairs)
+        {
+          return false;
+        }
+      }
+      nodes.resize(offsets[n]);
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType b, vtkIdType e)
+        {
+          for (vtkIdType i = b; i < e; ++i)
+          {
+            std::int64_t* out = nodes.data() + offsets[i];
+            this->ForEachBoxNode(i, [&](std::int64_t id, const double*) { *out++ = id; });
+          }
+        });
+    }
+    else if (!this->DilatedCells(nodes))
+    {
+      return false;
+    }
+    vtkSMPTools::Sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     return true;
   }
 
@@ -186,28 +331,38 @@ struct NodeStage
     return d2 <= this->G.Radius * this->G.Radius;
   }
 
+  /// Call visit(node id) for each node of the box {lo_x, hi_x, lo_y, hi_y, lo_z, hi_z}.
+  template <typename Visit>
+  void ForEachNode(const std::int64_t box[6], Visit&& visit) const
+  {
+    for (std::int64_t l = box[4]; l <= box[5]; ++l)
+    {
+      for (std::int64_t j = box[2]; j <= box[3]; ++j)
+      {
+        for (std::int64_t c = box[0]; c <= box[1]; ++c)
+        {
+          visit(c + this->G.Count[0] * (j + this->G.Count[1] * l));
+        }
+      }
+    }
+  }
+
   /// Call visit(node id, node position) for each node in the box of point i.
   template <typename Visit>
   void ForEachBoxNode(vtkIdType i, Visit&& visit) const
   {
-    std::int64_t lo[3], hi[3];
+    std::int64_t box[6];
     for (int a = 0; a < 3; ++a)
     {
-      this->G.Range(a, this->Q[3 * i + a], lo[a], hi[a]);
+      this->G.Range(a, this->Q[3 * i + a], box[2 * a], box[2 * a + 1]);
     }
-    for (std::int64_t l = lo[2]; l <= hi[2]; ++l)
-    {
-      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+    this->ForEachNode(box,
+      [&](std::int64_t id)
       {
-        for (std::int64_t c = lo[0]; c <= hi[0]; ++c)
-        {
-          const std::int64_t id = c + this->G.Count[0] * (j + this->G.Count[1] * l);
-          double x[3];
-          this->G.Node(id, x);
-          visit(id, x);
-        }
-      }
-    }
+        double x[3];
+        this->G.Node(id, x);
+        visit(id, x);
+      });
   }
 
   /// The mean of a support set, summed in its order from `xyz` (by slot).
@@ -228,22 +383,10 @@ struct NodeStage
     }
   }
 
+  /// `nodes` from CandidateNodes().
   Decimation ByLocator(
-    const rbfknn::detail::Buffer<std::int64_t>& offsets, vtkAbstractPointLocator* prototype)
+    const rbfknn::detail::Buffer<std::int64_t>& nodes, vtkAbstractPointLocator* prototype)
   {
-    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    rbfknn::detail::Buffer<std::int64_t> nodes(offsets[n]);
-    vtkSMPTools::For(0, n,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          std::int64_t* out = nodes.data() + offsets[i];
-          this->ForEachBoxNode(i, [&](std::int64_t id, const double*) { *out++ = id; });
-        }
-      });
-    vtkSMPTools::Sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     const vtkIdType candidates = static_cast<vtkIdType>(nodes.size());
 
     // The search reads the points from a copy sorted for locality.
@@ -346,7 +489,7 @@ struct NodeStage
     }
   };
 
-  /// `offsets` from CountPairs(offsets, true).
+  /// `offsets` from CountPairs().
   Decimation ByBinning(rbfknn::detail::Buffer<std::int64_t>& offsets)
   {
     const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
@@ -584,17 +727,31 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   {
     NodeStage stage{ this, grid, *stagePoints, k, this->MinimumSupport, stageData, outPD, inputIds,
       owned.empty() ? nullptr : owned.data() };
-    rbfknn::detail::Buffer<std::int64_t> offsets;
-    const bool ownLocator = this->HasDefaultLocator();
-    if (!stage.CountPairs(offsets, ownLocator))
+    // Binning while the points' boxes are small; else a locator (the default one
+    // when none is set) on the candidate nodes, from the occupied cells where the
+    // boxes overlap massively (a dense cluster on an anisotropic grid).
+    const std::int64_t boxes = stage.TotalBoxVolume();
+    const bool dense = boxes > std::min(MaximumCandidatePairs,
+                                 DenseBoxes * static_cast<std::int64_t>(stagePoints->size() / 3));
+    rbfknn::detail::Buffer<std::int64_t> nodes;
+    if (this->HasDefaultLocator() && !dense)
+    {
+      rbfknn::detail::Buffer<std::int64_t> offsets;
+      stage.CountPairs(offsets);
+      result = stage.ByBinning(offsets);
+    }
+    else if (stage.CandidateNodes(nodes, dense))
+    {
+      result = stage.ByLocator(nodes, this->GetLocator());
+    }
+    else
     {
       vtkErrorMacro("The support radius " << grid.Radius << " covers too many grid nodes (over "
                                           << MaximumCandidatePairs
-                                          << " point-node pairs): lower Radius or GridResolution.");
+                                          << " candidate nodes): lower Radius or GridResolution.");
       output->Initialize();
       return 0;
     }
-    result = ownLocator ? stage.ByBinning(offsets) : stage.ByLocator(offsets, this->GetLocator());
     this->AddCandidatesExamined(stage.Examined);
   }
   if (this->GetAbortOutput())

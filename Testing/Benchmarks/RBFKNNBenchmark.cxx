@@ -31,6 +31,7 @@
  * surface's. A case that exceeds --timeout seconds is stopped and reported as such.
  */
 #include "vtkGridDecimatePoints.h"
+#include "vtkRBFKNNPointCloudAlgorithm.h"
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "vtkDoubleArray.h"
@@ -91,8 +92,9 @@ double PeakResidentMiB()
 
 struct Timing
 {
-  double Seconds = -1.0; // median; < 0: not run
-  double PeakMiB = 0.0;  // the resident set's growth over the cloud's own footprint
+  double Seconds = -1.0;    // median; < 0: not run
+  double PeakMiB = 0.0;     // the resident set's growth over the cloud's own footprint
+  double Candidates = -1.0; // our filters: GetNumberOfCandidatesExamined() of the last run
   vtkIdType Output = 0;
 };
 
@@ -365,7 +367,7 @@ Timing TimeFilter(vtkPolyData* cloud, int repeats, Setup&& setup)
   vtkNew<F> filter;
   filter->SetInputData(cloud);
   setup(filter.GetPointer());
-  return Measure(repeats,
+  Timing timing = Measure(repeats,
     [&]()
     {
       filter->Modified();
@@ -374,6 +376,11 @@ Timing TimeFilter(vtkPolyData* cloud, int repeats, Setup&& setup)
         ? vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfPoints()
         : 0;
     });
+  if (auto* ours = vtkRBFKNNPointCloudAlgorithm::SafeDownCast(filter))
+  {
+    timing.Candidates = static_cast<double>(ours->GetNumberOfCandidatesExamined());
+  }
+  return timing;
 }
 
 /**
@@ -438,8 +445,9 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
     std::fprintf(stderr, "unknown work %s\n", work.c_str());
     return EXIT_FAILURE;
   }
-  std::printf("RESULT %.9g %lld %.3f %lld\n", timing.Seconds, static_cast<long long>(timing.Output),
-    timing.PeakMiB, static_cast<long long>(cloud->GetNumberOfPoints()));
+  std::printf("RESULT %.9g %lld %.3f %lld %.0f\n", timing.Seconds,
+    static_cast<long long>(timing.Output), timing.PeakMiB,
+    static_cast<long long>(cloud->GetNumberOfPoints()), timing.Candidates);
   return EXIT_SUCCESS;
 }
 
@@ -457,8 +465,8 @@ Timing Spawn(const std::string& self, const std::string& work, const std::string
   while (pipe && std::fgets(line, sizeof(line), pipe.get()))
   {
     long long output = 0, n = 0;
-    if (std::sscanf(
-          line, "RESULT %lf %lld %lf %lld", &timing.Seconds, &output, &timing.PeakMiB, &n) == 4)
+    if (std::sscanf(line, "RESULT %lf %lld %lf %lld %lf", &timing.Seconds, &output, &timing.PeakMiB,
+          &n, &timing.Candidates) >= 4)
     {
       timing.Output = output;
       if (points)
@@ -533,9 +541,9 @@ int RunAdversarial(const std::string& self, const std::vector<vtkIdType>& sizes,
               "after %d s; peak memory = resident-set growth over the loaded cloud; ratios against "
               "the noisy surface of the same size\n\n",
     threads, vtkVersion::GetVTKVersion(), repeats, timeout);
-  std::printf(
-    "| cloud | points | work | time | vs surface | peak memory | vs surface | output |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| cloud | points | work | time | vs surface | peak memory | vs surface | output | "
+              "candidates / point |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   const char* works[][2] = { { "smooth", "smooth k=25, distance" },
     { "smooth-tangent", "smooth k=25, tangent plane" }, { "decimate", "decimate 50^3, binning" },
     { "decimate-locator", "decimate 50^3, kd-tree" } };
@@ -580,11 +588,16 @@ int RunAdversarial(const std::string& self, const std::vector<vtkIdType>& sizes,
           worst[0] = std::max(worst[0], t.Seconds / reference.Seconds);
           worst[1] = std::max(worst[1], t.PeakMiB / std::max(reference.PeakMiB, 1e-9));
         }
-        std::printf("| %s | %lld | %s | %s | %s | %s | %s | %lld |\n", cloud.first.c_str(),
+        char candidates[32] = "-";
+        if (done && t.Candidates >= 0 && points > 0)
+        {
+          std::snprintf(candidates, sizeof(candidates), "%.1f", t.Candidates / points);
+        }
+        std::printf("| %s | %lld | %s | %s | %s | %s | %s | %lld | %s |\n", cloud.first.c_str(),
           static_cast<long long>(n), work[1],
           done ? Seconds(t.Seconds).c_str() : ("> " + std::to_string(timeout) + " s").c_str(),
           done ? Ratio(t.Seconds, reference.Seconds).c_str() : "-", Memory(t).c_str(), memoryRatio,
-          static_cast<long long>(t.Output));
+          static_cast<long long>(t.Output), candidates);
         std::fflush(stdout);
       }
     }
