@@ -12,7 +12,7 @@
  * - the first query uses a guess g <= r: the k-th distance of the thread's previous
  *   query, plus a quarter. When at least k points lie within g, they include the k
  *   nearest (every point outside g is farther than all of them), so the answer is
- *   exact; otherwise g grows (by the density seen, at least twice), up to r. The
+ *   exact; otherwise g grows (2 times, 4 while it holds nothing), up to r. The
  *   paper's radius is rounded up to a coarse step and is often several times the
  *   k-th distance, so this saves most of the candidates on dense clouds without
  *   changing a single result;
@@ -78,22 +78,25 @@ struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
   std::vector<Neighbor> Neighbors;
-  std::vector<double> Gathered; ///< a group's candidates: x, y, z, location (FindGroup)
-  std::vector<double> Window;   ///< squared distances (BoundGuess)
-  double Guess = 0.0;           ///< the first query radius of the next Find(); 0: the full radius
-  vtkTypeInt64 Examined = 0;    ///< candidates examined: locator results and duplicates taken
+  std::vector<double> Gathered;       ///< a group's candidates: x, y, z, location (FindGroup)
+  std::vector<double> Window;         ///< squared distances (BoundGuess)
+  double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
+  double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
+  vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
 
   NeighborScratch() = default;
   NeighborScratch(const NeighborScratch& other)
     : Neighbors(other.Neighbors)
-    , Guess(other.Guess)
+    , KthDistance(other.KthDistance)
     , Examined(other.Examined)
   {
+    std::copy_n(other.Last, 3, this->Last);
   }
   NeighborScratch& operator=(const NeighborScratch& other)
   {
     this->Neighbors = other.Neighbors;
-    this->Guess = other.Guess;
+    this->KthDistance = other.KthDistance;
+    std::copy_n(other.Last, 3, this->Last);
     this->Examined = other.Examined;
     return *this;
   }
@@ -138,12 +141,13 @@ public:
   }
 
   /**
-   * Make scratch.Guess no larger than 1.25 times an upper bound of the k-th distance
-   * from x: the k-th smallest distance from x to the `count` points at `window` (any
-   * k points bound it), typically x's neighbours in a spatial order. It resets a
-   * guess carried over from a region of other density (a thread's previous chunk, a
-   * tiny cluster next to a sparse surface) before it gathers far more candidates than
-   * the query needs. Nothing when count < k.
+   * Seed the guess with an upper bound of the k-th distance from x: the k-th
+   * smallest distance from x to the `count` points at `window` (any k points bound
+   * it), typically x's neighbours in a spatial order, when it is below the guess
+   * carried over from the previous query (FirstRadius()). It resets a guess from a
+   * region of other density (a thread's previous chunk, a tiny cluster next to a
+   * sparse surface) before it gathers far more candidates than the query needs.
+   * Nothing when count < k.
    */
   void BoundGuess(
     const double x[3], const double* window, vtkIdType count, NeighborScratch& scratch) const
@@ -154,30 +158,20 @@ public:
     }
     std::vector<double>& d2s = scratch.Window;
     d2s.resize(count);
-    double smallest = HUGE_VAL; // the smallest positive one
     for (vtkIdType c = 0; c < count; ++c)
     {
       const double* p = window + 3 * c;
       const double dx = p[0] - x[0], dy = p[1] - x[1], dz = p[2] - x[2];
       d2s[c] = dx * dx + dy * dy + dz * dz;
-      smallest = d2s[c] > 0.0 ? std::min(smallest, d2s[c]) : smallest;
     }
     scratch.Examined += count;
     std::nth_element(d2s.begin(), d2s.begin() + (this->K - 1), d2s.end());
-    double bound = d2s[this->K - 1];
-    if (bound <= 0.0)
+    // A hair more, so that rounding g * g keeps the k-th of them.
+    const double bound = std::sqrt(d2s[this->K - 1]) * (1.0 + 1e-12);
+    if (bound < this->FirstRadius(x, scratch))
     {
-      // k copies of x: any radius serves x; keep a known guess, else take a scale.
-      if (scratch.Guess > 0.0 || smallest == HUGE_VAL)
-      {
-        return;
-      }
-      bound = smallest;
-    }
-    bound = 1.25 * std::sqrt(bound);
-    if (scratch.Guess <= 0.0 || bound < scratch.Guess)
-    {
-      scratch.Guess = bound;
+      scratch.KthDistance = bound;
+      std::copy_n(x, 3, scratch.Last);
     }
   }
 
@@ -188,12 +182,7 @@ public:
   void Find(const double x[3], NeighborScratch& scratch) const
   {
     std::vector<Neighbor>& neighbors = scratch.Neighbors;
-    double g = this->Radius;
-    if (scratch.Guess > 0.0 && scratch.Guess < g)
-    {
-      g = scratch.Guess;
-    }
-    double empty = 2.0; // the growth after a query that found nothing, doubled each time
+    double g = this->FirstRadius(x, scratch);
     for (;;)
     {
       this->Collect(x, g, scratch);
@@ -202,22 +191,14 @@ public:
       {
         break;
       }
-      // Grow by the density seen (k points need sqrt(k / found) times the radius on
-      // a surface), or faster and faster while there is nothing: a query far from
-      // the previous one's region takes a few steps, not one per factor of 2.
-      double factor = 2.0;
-      if (found > 0)
-      {
-        factor = std::max(2.0, 1.25 * std::sqrt(static_cast<double>(this->K) / found));
-      }
-      else
-      {
-        factor = empty;
-        empty *= 2.0;
-      }
-      g = std::min(factor * g, this->Radius);
+      // Twice the radius near points (at most 8 times the candidates a ball of the
+      // right size would hold, even at the edge of a dense cluster), 4 times while
+      // there is nothing: a query far from the previous one's region takes half the
+      // steps.
+      const double grown = (found > 0 ? 2.0 : 4.0) * g;
+      g = grown > g ? std::min(grown, this->Radius) : this->Radius; // g = 0: straight to r
     }
-    this->Select(neighbors, scratch);
+    this->Select(neighbors, x, scratch);
   }
 
   /**
@@ -249,7 +230,7 @@ public:
       spread2 = std::max(spread2, dx * dx + dy * dy + dz * dz);
     }
     const double spread = std::sqrt(spread2) * (1.0 + 1e-9);
-    const double g = scratch.Guess > 0.0 ? std::min(scratch.Guess, this->Radius) : this->Radius;
+    const double g = this->FirstRadius(center, scratch);
     // A wide group would gather far more candidates than its members need (measured:
     // groups of 8 spread over up to 2 g are fastest).
     if (count == 1 || spread > 2.0 * g)
@@ -305,7 +286,7 @@ public:
       }
       if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
       {
-        this->Select(neighbors, scratch);
+        this->Select(neighbors, x, scratch);
       }
       else
       {
@@ -316,6 +297,31 @@ public:
   }
 
 private:
+  /**
+   * The radius of a query's first locator call. After a query at y with k
+   * neighbours within d_k, those k points lie within d_k + |x - y| of x, a bound that
+   * stays tight where consecutive queries are close (nodes of a fine grid outside a
+   * cluster, copies); 1.25 d_k is the better guess where they are not (it may fall
+   * short, and then grows). Without a previous query (a thread's first), r / 2^20,
+   * which grows to r in 10 calls at most where nothing is found: starting at r would
+   * gather a whole dense cluster that r spans.
+   */
+  double FirstRadius(const double x[3], const NeighborScratch& scratch) const
+  {
+    if (scratch.KthDistance < 0.0)
+    {
+      return std::ldexp(this->Radius, -20);
+    }
+    const double dx = x[0] - scratch.Last[0], dy = x[1] - scratch.Last[1],
+                 dz = x[2] - scratch.Last[2];
+    double g = (scratch.KthDistance + std::sqrt(dx * dx + dy * dy + dz * dz)) * (1.0 + 1e-12);
+    if (scratch.KthDistance > 0.0)
+    {
+      g = std::min(g, 1.25 * scratch.KthDistance);
+    }
+    return std::min(g, this->Radius);
+  }
+
   static bool SamePosition(const double* a, const double* b)
   {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
@@ -346,8 +352,8 @@ private:
     }
   }
 
-  /// Keep the K nearest of `neighbors`, sorted, and update the guess.
-  void Select(std::vector<Neighbor>& neighbors, NeighborScratch& scratch) const
+  /// Keep the K nearest of `neighbors` (of the query x), sorted, and update the guess.
+  void Select(std::vector<Neighbor>& neighbors, const double x[3], NeighborScratch& scratch) const
   {
     if (neighbors.size() > static_cast<size_t>(this->K))
     {
@@ -355,10 +361,10 @@ private:
       neighbors.resize(this->K);
     }
     std::sort(neighbors.begin(), neighbors.end());
-    // A k-th distance of 0 (k copies at the query) says nothing of the next query.
-    if (neighbors.size() == static_cast<size_t>(this->K) && neighbors.back().Dist2 > 0.0)
+    if (neighbors.size() == static_cast<size_t>(this->K))
     {
-      scratch.Guess = 1.25 * std::sqrt(neighbors.back().Dist2);
+      scratch.KthDistance = std::sqrt(neighbors.back().Dist2);
+      std::copy_n(x, 3, scratch.Last);
     }
   }
 

@@ -226,7 +226,19 @@ std::uint64_t SpreadBits(std::uint64_t v)
 }
 } // namespace
 
-Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
+std::uint64_t MortonFrame::Code(const double x[3]) const
+{
+  std::uint64_t code = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double cell = std::max(0.0, std::min((x[a] - this->Lo[a]) * this->Scale[a], 2097151.0));
+    code |= SpreadBits(static_cast<std::uint64_t>(cell)) << a;
+  }
+  return code;
+}
+
+Buffer<vtkIdType> SpatialOrder(
+  const Coordinates& xyz, MortonFrame* frame, Buffer<std::uint64_t>* sortedCodes)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   Buffer<vtkIdType> order(n);
@@ -247,10 +259,11 @@ Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
       hi[a] = std::max(hi[a], xyz[3 * i + a]);
     }
   }
-  double scale[3];
+  MortonFrame morton;
   for (int a = 0; a < 3; ++a)
   {
-    scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
+    morton.Lo[a] = lo[a];
+    morton.Scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
   }
   Buffer<std::uint64_t> codes(n);
   vtkSMPTools::For(0, n,
@@ -258,13 +271,7 @@ Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
     {
       for (vtkIdType i = b; i < e; ++i)
       {
-        std::uint64_t code = 0;
-        for (int a = 0; a < 3; ++a)
-        {
-          const auto cell = static_cast<std::uint64_t>((xyz[3 * i + a] - lo[a]) * scale[a]);
-          code |= SpreadBits(cell) << a;
-        }
-        codes[i] = code;
+        codes[i] = morton.Code(&xyz[3 * i]);
         order[i] = i;
       }
     });
@@ -286,13 +293,32 @@ Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
       }
       return a < b;
     });
+  if (frame)
+  {
+    *frame = morton;
+  }
+  if (sortedCodes)
+  {
+    sortedCodes->resize(n);
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      (*sortedCodes)[j] = codes[order[j]];
+    }
+  }
   return order;
+}
+
+vtkIdType SortedCloud::Locate(const double x[3]) const
+{
+  const std::uint64_t code = this->Morton.Code(x);
+  return static_cast<vtkIdType>(
+    std::lower_bound(this->Codes.begin(), this->Codes.end(), code) - this->Codes.begin());
 }
 
 SortedCloud SortedCopy(const Coordinates& xyz)
 {
   SortedCloud sorted;
-  sorted.Order = SpatialOrder(xyz);
+  sorted.Order = SpatialOrder(xyz, &sorted.Morton, &sorted.Codes);
   const vtkIdType n = static_cast<vtkIdType>(sorted.Order.size());
   sorted.XYZ.resize(3 * n);
   vtkSMPTools::For(0, n,

@@ -12,6 +12,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <utility>
@@ -118,6 +119,14 @@ Frame ComputeFrame(
 /// xyz <- (xyz - Center) / Scale (Scale > 0).
 void ToFrame(const Frame& frame, Coordinates& xyz);
 
+/// Morton codes in a bounding box: 21 bits an axis, positions outside it clamped.
+struct MortonFrame
+{
+  double Lo[3] = { 0.0, 0.0, 0.0 };
+  double Scale[3] = { 0.0, 0.0, 0.0 }; ///< 2^21 - 1 over the box's side (0: flat axis)
+  std::uint64_t Code(const double x[3]) const;
+};
+
 /**
  * The point indices of `xyz` in Morton (Z-curve) order of their position in the
  * bounding box, 21 bits an axis: consecutive indices are close in space, so a pass
@@ -126,7 +135,8 @@ void ToFrame(const Frame& frame, Coordinates& xyz);
  * consecutive and in index order. The order changes no result; it only makes the
  * queries of a thread spatially coherent.
  */
-Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz);
+Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz, MortonFrame* frame = nullptr,
+  Buffer<std::uint64_t>* sortedCodes = nullptr);
 
 /// A copy of a cloud's coordinates in SpatialOrder: slot j holds point Order[j].
 /// Searches built on it read their candidates from nearby memory.
@@ -134,6 +144,10 @@ struct SortedCloud
 {
   Coordinates XYZ;
   Buffer<vtkIdType> Order;
+  Buffer<std::uint64_t> Codes; ///< the Morton code of each slot, ascending
+  MortonFrame Morton;
+  /// The first slot whose code is not below x's: the slots around it are near x.
+  vtkIdType Locate(const double x[3]) const;
 };
 SortedCloud SortedCopy(const Coordinates& xyz);
 

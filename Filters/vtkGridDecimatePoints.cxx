@@ -207,21 +207,34 @@ struct NodeStage
   {
     using Cell = std::array<std::int64_t, 3>;
     const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    std::vector<Cell> cells(n);
+    // The occupied cells, as the node id of their lower corner, each once.
+    rbfknn::detail::Buffer<std::int64_t> ids(n);
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
       {
         for (vtkIdType i = b; i < e; ++i)
         {
+          std::int64_t c[3];
           for (int a = 0; a < 3; ++a)
           {
             const double h = this->G.Spacing[a];
             const double index = h > 0.0 ? std::floor(this->Q[3 * i + a] / h) : 0.0;
-            cells[i][a] = static_cast<std::int64_t>(
+            c[a] = static_cast<std::int64_t>(
               std::max(0.0, std::min(index, static_cast<double>(this->G.Count[a] - 1))));
           }
+          ids[i] = c[0] + this->G.Count[0] * (c[1] + this->G.Count[1] * c[2]);
         }
       });
+    vtkSMPTools::Sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    std::vector<Cell> cells(ids.size());
+    for (size_t k = 0; k < ids.size(); ++k)
+    {
+      cells[k][0] = ids[k] % this->G.Count[0];
+      cells[k][1] = (ids[k] / this->G.Count[0]) % this->G.Count[1];
+      cells[k][2] = ids[k] / (this->G.Count[0] * this->G.Count[1]);
+    }
+    rbfknn::detail::Buffer<std::int64_t>().swap(ids);
     std::vector<Cell> dilated;
     for (int a = 0; a < 3; ++a)
     {
@@ -412,6 +425,15 @@ struct NodeStage
             {
               double x[3];
               this->G.Node(nodes[c], x);
+              if (c == b || nodes[c] != nodes[c - 1] + 1)
+              {
+                // A new line of nodes: the points near it in Morton order bound its
+                // k-th distance (NeighborSearch::BoundGuess).
+                const vtkIdType at = sorted.Locate(x);
+                const vtkIdType first = std::max<vtkIdType>(0, at - this->K);
+                const vtkIdType last = std::min<vtkIdType>(sorted.Order.size(), at + this->K);
+                search.BoundGuess(x, &sorted.XYZ[3 * first], last - first, neighbors);
+              }
               search.Find(x, neighbors);
               visit(c, neighbors.Neighbors);
             }

@@ -3,7 +3,8 @@
 // vtkGridDecimatePoints against a brute-force reference that visits every node of
 // the grid and runs an exact NNSearch from it: same points in the same order, same
 // support counts, on anisotropic grids, a 1 x 1 x 1 grid, fixed and density radii,
-// MinimumSupport > 1, k = 1 and k larger than N.
+// MinimumSupport > 1, k = 1 and k larger than N, far more copies of a point than k,
+// a lattice, a tiny cluster with one far point.
 #include "vtkGridDecimatePoints.h"
 
 #include "rbfknnTestHelpers.h"
@@ -212,6 +213,38 @@ int TestGridDecimateReference(int, char*[])
   density.Density = true;
   density.K = 10;
   run("sphere, density radius", sphere, density);
+  // Far more copies than k; a lattice; a tiny cluster with one far point, whose
+  // boxes span the grid across the cluster (candidate nodes from the occupied cells).
+  std::vector<Point> copies;
+  for (int i = 0; i < 600; ++i)
+  {
+    copies.push_back(i % 3 == 0 ? sphere[i] : sphere[i % 2 == 0 ? 10 : 20]);
+  }
+  auto lattice = sphere;
+  for (auto& q : lattice)
+  {
+    for (double& c : q)
+    {
+      c = 0.1 * std::round(c / 0.1);
+    }
+  }
+  auto cluster = rbfknn_test::UniformBox(400, -1e-3, 1e-3, 83);
+  cluster.push_back({ 1000.0, 0.0, 0.0 });
+  for (const auto* cloud : { &copies, &lattice, &cluster })
+  {
+    const char* label =
+      cloud == &copies ? "200 copies" : (cloud == &lattice ? "lattice 0.1" : "cluster + far point");
+    Params q;
+    q.Resolution[0] = q.Resolution[1] = q.Resolution[2] = 12;
+    run(label, *cloud, q);
+    q.K = 5;
+    q.MinimumSupport = 2;
+    run(label, *cloud, q);
+    Params fixedRadius;
+    fixedRadius.Resolution[0] = fixedRadius.Resolution[1] = fixedRadius.Resolution[2] = 9;
+    fixedRadius.Radius = cloud == &cluster ? 2e-4 : 0.2;
+    run(label, *cloud, fixedRadius);
+  }
   std::printf("%d of %d cases agree with the brute-force reference\n", cases - failures, cases);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

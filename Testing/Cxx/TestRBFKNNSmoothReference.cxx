@@ -6,7 +6,8 @@
 // The class header's options too: TANGENT_PLANE with the frame from vtkMath::Jacobi,
 // the full m x m height matrix and the least-squares fit of A + Q (a^2 + b^2) over the
 // mask (solved here from its normal equations, point by point); STATISTICAL from
-// every pairwise distance. All to 1e-12 relative.
+// every pairwise distance. All to 1e-12 relative. Clouds with far more exact copies
+// of a point than k, and lattice-quantized ones, included.
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnTestHelpers.h"
@@ -225,34 +226,41 @@ Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
 {
   Result res;
   const size_t n = input.size();
-  // Step 1: normalization with one isotropic scale.
+  // Step 1: normalization with one isotropic scale, rounded as the filter rounds it
+  // (sums in point order, one division each, q = (p - mu) * (1 / s)), so that exact
+  // distance ties in the data (a lattice) fall the same way in both.
   Point mu{ 0, 0, 0 };
   for (const auto& p : input)
   {
     for (int c = 0; c < 3; ++c)
     {
-      mu[c] += p[c] / n;
+      mu[c] += p[c];
     }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    mu[c] /= static_cast<double>(n);
   }
   double var[3] = { 0, 0, 0 };
   for (const auto& p : input)
   {
     for (int c = 0; c < 3; ++c)
     {
-      var[c] += (p[c] - mu[c]) * (p[c] - mu[c]) / n;
+      var[c] += (p[c] - mu[c]) * (p[c] - mu[c]);
     }
   }
-  const double s = std::sqrt((var[0] + var[1] + var[2]) / 3.0);
+  const double s = std::sqrt((var[0] + var[1] + var[2]) / (3.0 * static_cast<double>(n)));
+  const double inv = 1.0 / s;
   std::vector<Point> q(n);
   for (size_t i = 0; i < n; ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
-      q[i][c] = (input[i][c] - mu[c]) / s;
+      q[i][c] = (input[i][c] - mu[c]) * inv;
     }
   }
-  // Step 2: the radius search r0, r0 + step, ... from the point nearest to the mean,
-  // until its ball holds min(k, N) points.
+  // Step 2: the radius search r0, r0 + step, ... from the point nearest to the mean
+  // (the origin of q), until its ball holds min(k, N) points.
   double r;
   if (prm.Radius > 0)
   {
@@ -261,9 +269,10 @@ Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
   else
   {
     int seed = 0;
+    const Point origin{ 0, 0, 0 };
     for (size_t i = 1; i < n; ++i)
     {
-      if (Dist2(input[i], mu) < Dist2(input[seed], mu))
+      if (Dist2(q[i], origin) < Dist2(q[seed], origin))
       {
         seed = static_cast<int>(i);
       }
@@ -402,6 +411,45 @@ std::vector<Point> MixedCloud(unsigned seed)
   for (int d = 0; d < 20; ++d)
   {
     pts.push_back(pts[7]); // one point 21 times: ties broken by id
+  }
+  return pts;
+}
+
+/// Far more copies than k (Documentation/Robustness.md): a sphere, two places with
+/// 150 copies each (one on the sphere, one off it), one sphere point 60 times, and
+/// the copies interleaved with the rest, so ties by id span the whole cloud.
+std::vector<Point> ManyCopiesCloud(unsigned seed)
+{
+  auto pts = rbfknn_test::NoisySphere(200, 1.0, 0.02, seed);
+  const Point places[3] = { pts[3], { 0.2, -0.1, 0.3 }, pts[50] };
+  const int copies[3] = { 150, 150, 60 };
+  std::vector<Point> out;
+  for (int c = 0, i = 0; c < 360; ++c)
+  {
+    const int which = c % 3;
+    if (c / 3 < copies[which])
+    {
+      out.push_back(places[which]);
+    }
+    if (c % 2 == 0 && i < static_cast<int>(pts.size()))
+    {
+      out.push_back(pts[i++]);
+    }
+  }
+  return out;
+}
+
+/// A noisy sphere with its coordinates rounded to a lattice of spacing h: exact
+/// duplicates and exact distance ties between distinct positions.
+std::vector<Point> LatticeCloud(int n, double h, unsigned seed)
+{
+  auto pts = rbfknn_test::NoisySphere(n, 1.0, 0.02, seed);
+  for (auto& p : pts)
+  {
+    for (double& c : p)
+    {
+      c = h * std::round(c / h);
+    }
   }
   return pts;
 }
@@ -569,6 +617,32 @@ int TestRBFKNNSmoothReference(int, char*[])
         { tangent ? "statistical + tangent, outlying" : "statistical, outlying", &outlying, st });
       st.RemoveOutliers = false;
       cases.push_back({ "statistical, mixed, kept", &mixed, st });
+    }
+  }
+
+  // Many more copies than k, and a lattice: every option, every copy.
+  const auto copies = ManyCopiesCloud(17);
+  const auto lattice = LatticeCloud(500, 0.1, 18);
+  for (const auto* cloud : { &copies, &lattice })
+  {
+    const char* label = cloud == &copies ? "150 copies" : "lattice 0.1";
+    for (int k : { 9, 25 })
+    {
+      Params d;
+      d.K = k;
+      d.KernelSize = 3;
+      d.Iterations = 2;
+      cases.push_back({ label, cloud, d });
+      d.TangentPlane = true;
+      cases.push_back({ label, cloud, d });
+      d.Statistical = true;
+      d.RemoveOutliers = false;
+      cases.push_back({ label, cloud, d });
+      Params fixedRadius;
+      fixedRadius.K = k;
+      fixedRadius.KernelSize = 3;
+      fixedRadius.Radius = 0.3;
+      cases.push_back({ label, cloud, fixedRadius });
     }
   }
 
