@@ -20,7 +20,8 @@ set(rbfknn_cxx_tests
   TestGridDecimateAttributes
   TestRBFKNNComposite
   TestRBFKNNLocators
-  TestRBFKNNRobustness)
+  TestRBFKNNRobustness
+  TestRBFKNNAdversarial)
 set(rbfknn_image_tests
   TestRBFKNNSmoothImage
   TestGridDecimateImage)
