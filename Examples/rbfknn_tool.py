@@ -55,32 +55,45 @@ def fail(code, message):
 
 def read_text_table(path, delimiter):
     """Columns of a text file as a dict name -> numpy array, names from a CSV header or
-    x, y, z, column3, ... for XYZ files."""
+    x, y, z, column3, ... for XYZ files. The file is parsed line by line into one flat
+    array of doubles (8 bytes a value), not held as lines and lists of Python floats
+    (some 300 bytes a point), so a scan of 10^7 points reads in well under 1 GB."""
+    import array
     import numpy as np
-    with open(path, "r", encoding="utf-8", errors="replace") as handle:
-        lines = [line for line in handle if line.strip() and not line.lstrip().startswith("#")]
-    if not lines:
-        return None
+    values = array.array("d")
+    lengths = array.array("l")
     names = None
-    if delimiter == ",":
-        header = [h.strip().strip('"').lower() for h in lines[0].split(",")]
-        if not {"x", "y", "z"} <= set(header):
-            fail(2, f"{path}: the CSV header must name x, y and z columns (found {lines[0].strip()})")
-        names, lines = header, lines[1:]
-    try:
-        rows = [[float(v) for v in (line.split(",") if delimiter == "," else line.split())]
-                for line in lines]
-    except ValueError as error:
-        fail(2, f"{path}: not a table of numbers ({error})")
-    if not rows:
+    with open(path, "r", encoding="utf-8", errors="replace") as handle:
+        for line in handle:
+            text = line.strip()
+            if not text or text.startswith("#"):
+                continue
+            if delimiter == "," and names is None:
+                header = [h.strip().strip('"').lower() for h in text.split(",")]
+                if not {"x", "y", "z"} <= set(header):
+                    fail(2, f"{path}: the CSV header must name x, y and z columns (found {text})")
+                names = header
+                continue
+            try:
+                row = [float(v) for v in (text.split(",") if delimiter == "," else text.split())]
+            except ValueError as error:
+                fail(2, f"{path}: not a table of numbers ({error})")
+            values.extend(row)
+            lengths.append(len(row))
+    if not lengths:
         return None
-    width = min(len(r) for r in rows)
+    width = min(lengths)
     if width < 3:
         fail(2, f"{path}: each row needs at least x, y and z")
-    data = np.array([r[:width] for r in rows], dtype=float)
+    flat = np.frombuffer(values, dtype=float)
+    if max(lengths) == width:
+        data = flat.reshape(len(lengths), width)
+    else:
+        starts = np.concatenate(([0], np.cumsum(np.frombuffer(lengths, dtype=np.int_))[:-1]))
+        data = flat[starts[:, None] + np.arange(width)[None, :]]
     if names is None:
         names = ["x", "y", "z"] + [f"column{c}" for c in range(3, width)]
-    return {name: data[:, c] for c, name in enumerate(names[:width])}
+    return {name: np.ascontiguousarray(data[:, c]) for c, name in enumerate(names[:width])}
 
 
 def table_to_cloud(columns):
