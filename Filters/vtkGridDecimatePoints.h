@@ -44,8 +44,8 @@
  * Input: any vtkPointSet; points with a NaN or infinite coordinate are skipped with
  * a warning (their point data stays with them). Errors, with an empty output: a node
  * count that overflows 64 bits, a box whose squared extent overflows a double
- * (coordinates beyond about 1e154), a radius whose boxes would hold more than 2^27
- * point-node pairs. Progress and abort checks come only from the calling thread,
+ * (coordinates beyond about 1e154), a radius whose candidate nodes would number
+ * more than 2^27. Progress and abort checks come only from the calling thread,
  * between slabs of the node pass; an abort request stops it at the next slab and
  * leaves an empty output. Output: vtkPolyData with one vertex cell per point; points float or
  * double as OutputPointsPrecision says (DEFAULT_PRECISION: float for float input,
@@ -59,6 +59,13 @@
  * through it instead, as a prototype: the filter builds its own instance of that
  * class and never reconfigures the one set. Both paths compute every distance the
  * same way and give the same output, bit for bit (tested).
+ *
+ * Where the points' boxes overlap massively (over 32 nodes a point on average: a
+ * dense cluster on an anisotropic grid, a large Radius), the candidate nodes come
+ * from the occupied grid cells instead, and are queried through the locator (the
+ * default kd-tree when none is set): same output, cost bounded by the nodes, not by
+ * points times nodes. Exact duplicates count once in the search. See
+ * GetNumberOfCandidatesExamined() and Documentation/Robustness.md.
  *
  * Distributed runs (pvbatch or pvserver under mpirun; see SetController): with
  * several MPI processes each rank's input is its piece of one cloud. The bounds, and

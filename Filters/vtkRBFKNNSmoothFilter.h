@@ -141,6 +141,13 @@
  * recomputes every distance in double, so the result does not depend on the
  * locator's precision.
  *
+ * The search's cost is bounded by its answer, whatever the input: exact duplicates
+ * are found once (a position with 10^5 copies costs like one with k), and the first
+ * radius of each query is bounded from the previous query and from the points near
+ * it in a spatial order, so a tiny cluster beside a sparse surface or one far point
+ * does not make every query gather the whole cluster. GetNumberOfCandidatesExamined()
+ * measures it; Documentation/Robustness.md has the account.
+ *
  * Distributed runs (pvbatch or pvserver under mpirun; see SetController): with
  * several MPI processes each rank's input is its piece of one cloud, and its output
  * is exactly that piece's share of the serial result. The frame (step 1) and the
