@@ -120,28 +120,18 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work)
   return timing;
 }
 
-/// A noisy sample of a closed surface with fine detail: a sphere with bumps of three
-/// frequencies, Gaussian noise of 0.5% of the bounding-box diagonal, in random order.
-vtkSmartPointer<vtkPolyData> NoisySurface(vtkIdType n, unsigned seed)
+/// A cloud of n points, point i at f(i, rng) (3 doubles).
+template <typename F>
+vtkSmartPointer<vtkPolyData> GeneratedCloud(vtkIdType n, unsigned seed, F&& f)
 {
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   vtkNew<vtkDoubleArray> xyz;
   xyz->SetNumberOfComponents(3);
   xyz->SetNumberOfTuples(n);
-  const double sigma = 0.005 * 2.0 * 1.15 * std::sqrt(3.0);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const double theta = std::acos(2.0 * uniform(rng) - 1.0), phi = 2.0 * M_PI * uniform(rng);
-    const double r = 1.0 + 0.08 * std::sin(5 * theta) * std::sin(4 * phi) +
-      0.03 * std::sin(17 * theta) * std::cos(13 * phi) + 0.01 * std::sin(41 * phi);
-    double p[3] = { r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi),
-      r * std::cos(theta) };
-    for (double& c : p)
-    {
-      c += sigma * gauss(rng);
-    }
+    double p[3];
+    f(i, rng, p);
     xyz->SetTuple(i, p);
   }
   vtkNew<vtkPoints> points;
@@ -149,6 +139,29 @@ vtkSmartPointer<vtkPolyData> NoisySurface(vtkIdType n, unsigned seed)
   auto cloud = vtkSmartPointer<vtkPolyData>::New();
   cloud->SetPoints(points);
   return cloud;
+}
+
+/// A noisy sample of a closed surface with fine detail: a sphere with bumps of three
+/// frequencies, Gaussian noise of 0.5% of the bounding-box diagonal, in random order.
+vtkSmartPointer<vtkPolyData> NoisySurface(vtkIdType n, unsigned seed)
+{
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double sigma = 0.005 * 2.0 * 1.15 * std::sqrt(3.0);
+  return GeneratedCloud(n, seed,
+    [&](vtkIdType, std::mt19937_64& rng, double* p)
+    {
+      const double theta = std::acos(2.0 * uniform(rng) - 1.0), phi = 2.0 * M_PI * uniform(rng);
+      const double r = 1.0 + 0.08 * std::sin(5 * theta) * std::sin(4 * phi) +
+        0.03 * std::sin(17 * theta) * std::cos(13 * phi) + 0.01 * std::sin(41 * phi);
+      p[0] = r * std::sin(theta) * std::cos(phi);
+      p[1] = r * std::sin(theta) * std::sin(phi);
+      p[2] = r * std::cos(theta);
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] += sigma * gauss(rng);
+      }
+    });
 }
 
 #if RBFKNN_HAVE_NANOFLANN
@@ -195,27 +208,6 @@ vtkIdType NanoflannPass(vtkPolyData* cloud, int k)
   return found.load();
 }
 #endif
-
-/// A cloud of n points, point i at f(i, rng) (3 doubles).
-template <typename F>
-vtkSmartPointer<vtkPolyData> GeneratedCloud(vtkIdType n, unsigned seed, F&& f)
-{
-  std::mt19937_64 rng(seed);
-  vtkNew<vtkDoubleArray> xyz;
-  xyz->SetNumberOfComponents(3);
-  xyz->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    f(i, rng, p);
-    xyz->SetTuple(i, p);
-  }
-  vtkNew<vtkPoints> points;
-  points->SetData(xyz);
-  auto cloud = vtkSmartPointer<vtkPolyData>::New();
-  cloud->SetPoints(points);
-  return cloud;
-}
 
 /**
  * The adversarial clouds of --adversarial (see the file documentation), n points each:
