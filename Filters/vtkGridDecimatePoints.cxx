@@ -197,9 +197,10 @@ struct NodeStage
   /**
    * A superset of the nodes within r of some point, each once, from the occupied
    * grid cells (cell c spans [h c, h (c + 1)] per axis): a point in cell c lies
-   * within r only of nodes c - A .. c + 1 + A along each axis, A = ceil(r / h) + 1
-   * (one more for rounding). Their union is the occupied cells dilated by that
-   * range, one axis after the other; each pass merges the ranges along each line of
+   * within r only of nodes c - A .. c + 1 + A along each axis, A = floor(r / h): a
+   * node j within r of x has |j h - x| <= r, so c - r / h <= j <= c + 1 + r / h, up
+   * to a rounding of x / h far below the 1e-6 added to r / h. Their union is the occupied cells
+   * dilated by that range, one axis after the other; each pass merges the ranges along each line of
    * the axis, so its cost is that of its output, however many points share a cell
    * and however far r reaches. False when the union exceeds MaximumCandidatePairs.
    */
@@ -242,7 +243,7 @@ struct NodeStage
       const double h = this->G.Spacing[a];
       const std::int64_t reach = h > 0.0
         ? static_cast<std::int64_t>(
-            std::min(std::ceil(this->G.Radius / h) + 1.0, static_cast<double>(last + 1)))
+            std::min(std::floor(this->G.Radius / h + 1e-6), static_cast<double>(last + 1)))
         : 0;
       // Lines along axis a: sorted by the two other axes, then a.
       const int b = (a + 1) % 3, c = (a + 2) % 3;

@@ -245,6 +245,16 @@ int TestGridDecimateReference(int, char*[])
     fixedRadius.Radius = cloud == &cluster ? 2e-4 : 0.2;
     run(label, *cloud, fixedRadius);
   }
+  // A radius of several spacings: over 32 nodes in each point's box, so the candidate
+  // nodes come from the occupied cells; r / h near an integer too.
+  for (double radius : { 0.5, 0.4 })
+  {
+    Params wide;
+    wide.Resolution[0] = wide.Resolution[1] = wide.Resolution[2] = 10;
+    wide.Radius = radius;
+    wide.K = 7;
+    run("sphere, r of several spacings", sphere, wide);
+  }
   std::printf("%d of %d cases agree with the brute-force reference\n", cases - failures, cases);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
