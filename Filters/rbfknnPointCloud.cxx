@@ -315,10 +315,10 @@ vtkIdType SortedCloud::Locate(const double x[3]) const
     std::lower_bound(this->Codes.begin(), this->Codes.end(), code) - this->Codes.begin());
 }
 
-SortedCloud SortedCopy(const Coordinates& xyz)
+SortedCloud SortedCopy(const Coordinates& xyz, bool withCodes)
 {
   SortedCloud sorted;
-  sorted.Order = SpatialOrder(xyz, &sorted.Morton, &sorted.Codes);
+  sorted.Order = SpatialOrder(xyz, &sorted.Morton, withCodes ? &sorted.Codes : nullptr);
   const vtkIdType n = static_cast<vtkIdType>(sorted.Order.size());
   sorted.XYZ.resize(3 * n);
   vtkSMPTools::For(0, n,
@@ -365,10 +365,11 @@ Locations CollapseDuplicates(const Coordinates& xyz)
   return locations;
 }
 
-SearchCloud MakeSearchCloud(const Coordinates& xyz, vtkAbstractPointLocator* prototype)
+SearchCloud MakeSearchCloud(
+  const Coordinates& xyz, vtkAbstractPointLocator* prototype, bool withCodes)
 {
   SearchCloud cloud;
-  cloud.Sorted = SortedCopy(xyz);
+  cloud.Sorted = SortedCopy(xyz, withCodes);
   cloud.Unique = CollapseDuplicates(cloud.Sorted.XYZ);
   cloud.Locator = NewLocatorLike(prototype);
   if (!xyz.empty())

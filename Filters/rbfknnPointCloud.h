@@ -149,7 +149,8 @@ struct SortedCloud
   /// The first slot whose code is not below x's: the slots around it are near x.
   vtkIdType Locate(const double x[3]) const;
 };
-SortedCloud SortedCopy(const Coordinates& xyz);
+/// With `withCodes`, Codes and Morton are filled (for Locate()); else left empty.
+SortedCloud SortedCopy(const Coordinates& xyz, bool withCodes = false);
 
 /**
  * The distinct positions of a SortedCloud's coordinates (whose exact duplicates are
@@ -190,8 +191,9 @@ struct SearchCloud
   }
 };
 /// The SearchCloud of `xyz`, its locator like `prototype` (NewLocatorLike), built
-/// when xyz is not empty.
-SearchCloud MakeSearchCloud(const Coordinates& xyz, vtkAbstractPointLocator* prototype);
+/// when xyz is not empty; `withCodes` as for SortedCopy().
+SearchCloud MakeSearchCloud(
+  const Coordinates& xyz, vtkAbstractPointLocator* prototype, bool withCodes = false);
 
 /**
  * ALGORITHM.md step 2 in the units of `xyz`: seed = the point nearest to `center`

@@ -405,7 +405,7 @@ struct NodeStage
 
     // The search reads the points from a copy sorted for locality.
     const rbfknn::detail::SearchCloud cloudSearch =
-      rbfknn::detail::MakeSearchCloud(this->Q, prototype);
+      rbfknn::detail::MakeSearchCloud(this->Q, prototype, true);
     const rbfknn::detail::SortedCloud& sorted = cloudSearch.Sorted;
     const NeighborSearch search(cloudSearch.Locator, cloudSearch.LocationXYZ(),
       cloudSearch.LocationStart(), sorted.Order.data(), this->G.Radius, this->K);
