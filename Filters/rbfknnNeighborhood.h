@@ -12,9 +12,10 @@
  * - the first query uses a guess g <= r: the k-th distance of the thread's previous
  *   query, plus a quarter. When at least k points lie within g, they include the k
  *   nearest (every point outside g is farther than all of them), so the answer is
- *   exact; otherwise g doubles, up to r. The paper's radius is rounded up to a coarse
- *   step and is often several times the k-th distance, so this saves most of the
- *   candidates on dense clouds without changing a single result;
+ *   exact; otherwise g grows (2 times, 4 while it holds nothing), up to r. The
+ *   paper's radius is rounded up to a coarse step and is often several times the
+ *   k-th distance, so this saves most of the candidates on dense clouds without
+ *   changing a single result;
  * - the locator is asked for a slightly larger radius, because vtkKdTree stores its
  *   points in float and so may miss a point whose double distance is exactly g;
  * - every candidate's squared distance is recomputed in double from the coordinates
@@ -24,7 +25,16 @@
  * - FindGroup() answers a few nearby queries (consecutive in a spatial order) with one
  *   locator query: the ball of radius rho + g around their centre, rho their spread,
  *   holds the ball of radius g around each of them, so each is then filtered exactly
- *   as above from that shared candidate list. One locator call serves the group.
+ *   as above from that shared candidate list. One locator call serves the group, and
+ *   a query at the position of the one before it reuses its answer;
+ * - exact duplicates count once (Documentation/Robustness.md): the locator holds each
+ *   distinct position (a location, CollapseDuplicates()) once, and a location within
+ *   g contributes at most k of its points, those with the smallest ids (its slots are
+ *   in id order). All its points lie at the same distance, so the others can never
+ *   be among the k nearest. A query thus costs O(locations within g * k), never the
+ *   number of copies: a cloud of 2 positions x 100,000 copies is not quadratic;
+ * - every query counts the candidates it examines (NeighborScratch::Examined), so
+ *   tests can bound the search's work without timing it.
  *
  * Concurrency: Find() is const and takes its scratch space from the caller, so
  * threads may share one NeighborSearch. The locator must answer FindPointsWithinRadius
@@ -50,7 +60,7 @@ namespace detail
 {
 
 /// One member of a neighbourhood: squared distance to the query, point id (which
-/// breaks ties), and its slot in the coordinate buffer the search was built on.
+/// breaks ties), and its slot in the sorted coordinate buffer.
 struct Neighbor
 {
   double Dist2;
@@ -68,19 +78,26 @@ struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
   std::vector<Neighbor> Neighbors;
-  std::vector<double> Gathered; ///< a group's candidates: x, y, z, slot (FindGroup)
-  double Guess = 0.0;           ///< the first query radius of the next Find(); 0: the full radius
+  std::vector<double> Gathered;       ///< a group's candidates: x, y, z, location (FindGroup)
+  std::vector<double> Window;         ///< squared distances (BoundGuess)
+  double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
+  double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
+  vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
 
   NeighborScratch() = default;
   NeighborScratch(const NeighborScratch& other)
     : Neighbors(other.Neighbors)
-    , Guess(other.Guess)
+    , KthDistance(other.KthDistance)
+    , Examined(other.Examined)
   {
+    std::copy_n(other.Last, 3, this->Last);
   }
   NeighborScratch& operator=(const NeighborScratch& other)
   {
     this->Neighbors = other.Neighbors;
-    this->Guess = other.Guess;
+    this->KthDistance = other.KthDistance;
+    std::copy_n(other.Last, 3, this->Last);
+    this->Examined = other.Examined;
     return *this;
   }
 };
@@ -90,22 +107,72 @@ class NeighborSearch
 public:
   /**
    * `locator` must already be built on a point set whose coordinates are `xyz`
-   * (3 doubles a slot, slots as the locator's point ids). `slotIds` gives the point id
-   * of each slot (null: the slot itself), so that a buffer sorted for locality
-   * (SortedCloud) still breaks ties by the points' own ids. `maxAbsCoordinate` bounds
-   * |coordinate| over the points and the queries; it sizes the query margin.
+   * (3 doubles a location, locations as the locator's point ids). `start` lists the
+   * slots of each location (Locations::Start: location u holds slots start[u] ..
+   * start[u + 1] - 1, in id order); null: each slot is its own location. `slotIds`
+   * gives the point id of each slot (null: the slot itself), so that a buffer sorted
+   * for locality (SortedCloud) still breaks ties by the points' own ids.
    */
-  NeighborSearch(vtkAbstractPointLocator* locator, const double* xyz, const vtkIdType* slotIds,
-    double radius, int numberOfNeighbors, double maxAbsCoordinate)
+  NeighborSearch(vtkAbstractPointLocator* locator, const double* xyz, const vtkIdType* start,
+    const vtkIdType* slotIds, double radius, int numberOfNeighbors)
     : Locator(locator)
     , Points(xyz)
+    , Start(start)
     , SlotIds(slotIds)
     , Radius(radius)
     , K(numberOfNeighbors)
   {
-    // float has 24 significant bits: a stored coordinate is off by at most
-    // 2^-24 |c|, a distance by sqrt(3) times twice that. Ask for 1e-6 more.
-    this->Margin = 1e-6 * maxAbsCoordinate;
+  }
+
+  int GetNumberOfNeighbors() const { return this->K; }
+
+  /**
+   * The radius to ask the locator for, so that it returns every point within g of x
+   * even when it stores its points in float (vtkKdTree does): float has 24
+   * significant bits, so a point p within g of x is stored off by at most
+   * sqrt(3) 2^-24 max|p_c| <= 1.1e-7 (max|x_c| + g); ask for 1e-6 (max|x_c| + g)
+   * more. The margin follows the query, not the cloud's extent: a tiny cluster near
+   * the origin next to one far point keeps a tiny margin.
+   */
+  static double LocatorRadius(const double x[3], double g)
+  {
+    const double size = std::max({ std::abs(x[0]), std::abs(x[1]), std::abs(x[2]) }) + g;
+    return g * (1.0 + 1e-6) + 1e-6 * size;
+  }
+
+  /**
+   * Seed the guess with an upper bound of the k-th distance from x: the k-th
+   * smallest distance from x to the `count` points at `window` (any k points bound
+   * it), typically x's neighbours in a spatial order, when it is below the guess
+   * carried over from the previous query (FirstRadius()). It resets a guess from a
+   * region of other density (a thread's previous chunk, a tiny cluster next to a
+   * sparse surface) before it gathers far more candidates than the query needs.
+   * Nothing when count < k.
+   */
+  void BoundGuess(
+    const double x[3], const double* window, vtkIdType count, NeighborScratch& scratch) const
+  {
+    if (count < this->K)
+    {
+      return;
+    }
+    std::vector<double>& d2s = scratch.Window;
+    d2s.resize(count);
+    for (vtkIdType c = 0; c < count; ++c)
+    {
+      const double* p = window + 3 * c;
+      const double dx = p[0] - x[0], dy = p[1] - x[1], dz = p[2] - x[2];
+      d2s[c] = dx * dx + dy * dy + dz * dz;
+    }
+    scratch.Examined += count;
+    std::nth_element(d2s.begin(), d2s.begin() + (this->K - 1), d2s.end());
+    // A hair more, so that rounding g * g keeps the k-th of them.
+    const double bound = std::sqrt(d2s[this->K - 1]) * (1.0 + 1e-12);
+    if (bound < this->FirstRadius(x, scratch))
+    {
+      scratch.KthDistance = bound;
+      std::copy_n(x, 3, scratch.Last);
+    }
   }
 
   /**
@@ -115,21 +182,23 @@ public:
   void Find(const double x[3], NeighborScratch& scratch) const
   {
     std::vector<Neighbor>& neighbors = scratch.Neighbors;
-    double g = this->Radius;
-    if (scratch.Guess > 0.0 && scratch.Guess < g)
-    {
-      g = scratch.Guess;
-    }
+    double g = this->FirstRadius(x, scratch);
     for (;;)
     {
       this->Collect(x, g, scratch);
-      if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
+      const size_t found = neighbors.size();
+      if (found >= static_cast<size_t>(this->K) || g >= this->Radius)
       {
         break;
       }
-      g = std::min(2.0 * g, this->Radius);
+      // Twice the radius near points (at most 8 times the candidates a ball of the
+      // right size would hold, even at the edge of a dense cluster), 4 times while
+      // there is nothing: a query far from the previous one's region takes half the
+      // steps.
+      const double grown = (found > 0 ? 2.0 : 4.0) * g;
+      g = grown > g ? std::min(grown, this->Radius) : this->Radius; // g = 0: straight to r
     }
-    this->Select(neighbors, scratch);
+    this->Select(neighbors, x, scratch);
   }
 
   /**
@@ -141,6 +210,10 @@ public:
   template <typename Visit>
   void FindGroup(const double* xs, int count, NeighborScratch& scratch, Visit&& visit) const
   {
+    if (count < 1)
+    {
+      return;
+    }
     double center[3] = { 0.0, 0.0, 0.0 };
     for (int j = 0; j < count; ++j)
     {
@@ -157,24 +230,27 @@ public:
       spread2 = std::max(spread2, dx * dx + dy * dy + dz * dz);
     }
     const double spread = std::sqrt(spread2) * (1.0 + 1e-9);
-    const double g = scratch.Guess > 0.0 ? std::min(scratch.Guess, this->Radius) : this->Radius;
+    const double g = this->FirstRadius(center, scratch);
     // A wide group would gather far more candidates than its members need (measured:
     // groups of 8 spread over up to 2 g are fastest).
     if (count == 1 || spread > 2.0 * g)
     {
       for (int j = 0; j < count; ++j)
       {
-        this->Find(xs + 3 * j, scratch);
+        if (j == 0 || !SamePosition(xs + 3 * j, xs + 3 * (j - 1)))
+        {
+          this->Find(xs + 3 * j, scratch);
+        }
         visit(j, scratch.Neighbors);
       }
       return;
     }
     // One query for the group, its candidates gathered next to each other.
     vtkIdList* candidates = scratch.Candidates;
-    this->Locator->FindPointsWithinRadius(
-      (spread + g) * (1.0 + 1e-6) + 2.0 * this->Margin, center, candidates);
+    this->Locator->FindPointsWithinRadius(LocatorRadius(center, spread + g), center, candidates);
     const vtkIdType n = candidates->GetNumberOfIds();
     const vtkIdType* ids = candidates->GetPointer(0);
+    scratch.Examined += n;
     std::vector<double>& gathered = scratch.Gathered;
     gathered.resize(4 * n);
     for (vtkIdType c = 0; c < n; ++c)
@@ -190,6 +266,11 @@ public:
     for (int j = 0; j < count; ++j)
     {
       const double* x = xs + 3 * j;
+      if (j > 0 && SamePosition(x, x - 3))
+      {
+        visit(j, scratch.Neighbors); // a duplicate of the query before: the same answer
+        continue;
+      }
       neighbors.clear();
       for (vtkIdType c = 0; c < n; ++c)
       {
@@ -200,13 +281,12 @@ public:
         const double d2 = dx * dx + dy * dy + dz * dz;
         if (d2 <= g2)
         {
-          const vtkIdType slot = static_cast<vtkIdType>(p[3]);
-          neighbors.push_back(this->MakeNeighbor(d2, slot));
+          this->Add(d2, static_cast<vtkIdType>(p[3]), scratch);
         }
       }
       if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
       {
-        this->Select(neighbors, scratch);
+        this->Select(neighbors, x, scratch);
       }
       else
       {
@@ -217,14 +297,63 @@ public:
   }
 
 private:
+  /**
+   * The radius of a query's first locator call. After a query at y with k
+   * neighbours within d_k, those k points lie within d_k + |x - y| of x, a bound that
+   * stays tight where consecutive queries are close (nodes of a fine grid outside a
+   * cluster, copies); 1.25 d_k is the better guess where they are not (it may fall
+   * short, and then grows). Without a previous query (a thread's first), r / 2^20,
+   * which grows to r in 10 calls at most where nothing is found: starting at r would
+   * gather a whole dense cluster that r spans.
+   */
+  double FirstRadius(const double x[3], const NeighborScratch& scratch) const
+  {
+    if (scratch.KthDistance < 0.0)
+    {
+      return std::ldexp(this->Radius, -20);
+    }
+    const double dx = x[0] - scratch.Last[0], dy = x[1] - scratch.Last[1],
+                 dz = x[2] - scratch.Last[2];
+    double g = (scratch.KthDistance + std::sqrt(dx * dx + dy * dy + dz * dz)) * (1.0 + 1e-12);
+    if (scratch.KthDistance > 0.0)
+    {
+      g = std::min(g, 1.25 * scratch.KthDistance);
+    }
+    return std::min(g, this->Radius);
+  }
+
+  static bool SamePosition(const double* a, const double* b)
+  {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  }
+
   /// The neighbour in `slot`, with the point id that breaks ties.
   Neighbor MakeNeighbor(double d2, vtkIdType slot) const
   {
     return Neighbor{ d2, this->SlotIds ? this->SlotIds[slot] : slot, slot };
   }
 
-  /// Keep the K nearest of `neighbors`, sorted, and update the guess.
-  void Select(std::vector<Neighbor>& neighbors, NeighborScratch& scratch) const
+  /// Append the points of `location`, at squared distance d2, to scratch.Neighbors:
+  /// at most K of them, the first in id order (the others cannot be among the K
+  /// nearest, since these K tie with them at a smaller id).
+  void Add(double d2, vtkIdType location, NeighborScratch& scratch) const
+  {
+    if (!this->Start)
+    {
+      scratch.Neighbors.push_back(this->MakeNeighbor(d2, location));
+      return;
+    }
+    const vtkIdType begin = this->Start[location];
+    const vtkIdType end = std::min(this->Start[location + 1], begin + this->K);
+    scratch.Examined += end - begin - 1;
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      scratch.Neighbors.push_back(this->MakeNeighbor(d2, slot));
+    }
+  }
+
+  /// Keep the K nearest of `neighbors` (of the query x), sorted, and update the guess.
+  void Select(std::vector<Neighbor>& neighbors, const double x[3], NeighborScratch& scratch) const
   {
     if (neighbors.size() > static_cast<size_t>(this->K))
     {
@@ -234,7 +363,8 @@ private:
     std::sort(neighbors.begin(), neighbors.end());
     if (neighbors.size() == static_cast<size_t>(this->K))
     {
-      scratch.Guess = 1.25 * std::sqrt(neighbors.back().Dist2);
+      scratch.KthDistance = std::sqrt(neighbors.back().Dist2);
+      std::copy_n(x, 3, scratch.Last);
     }
   }
 
@@ -242,12 +372,12 @@ private:
   void Collect(const double x[3], double g, NeighborScratch& scratch) const
   {
     vtkIdList* candidates = scratch.Candidates;
-    this->Locator->FindPointsWithinRadius(g * (1.0 + 1e-6) + this->Margin, x, candidates);
+    this->Locator->FindPointsWithinRadius(LocatorRadius(x, g), x, candidates);
     const vtkIdType n = candidates->GetNumberOfIds();
     const vtkIdType* ids = candidates->GetPointer(0);
+    scratch.Examined += n;
     const double g2 = g * g;
-    std::vector<Neighbor>& neighbors = scratch.Neighbors;
-    neighbors.clear();
+    scratch.Neighbors.clear();
     for (vtkIdType c = 0; c < n; ++c)
     {
       const double* p = this->Points + 3 * ids[c];
@@ -257,16 +387,16 @@ private:
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 <= g2)
       {
-        neighbors.push_back(this->MakeNeighbor(d2, ids[c]));
+        this->Add(d2, ids[c], scratch);
       }
     }
   }
 
   vtkAbstractPointLocator* Locator;
-  const double* Points;
+  const double* Points;   ///< by location
+  const vtkIdType* Start; ///< the slots of each location; null: one slot each
   const vtkIdType* SlotIds;
   double Radius;
-  double Margin;
   int K;
 };
 

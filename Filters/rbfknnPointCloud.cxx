@@ -226,7 +226,19 @@ std::uint64_t SpreadBits(std::uint64_t v)
 }
 } // namespace
 
-Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
+std::uint64_t MortonFrame::Code(const double x[3]) const
+{
+  std::uint64_t code = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double cell = std::max(0.0, std::min((x[a] - this->Lo[a]) * this->Scale[a], 2097151.0));
+    code |= SpreadBits(static_cast<std::uint64_t>(cell)) << a;
+  }
+  return code;
+}
+
+Buffer<vtkIdType> SpatialOrder(
+  const Coordinates& xyz, MortonFrame* frame, Buffer<std::uint64_t>* sortedCodes)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   Buffer<vtkIdType> order(n);
@@ -247,10 +259,11 @@ Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
       hi[a] = std::max(hi[a], xyz[3 * i + a]);
     }
   }
-  double scale[3];
+  MortonFrame morton;
   for (int a = 0; a < 3; ++a)
   {
-    scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
+    morton.Lo[a] = lo[a];
+    morton.Scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
   }
   Buffer<std::uint64_t> codes(n);
   vtkSMPTools::For(0, n,
@@ -258,26 +271,54 @@ Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz)
     {
       for (vtkIdType i = b; i < e; ++i)
       {
-        std::uint64_t code = 0;
-        for (int a = 0; a < 3; ++a)
-        {
-          const auto cell = static_cast<std::uint64_t>((xyz[3 * i + a] - lo[a]) * scale[a]);
-          code |= SpreadBits(cell) << a;
-        }
-        codes[i] = code;
+        codes[i] = morton.Code(&xyz[3 * i]);
         order[i] = i;
       }
     });
+  // Within a code, by coordinates: exact duplicates end up next to each other, in
+  // index order (CollapseDuplicates). Codes rarely tie except at duplicates.
   vtkSMPTools::Sort(order.begin(), order.end(),
     [&](vtkIdType a, vtkIdType b)
-    { return codes[a] < codes[b] || (codes[a] == codes[b] && a < b); });
+    {
+      if (codes[a] != codes[b])
+      {
+        return codes[a] < codes[b];
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        if (xyz[3 * a + c] != xyz[3 * b + c])
+        {
+          return xyz[3 * a + c] < xyz[3 * b + c];
+        }
+      }
+      return a < b;
+    });
+  if (frame)
+  {
+    *frame = morton;
+  }
+  if (sortedCodes)
+  {
+    sortedCodes->resize(n);
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      (*sortedCodes)[j] = codes[order[j]];
+    }
+  }
   return order;
 }
 
-SortedCloud SortedCopy(const Coordinates& xyz)
+vtkIdType SortedCloud::Locate(const double x[3]) const
+{
+  const std::uint64_t code = this->Morton.Code(x);
+  return static_cast<vtkIdType>(
+    std::lower_bound(this->Codes.begin(), this->Codes.end(), code) - this->Codes.begin());
+}
+
+SortedCloud SortedCopy(const Coordinates& xyz, bool withCodes)
 {
   SortedCloud sorted;
-  sorted.Order = SpatialOrder(xyz);
+  sorted.Order = SpatialOrder(xyz, &sorted.Morton, withCodes ? &sorted.Codes : nullptr);
   const vtkIdType n = static_cast<vtkIdType>(sorted.Order.size());
   sorted.XYZ.resize(3 * n);
   vtkSMPTools::For(0, n,
@@ -291,14 +332,52 @@ SortedCloud SortedCopy(const Coordinates& xyz)
   return sorted;
 }
 
-double MaxAbsCoordinate(const Coordinates& xyz)
+Locations CollapseDuplicates(const Coordinates& xyz)
 {
-  double m = 0.0;
-  for (double v : xyz)
+  Locations locations;
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  auto same = [&](vtkIdType a, vtkIdType b)
   {
-    m = std::max(m, std::abs(v));
+    return xyz[3 * a] == xyz[3 * b] && xyz[3 * a + 1] == xyz[3 * b + 1] &&
+      xyz[3 * a + 2] == xyz[3 * b + 2];
+  };
+  vtkIdType count = n > 0 ? 1 : 0;
+  for (vtkIdType j = 1; j < n; ++j)
+  {
+    count += same(j, j - 1) ? 0 : 1;
   }
-  return m;
+  if (count == n)
+  {
+    return locations; // no duplicates: each slot is its own location
+  }
+  locations.XYZ.resize(3 * count);
+  locations.Start.resize(count + 1);
+  vtkIdType u = 0;
+  for (vtkIdType j = 0; j < n; ++j)
+  {
+    if (j == 0 || !same(j, j - 1))
+    {
+      std::copy_n(&xyz[3 * j], 3, &locations.XYZ[3 * u]);
+      locations.Start[u++] = j;
+    }
+  }
+  locations.Start[count] = n;
+  return locations;
+}
+
+SearchCloud MakeSearchCloud(
+  const Coordinates& xyz, vtkAbstractPointLocator* prototype, bool withCodes)
+{
+  SearchCloud cloud;
+  cloud.Sorted = SortedCopy(xyz, withCodes);
+  cloud.Unique = CollapseDuplicates(cloud.Sorted.XYZ);
+  cloud.Locator = NewLocatorLike(prototype);
+  if (!xyz.empty())
+  {
+    cloud.DataSet =
+      BuildLocator(cloud.Locator, cloud.Unique.Empty() ? cloud.Sorted.XYZ : cloud.Unique.XYZ);
+  }
+  return cloud;
 }
 
 double EstimateDensityRadius(

@@ -111,6 +111,7 @@ int vtkRBFKNNPointCloudAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   std::fill_n(this->HaloTraffic, 3, vtkIdType(0));
+  this->NumberOfCandidatesExamined = 0;
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
   auto* composite = vtkCompositeDataSet::SafeDownCast(inputObject);
   auto* compositeOutput = vtkCompositeDataSet::GetData(outputVector);

@@ -43,13 +43,19 @@ using rbfknn::detail::SpiralKernel;
 /// neighbors = NNSearch of slot o; groups of consecutive slots (close in space) share
 /// one locator query.
 template <typename Visit>
-void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkIdType begin,
-  vtkIdType end, NeighborScratch& scratch, Visit&& visit)
+void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkIdType size,
+  vtkIdType begin, vtkIdType end, NeighborScratch& scratch, Visit&& visit)
 {
+  // The slots around a group (of `size` in all) bound its k-th distance
+  // (NeighborSearch::BoundGuess).
   constexpr vtkIdType group = 8;
+  const vtkIdType k = search.GetNumberOfNeighbors();
   for (vtkIdType o = begin; o < end; o += group)
   {
     const int count = static_cast<int>(std::min(group, end - o));
+    const vtkIdType first = std::max<vtkIdType>(0, o - k);
+    const vtkIdType last = std::min(size, o + count + k);
+    search.BoundGuess(sorted + 3 * o, sorted + 3 * first, last - first, scratch);
     search.FindGroup(sorted + 3 * o, count, scratch,
       [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       { visit(o + j, neighbors); });
@@ -66,9 +72,7 @@ struct PassInput
   std::vector<vtkIdType> HaloIds, OwnSlot;
   const rbfknn::detail::Coordinates* Points = nullptr;
   vtkIdType Size = 0;
-  rbfknn::detail::SortedCloud Sorted;
-  vtkSmartPointer<vtkAbstractPointLocator> Locator;
-  vtkSmartPointer<vtkPolyData> DataSet;
+  rbfknn::detail::SearchCloud Cloud;
   std::unique_ptr<NeighborSearch> Search;
 
   /// Collective. `globalIds`: the global id of each point of q (MPI only).
@@ -90,12 +94,9 @@ struct PassInput
       this->Points = &this->HaloXYZ;
     }
     this->Size = static_cast<vtkIdType>(this->Points->size() / 3);
-    this->Sorted = rbfknn::detail::SortedCopy(*this->Points);
-    this->Locator = rbfknn::detail::NewLocatorLike(prototype);
-    this->DataSet =
-      this->Size > 0 ? rbfknn::detail::BuildLocator(this->Locator, this->Sorted.XYZ) : nullptr;
-    this->Search.reset(new NeighborSearch(this->Locator, this->Sorted.XYZ.data(),
-      this->Sorted.Order.data(), radius, k, rbfknn::detail::MaxAbsCoordinate(this->Sorted.XYZ)));
+    this->Cloud = rbfknn::detail::MakeSearchCloud(*this->Points, prototype);
+    this->Search.reset(new NeighborSearch(this->Cloud.Locator, this->Cloud.LocationXYZ(),
+      this->Cloud.LocationStart(), this->Cloud.Sorted.Order.data(), radius, k));
   }
 };
 
@@ -105,6 +106,7 @@ class SmoothPass
 {
 public:
   const double* Sorted = nullptr;   // the current normalized points in SortedCloud slots
+  vtkIdType Size = 0;               // the number of slots
   const vtkIdType* Order = nullptr; // the point of each slot
   double* Out = nullptr;            // the smoothed positions, by point
   int* Counts = nullptr;            // k'_i
@@ -133,7 +135,7 @@ public:
   void Run(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    VisitNeighborhoods(*this->Search, this->Sorted, begin, end, scratch.Neighbors,
+    VisitNeighborhoods(*this->Search, this->Sorted, this->Size, begin, end, scratch.Neighbors,
       [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       { this->Smooth(o, neighbors, scratch); });
   }
@@ -272,6 +274,17 @@ public:
     return true;
   }
 
+  /// The candidates the pass's searches examined (NeighborScratch::Examined).
+  vtkTypeInt64 CandidatesExamined()
+  {
+    vtkTypeInt64 total = 0;
+    for (const Scratch& scratch : this->Local)
+    {
+      total += scratch.Neighbors.Examined;
+    }
+    return total;
+  }
+
   /// The matrix row or column, from the centre, of a tangent coordinate in cells.
   static int CellIndex(double t, int half)
   {
@@ -290,6 +303,7 @@ class NormalPass
 {
 public:
   const double* Sorted = nullptr;   // the points in SortedCloud slots
+  vtkIdType Size = 0;               // the number of slots
   const vtkIdType* Order = nullptr; // the point of each slot
   const NeighborSearch* Search = nullptr;
   double* Normals = nullptr;   // 3 a point
@@ -307,7 +321,7 @@ public:
   void Run(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    VisitNeighborhoods(*this->Search, this->Sorted, begin, end, scratch.Neighbors,
+    VisitNeighborhoods(*this->Search, this->Sorted, this->Size, begin, end, scratch.Neighbors,
       [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       {
         const vtkIdType i = this->Order[o];
@@ -416,8 +430,9 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
   std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(stride) * input.Size : 0);
   std::vector<int> degree(consistent ? input.Size : 0);
   NormalPass work;
-  work.Sorted = input.Sorted.XYZ.data();
-  work.Order = input.Sorted.Order.data();
+  work.Sorted = input.Cloud.Sorted.XYZ.data();
+  work.Size = input.Size;
+  work.Order = input.Cloud.Sorted.Order.data();
   work.Search = input.Search.get();
   work.Normals = all.data();
   work.Curvature = allCurvature.data();
@@ -433,7 +448,7 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
   if (consistent) // serial: the working set is q itself
   {
     // In slot (spatial) order, with the point ids breaking the ties.
-    const vtkIdType* order = input.Sorted.Order.data();
+    const vtkIdType* order = input.Cloud.Sorted.Order.data();
     std::vector<double> bySlot(3 * input.Size);
     vtkSMPTools::For(0, input.Size,
       [&](vtkIdType b, vtkIdType e)
@@ -443,7 +458,7 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
           std::copy_n(&all[3 * order[o]], 3, &bySlot[3 * o]);
         }
       });
-    rbfknn::detail::OrientConsistently(input.Sorted.XYZ.data(), input.Size, graph.data(), stride,
+    rbfknn::detail::OrientConsistently(input.Cloud.Sorted.XYZ.data(), input.Size, graph.data(), stride,
       degree.data(), order, bySlot.data());
     vtkSMPTools::For(0, input.Size,
       [&](vtkIdType b, vtkIdType e)
@@ -712,7 +727,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
         haloCounts.assign(input.HaloIds.size(), 0);
       }
       const vtkIdType size = input.Size;
-      const rbfknn::detail::SortedCloud& sorted = input.Sorted;
+      const rbfknn::detail::SortedCloud& sorted = input.Cloud.Sorted;
       outlier.assign(size, 0);
       movedNow.assign(size, 0);
       // STATISTICAL decides once, on the input: the first pass.
@@ -724,6 +739,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 
       SmoothPass work;
       work.Sorted = sorted.XYZ.data();
+      work.Size = size;
       work.Order = sorted.Order.data();
       work.Out = parallel ? haloOut.data() : q.data();
       work.Counts = parallel ? haloCounts.data() : counts.data();
@@ -741,6 +757,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.Move = this->NumberOfIterations > 0;
       rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / stages, 1.0 / stages,
         [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
+      this->AddCandidatesExamined(work.CandidatesExamined());
       // Every rank stops when one does.
       if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
       {
