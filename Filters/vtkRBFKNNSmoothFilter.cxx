@@ -458,8 +458,8 @@ bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distribu
           std::copy_n(&all[3 * order[o]], 3, &bySlot[3 * o]);
         }
       });
-    rbfknn::detail::OrientConsistently(input.Cloud.Sorted.XYZ.data(), input.Size, graph.data(), stride,
-      degree.data(), order, bySlot.data());
+    rbfknn::detail::OrientConsistently(input.Cloud.Sorted.XYZ.data(), input.Size, graph.data(),
+      stride, degree.data(), order, bySlot.data());
     vtkSMPTools::For(0, input.Size,
       [&](vtkIdType b, vtkIdType e)
       {

@@ -13,7 +13,7 @@ results=${RBFKNN_RESULTS_DIR:-"$top/results"}
 . "$top/Scripts/env.sh"
 run=()
 if [ -z "${DISPLAY:-}" ]; then
-  run=(xvfb-run -a)
+  run=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset")
 fi
 pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_decimated.vtp" \
   --smooth --iterations 4 --decimate --grid 50 50 50 \

@@ -18,5 +18,5 @@ cd "$build"
 asan="abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ASAN_OPTIONS="detect_leaks=1:$asan" ctest --output-on-failure -L cxx -LE rendering "$@"
-ASAN_OPTIONS="detect_leaks=0:$asan" xvfb-run -a -s "-screen 0 1024x768x24" \
+ASAN_OPTIONS="detect_leaks=0:$asan" xvfb-run -a -s "-screen 0 1024x768x24 -noreset" \
   ctest --output-on-failure -L cxx -L rendering "$@"

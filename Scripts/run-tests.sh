@@ -9,4 +9,6 @@ top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${RBFKNN_BUILD_DIR:-"$top/build"}
 "$top/Scripts/setup.sh"
 cd "$build"
-xvfb-run -a -s "-screen 0 1024x768x24" ctest --output-on-failure "$@"
+# -noreset: Xvfb would otherwise reset when its last client leaves, and a client
+# connecting during the reset fails ("bad X server connection").
+xvfb-run -a -s "-screen 0 1024x768x24 -noreset" ctest --output-on-failure "$@"
