@@ -19,7 +19,6 @@
 #endif
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <numeric>
 
@@ -207,8 +206,14 @@ void CoverBoxesOf(const Coordinates& xyz, double* boxes)
   }
 }
 
+/// How far the box `a` grows along axis c: the margin, and a relative slack that
+/// covers rounding in the comparisons.
+double Slack(const double* a, int c, double margin)
+{
+  return margin * (1.0 + 1e-9) + 1e-12 * (std::abs(a[2 * c]) + std::abs(a[2 * c + 1]));
+}
+
 /// Does the box `a`, grown by the margin, meet the box `b`? Never for an empty box.
-/// The relative slack covers rounding in the comparisons.
 bool GrownMeets(const double* a, const double* b, double margin)
 {
   for (int c = 0; c < 3; ++c)
@@ -217,8 +222,7 @@ bool GrownMeets(const double* a, const double* b, double margin)
     {
       return false;
     }
-    const double slack =
-      margin * (1.0 + 1e-9) + 1e-12 * (std::abs(a[2 * c]) + std::abs(a[2 * c + 1]));
+    const double slack = Slack(a, c, margin);
     if (a[2 * c] - slack > b[2 * c + 1] || b[2 * c] > a[2 * c + 1] + slack)
     {
       return false;
@@ -227,14 +231,13 @@ bool GrownMeets(const double* a, const double* b, double margin)
   return true;
 }
 
-/// Is p within the box `a` grown by the margin (the same slack as GrownMeets)?
+/// Is p within the box `a` grown by the margin? Never for an empty box.
 bool GrownContains(const double* a, const double* p, double margin)
 {
   for (int c = 0; c < 3; ++c)
   {
-    const double slack =
-      margin * (1.0 + 1e-9) + 1e-12 * (std::abs(a[2 * c]) + std::abs(a[2 * c + 1]));
-    if (p[c] < a[2 * c] - slack || p[c] > a[2 * c + 1] + slack)
+    const double slack = Slack(a, c, margin);
+    if (a[2 * c] > a[2 * c + 1] || p[c] < a[2 * c] - slack || p[c] > a[2 * c + 1] + slack)
     {
       return false;
     }
@@ -266,13 +269,10 @@ std::vector<vtkSmartPointer<vtkPolyData>> Distributed::Exchange(const std::vecto
   }
   std::vector<vtkIdType> receivedLengths(receiveFrom.size());
   std::vector<vtkSmartPointer<vtkCharArray>> bytes(receiveFrom.size());
-  auto allocate = [&]()
+  auto allocate = [&](size_t j)
   {
-    for (size_t j = 0; j < receiveFrom.size(); ++j)
-    {
-      bytes[j] = vtkSmartPointer<vtkCharArray>::New();
-      bytes[j]->SetNumberOfValues(receivedLengths[j]);
-    }
+    bytes[j] = vtkSmartPointer<vtkCharArray>::New();
+    bytes[j]->SetNumberOfValues(receivedLengths[j]);
   };
 #if VTK_MODULE_ENABLE_VTK_ParallelMPI
   if (auto* mpi = vtkMPIController::SafeDownCast(this->Controller))
@@ -296,7 +296,10 @@ std::vector<vtkSmartPointer<vtkPolyData>> Distributed::Exchange(const std::vecto
       mpi->NoBlockSend(&sentLengths[i], 1, sendTo[i], lengthTag, requests.back());
     }
     waitAll();
-    allocate();
+    for (size_t j = 0; j < receiveFrom.size(); ++j)
+    {
+      allocate(j);
+    }
     auto post = [&](char* buffer, vtkIdType length, int rank, bool send)
     {
       for (vtkIdType at = 0; at < length; at += chunk)
@@ -354,8 +357,7 @@ std::vector<vtkSmartPointer<vtkPolyData>> Distributed::Exchange(const std::vecto
           {
             const size_t j = from - receiveFrom.begin();
             this->Controller->Receive(&receivedLengths[j], 1, other, lengthTag);
-            bytes[j] = vtkSmartPointer<vtkCharArray>::New();
-            bytes[j]->SetNumberOfValues(receivedLengths[j]);
+            allocate(j);
             this->Controller->Receive(bytes[j]->GetPointer(0), receivedLengths[j], other, dataTag);
           }
         };
@@ -445,7 +447,7 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
       }
       for (int a = 0; a < B; ++a)
       {
-        if (cover[6 * a] <= cover[6 * a + 1] && GrownContains(cover + 6 * a, &xyz[3 * i], margin))
+        if (GrownContains(cover + 6 * a, &xyz[3 * i], margin))
         {
           selected->InsertNextId(i);
           break;
