@@ -9,9 +9,12 @@ one line per run, so that two builds can be compared bit for bit:
   diff before.txt after.txt                         # empty: bit for bit the same
 
 Under MPI every rank runs the same matrix on its contiguous piece of the cloud and
-prints its own lines, prefixed by its rank (sort the output before comparing):
+writes its own lines, prefixed by its rank:
 
-  mpiexec -np 2 pvbatch --mpi --symmetric Scripts/output-digest.py --mpi | sort
+  mpiexec -np 2 pvbatch --mpi --symmetric Scripts/output-digest.py --mpi --output d
+  cat d.rank* > mpi.txt
+
+(each rank writes its own file, d.rank0, d.rank1, ..., so that no lines interleave).
 
 The inputs are synthetic (a noisy sphere with far points, a noisy plane with a
 crease, a float copy, a polydata with cells), made from a fixed seed. Each line
@@ -21,6 +24,7 @@ points, every point-data array and every field-data array.
 import argparse
 import hashlib
 import itertools
+import sys
 
 import numpy as np
 from vtkmodules.numpy_interface import dataset_adapter as dsa
@@ -154,8 +158,9 @@ def run(make, settings, data, controller, locator):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--mpi", action="store_true", help="each rank runs on its piece")
+    parser.add_argument("--output", help="write here (under MPI: OUTPUT.rankN) instead of stdout")
     args = parser.parse_args()
-    controller, prefix = None, ""
+    controller, prefix, rank = None, "", None
     inputs = {(c, t): cloud(c, t) for c in ("sphere", "plane") for t in ("float64", "float32")}
     if args.mpi:
         from vtkmodules.vtkParallelCore import vtkMultiProcessController
@@ -163,6 +168,9 @@ def main():
         rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
         prefix = "rank %d/%d " % (rank, size)
         inputs = {key: piece(data, rank, size) for key, data in inputs.items()}
+    out = sys.stdout
+    if args.output:
+        out = open(args.output + ("" if rank is None else ".rank%d" % rank), "w")
     for (name, dtype), data in inputs.items():
         keys = list(SMOOTH)
         for values in itertools.product(*(SMOOTH[k] for k in keys)):
@@ -171,12 +179,12 @@ def main():
                 if args.mpi and settings.get("NormalOrientationMode") == "Consistent":
                     continue
                 n, d = run(rbfknn.vtkRBFKNNSmoothFilter, settings, data, controller, False)
-                print(prefix + "smooth %s %s %s -> %d %s" % (name, dtype, settings, n, d), flush=True)
+                print(prefix + "smooth %s %s %s -> %d %s" % (name, dtype, settings, n, d), file=out, flush=True)
         for settings in DECIMATE:
             for locator in (False, True):
                 n, d = run(rbfknn.vtkGridDecimatePoints, settings, data, controller, locator)
                 print(prefix + "decimate %s %s %s locator=%s -> %d %s"
-                      % (name, dtype, settings, locator, n, d), flush=True)
+                      % (name, dtype, settings, locator, n, d), file=out, flush=True)
 
 
 main()
