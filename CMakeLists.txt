@@ -18,7 +18,8 @@ endif ()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(BUILD_SHARED_LIBS ON)
+# The Python package and the plugin load the module as a shared library.
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 
 # ParaView (Debian 12: paraview-dev 5.11 with its VTK 9.2; Debian 13: 5.13 with VTK
 # 9.3) or a plain VTK >= 9.1 (Debian 13's libvtk9-dev), which builds the module, its
@@ -66,11 +67,22 @@ include(CMakeDependentOption)
 cmake_dependent_option(RBFKNN_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" ON
   "ParaView_FOUND" OFF)
 
+if (BUILD_TESTING)
+  # mpiexec for the MPI tests (Testing/Python), when MPI is there.
+  find_package(MPI QUIET COMPONENTS C)
+  set(rbfknn_enable_tests ON)
+else ()
+  set(rbfknn_enable_tests OFF)
+endif ()
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
   REQUEST_MODULES   RBFKNN::Filters
   PROVIDES_MODULES  rbfknn_modules
-  ENABLE_TESTS      OFF)
+  ENABLE_TESTS      ${rbfknn_enable_tests})
+
+# The module's C++ tests are in Testing/ (Testing/CMakeLists.txt), declared with
+# vtk_add_test_cxx: baselines in Testing/Data/Baseline, the embedded sample (-D) in
+# Data/, temporary output (-T) in <build>/Testing/Temporary.
 
 vtk_module_build(
   MODULES           ${rbfknn_modules}
@@ -79,7 +91,11 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/rbfknn"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rbfknn"
   VERSION           "${PROJECT_VERSION}"
-  SOVERSION         "${PROJECT_VERSION_MAJOR}")
+  SOVERSION         "${PROJECT_VERSION_MAJOR}"
+  TEST_DIRECTORY_NAME        "../Testing"
+  TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Data"
+  TEST_OUTPUT_DIRECTORY      "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 if (RBFKNN_WRAP_PYTHON)
   # The Python package `rbfknn` lands next to the build tree's lib/ so that adding
@@ -106,6 +122,13 @@ endif ()
 # The CMake package: find_package(RBFKNN) from the build tree (RBFKNN_DIR =
 # <build>/lib/cmake/rbfknn) or from an installation.
 set(RBFKNN_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rbfknn")
+# It finds its VTK the way this project did: through ParaView's package when built
+# against ParaView, else VTK's (ParaView_DIR or VTK_DIR point elsewhere).
+if (ParaView_FOUND)
+  set(RBFKNN_DEPENDENCY_PACKAGE ParaView)
+else ()
+  set(RBFKNN_DEPENDENCY_PACKAGE VTK)
+endif ()
 configure_file(
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/rbfknn-config.cmake.in"
   "${CMAKE_BINARY_DIR}/${RBFKNN_CMAKE_DESTINATION}/rbfknn-config.cmake"
@@ -124,7 +147,7 @@ install(
 
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
   # Installed under ParaView's plugin folder layout: <prefix>/<libdir>/paraview-5.11/plugins/RBFKNN.
-  set(RBFKNN_PLUGIN_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  set(RBFKNN_PLUGIN_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}")
   paraview_plugin_scan(
     PLUGIN_FILES            "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
     PROVIDES_PLUGINS        rbfknn_plugins
@@ -140,12 +163,13 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     # documentation still shows in the GUI from the XML itself.
     DISABLE_XML_DOCUMENTATION ON
     INSTALL_HEADERS      OFF)
-  set(RBFKNN_PLUGIN_FILE
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${RBFKNN_PLUGIN_SUBDIRECTORY}/RBFKNN/RBFKNN.so")
 endif ()
 
-if (BUILD_TESTING)
-  # mpiexec for the MPI tests (Testing/Python), when MPI is there.
-  find_package(MPI QUIET COMPONENTS C)
-  add_subdirectory(Testing)
+# The tests of every consumer (they need the Python package and the plugin, so they
+# come after both) and the benchmarks; the C++ tests came with the module.
+if (BUILD_TESTING AND NOT RBFKNN_FUZZ)
+  if (RBFKNN_WRAP_PYTHON)
+    add_subdirectory(Testing/Python)
+  endif ()
+  add_subdirectory(Testing/Benchmarks)
 endif ()

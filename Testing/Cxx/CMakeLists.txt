@@ -1,69 +1,54 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-# One driver for all C++ tests (CMake's create_test_sourcelist); each test is a
-# function Test<Name>(argc, argv) in Test<Name>.cxx and a CTest entry of its own.
-set(rbfknn_cxx_tests
-  TestRBFKNNSmoothReference
-  TestRBFKNNSmoothProperties
-  TestRBFKNNSmoothDegenerate
-  TestRBFKNNSmoothOutliers
-  TestRBFKNNSmoothThreads
-  TestRBFKNNSmoothPrecision
-  TestRBFKNNSmoothDenoise
-  TestRBFKNNSmoothBadInput
-  TestRBFKNNSmoothCells
-  TestRBFKNNSmoothProgress
-  TestRBFKNNSmoothTangentPlane
-  TestRBFKNNSmoothNormals
-  TestRBFKNNSmoothDiagnostics
-  TestGridDecimateReference
-  TestGridDecimateDegenerate
-  TestGridDecimateProperties
-  TestGridDecimateAttributes
-  TestRBFKNNComposite
-  TestRBFKNNLocators
-  TestRBFKNNRobustness
-  TestRBFKNNAdversarial)
-set(rbfknn_image_tests
-  TestRBFKNNSmoothImage
-  TestGridDecimateImage)
-
-set(test_sources)
-foreach (test IN LISTS rbfknn_cxx_tests rbfknn_image_tests)
-  list(APPEND test_sources "${test}.cxx")
-endforeach ()
-create_test_sourcelist(driver_sources RBFKNNCxxTests.cxx ${test_sources})
-add_executable(RBFKNNCxxTests ${driver_sources})
-target_link_libraries(RBFKNNCxxTests PRIVATE
-  RBFKNN::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonSystem VTK::CommonTransforms
-  VTK::FiltersCore VTK::FiltersPoints VTK::FiltersSources VTK::IOXML
-  VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2
-  VTK::TestingCore VTK::TestingRendering)
+# The C++ tests, one file each (Test<Name>.cxx holding Test<Name>(argc, argv)), in one
+# driver executable made by VTK's test functions, with the module's TEST_DEPENDS.
+# CTest names them RBFKNN::FiltersCxx-<Name>.
+vtk_add_test_cxx(RBFKNNCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestRBFKNNSmoothReference.cxx
+  TestRBFKNNSmoothProperties.cxx
+  TestRBFKNNSmoothDegenerate.cxx
+  TestRBFKNNSmoothOutliers.cxx
+  TestRBFKNNSmoothThreads.cxx
+  TestRBFKNNSmoothPrecision.cxx
+  TestRBFKNNSmoothDenoise.cxx
+  TestRBFKNNSmoothBadInput.cxx
+  TestRBFKNNSmoothCells.cxx
+  TestRBFKNNSmoothProgress.cxx
+  TestRBFKNNSmoothTangentPlane.cxx
+  TestRBFKNNSmoothNormals.cxx
+  TestRBFKNNSmoothDiagnostics.cxx
+  TestGridDecimateReference.cxx
+  TestGridDecimateDegenerate.cxx
+  TestGridDecimateProperties.cxx
+  TestGridDecimateAttributes.cxx
+  TestRBFKNNComposite.cxx
+  TestRBFKNNLocators.cxx
+  TestRBFKNNRobustness.cxx
+  TestRBFKNNAdversarial.cxx)
+set(non_image_tests ${tests})
+# The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
+vtk_add_test_cxx(RBFKNNCxxTests tests
+  TestRBFKNNSmoothImage.cxx
+  TestGridDecimateImage.cxx)
+vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
+  DISABLE_FLOATING_POINT_EXCEPTIONS)
 # The private headers of the module (the SMP scope helper) are tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
-vtk_module_autoinit(TARGETS RBFKNNCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
-set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
-set(temp_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
-file(MAKE_DIRECTORY "${temp_dir}")
-foreach (test IN LISTS rbfknn_cxx_tests)
-  add_test(NAME "RBFKNN::${test}" COMMAND RBFKNNCxxTests ${test})
-  set_tests_properties("RBFKNN::${test}" PROPERTIES LABELS "RBFKNN;cxx")
+foreach (test IN LISTS tests)
+  get_filename_component(name "${test}" NAME_WE)
+  if (test IN_LIST non_image_tests)
+    set_property(TEST "RBFKNN::FiltersCxx-${name}" APPEND PROPERTY LABELS cxx)
+  else ()
+    set_property(TEST "RBFKNN::FiltersCxx-${name}" APPEND PROPERTY LABELS cxx rendering)
+    set_tests_properties("RBFKNN::FiltersCxx-${name}" PROPERTIES
+      ENVIRONMENT "VTK_TESTING=1"
+      RESOURCE_LOCK x_display) # one rendering test at a time on the X server
+  endif ()
 endforeach ()
 # The automatic backend switch must honour VTK_SMP_MAX_THREADS.
-add_test(NAME "RBFKNN::TestRBFKNNSmoothThreads-MaxThreads1"
+add_test(NAME "RBFKNN::FiltersCxx-TestRBFKNNSmoothThreads-MaxThreads1"
   COMMAND RBFKNNCxxTests TestRBFKNNSmoothThreads)
-set_tests_properties("RBFKNN::TestRBFKNNSmoothThreads-MaxThreads1" PROPERTIES
+set_tests_properties("RBFKNN::FiltersCxx-TestRBFKNNSmoothThreads-MaxThreads1" PROPERTIES
   LABELS "RBFKNN;cxx" ENVIRONMENT "VTK_SMP_MAX_THREADS=1")
-foreach (test IN LISTS rbfknn_image_tests)
-  add_test(NAME "RBFKNN::${test}" COMMAND RBFKNNCxxTests ${test}
-    -D "${PROJECT_SOURCE_DIR}/Data"
-    -T "${temp_dir}"
-    -V "${baseline_dir}/${test}.png")
-  set_tests_properties("RBFKNN::${test}" PROPERTIES
-    LABELS "RBFKNN;cxx;rendering"
-    ENVIRONMENT "VTK_TESTING=1"
-    SKIP_RETURN_CODE 125
-    RESOURCE_LOCK x_display) # one rendering test at a time on the X server
-endforeach ()

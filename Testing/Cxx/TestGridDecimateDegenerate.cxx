@@ -109,13 +109,15 @@ int TestGridDecimateDegenerate(int, char*[])
     auto out =
       rbfknn_test::Run(filter, rbfknn_test::MakeCloud(rbfknn_test::UniformBox(50, 0, 1, 92)));
     RBFKNN_CHECK(observer->GetError() && out->GetNumberOfPoints() == 0);
-    std::printf("overflow: error \"%s\"\n", observer->GetErrorMessage().c_str());
+    std::printf(
+      "overflow: error \"%s\"\n", rbfknn_test::MessageText(observer->GetErrorMessage()).c_str());
     observer->Clear();
     // (2^20 + 1)^3 nodes fit: no error.
     filter->SetGridResolution(1 << 20, 1 << 20, 1 << 20);
     out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(rbfknn_test::UniformBox(50, 0, 1, 92)));
     std::printf("(2^20 + 1)^3 nodes: %lld points, %s\n",
-      static_cast<long long>(out->GetNumberOfPoints()), observer->GetErrorMessage().c_str());
+      static_cast<long long>(out->GetNumberOfPoints()),
+      rbfknn_test::MessageText(observer->GetErrorMessage()).c_str());
     RBFKNN_CHECK(!observer->GetError() && out->GetNumberOfPoints() > 0);
   }
   // A fixed radius covering far too many nodes: an error, not an exhausted machine.

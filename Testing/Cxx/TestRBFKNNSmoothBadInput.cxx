@@ -44,7 +44,8 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     filter->AddObserver(vtkCommand::WarningEvent, observer);
     auto out = rbfknn_test::Run(filter, cloud);
     RBFKNN_CHECK(observer->GetWarning());
-    std::printf("NaN/Inf: warning \"%s\"\n", observer->GetWarningMessage().c_str());
+    std::printf(
+      "NaN/Inf: warning \"%s\"\n", rbfknn_test::MessageText(observer->GetWarningMessage()).c_str());
     observer->Clear();
     RBFKNN_CHECK(out->GetNumberOfPoints() == 997);
     for (const auto& p : rbfknn_test::GetPoints(out))
@@ -65,7 +66,8 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     filter->SetInputData(image);
     filter->Update();
     RBFKNN_CHECK(observer->GetError());
-    std::printf("image data: error \"%s\"\n", observer->GetErrorMessage().c_str());
+    std::printf(
+      "image data: error \"%s\"\n", rbfknn_test::MessageText(observer->GetErrorMessage()).c_str());
     observer->Clear();
     RBFKNN_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
   }
@@ -75,6 +77,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     auto pts = rbfknn_test::UniformBox(100, -1e300, 1e300, 62);
     vtkNew<vtkRBFKNNSmoothFilter> filter;
     filter->AddObserver(vtkCommand::ErrorEvent, observer);
+    filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
     auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
     RBFKNN_CHECK(observer->GetError());
     observer->Clear();
@@ -136,8 +139,8 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     filter->SetKernelSize(9);
     RBFKNN_CHECK(rbfknn_test::GetPoints(rbfknn_test::Run(filter, cloud)) == five);
     RBFKNN_CHECK(observer->GetWarning());
-    std::printf(
-      "KernelSize 9 with k = 25: warning \"%s\"\n", observer->GetWarningMessage().c_str());
+    std::printf("KernelSize 9 with k = 25: warning \"%s\"\n",
+      rbfknn_test::MessageText(observer->GetWarningMessage()).c_str());
   }
   return EXIT_SUCCESS;
 }

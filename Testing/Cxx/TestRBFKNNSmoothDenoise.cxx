@@ -1,8 +1,12 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Denoising: a unit sphere with Gaussian noise of 0.5% of its bounding-box diagonal;
-// 4 iterations must cut the RMS distance to the true surface by at least 40%, and
-// the estimated radius must lie within a factor 2 of the mean 25th-neighbour distance.
+// Denoising: a unit sphere with Gaussian noise of 0.5% of its bounding-box diagonal.
+// The RMS distance to the true surface, as a fraction of the input's, must stay
+// within about 15% of what each mode reaches (so that a regression losing a third of
+// the denoising fails): Distance mode 1 iteration 0.459 (bound 0.53), 4 iterations
+// 0.215 (0.25); Tangent Plane mode 1 iteration 0.398 (0.46), 4 iterations 0.225
+// (0.26). The estimated radius must lie within a factor 2 of the mean
+// 25th-neighbour distance.
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnTestHelpers.h"
@@ -21,11 +25,29 @@ int TestRBFKNNSmoothDenoise(int, char*[])
   const auto noisy = rbfknn_test::NoisySphere(30000, 1.0, sigma, 51);
   auto cloud = rbfknn_test::MakeCloud(noisy);
 
-  vtkNew<vtkRBFKNNSmoothFilter> filter;
-  filter->SetNumberOfIterations(4);
-  const auto smoothed = rbfknn_test::GetPoints(rbfknn_test::Run(filter, cloud));
   const double before = rbfknn_test::RmsToUnitSphere(noisy);
-  const double after = rbfknn_test::RmsToUnitSphere(smoothed);
+  vtkNew<vtkRBFKNNSmoothFilter> filter;
+  struct Case
+  {
+    bool TangentPlane;
+    int Iterations;
+    double Bound;
+  };
+  for (const Case c : { Case{ false, 1, 0.53 }, Case{ true, 1, 0.46 }, Case{ true, 4, 0.26 },
+         Case{ false, 4, 0.25 } })
+  {
+    filter->SetMappingMode(
+      c.TangentPlane ? vtkRBFKNNSmoothFilter::TANGENT_PLANE : vtkRBFKNNSmoothFilter::DISTANCE);
+    filter->SetNumberOfIterations(c.Iterations);
+    const auto smoothed = rbfknn_test::GetPoints(rbfknn_test::Run(filter, cloud));
+    const double after = rbfknn_test::RmsToUnitSphere(smoothed);
+    std::printf("%s, %d iteration(s): RMS distance to the sphere %.5f -> %.5f (x%.3f, bound "
+                "x%.2f); %zu of %zu points kept\n",
+      filter->GetMappingModeAsString(), c.Iterations, before, after, after / before, c.Bound,
+      smoothed.size(), noisy.size());
+    RBFKNN_CHECK(after <= c.Bound * before);
+    RBFKNN_CHECK(smoothed.size() == noisy.size());
+  }
 
   // Mean distance to the 25th neighbour (the point itself first), by a kd-tree.
   vtkNew<vtkKdTreePointLocator> locator;
@@ -45,12 +67,8 @@ int TestRBFKNNSmoothDenoise(int, char*[])
     mean25 += far / cloud->GetNumberOfPoints();
   }
   const double radius = filter->GetComputedRadius();
-  std::printf("RMS distance to the sphere: %.5f -> %.5f (x%.3f) after 4 iterations; "
-              "%zu of %zu points kept\n",
-    before, after, after / before, smoothed.size(), noisy.size());
   std::printf("RBFKNNRadius %.5f, mean 25th-neighbour distance %.5f (ratio %.2f)\n", radius, mean25,
     radius / mean25);
-  RBFKNN_CHECK(after <= 0.6 * before);
   RBFKNN_CHECK(radius >= 0.5 * mean25 && radius <= 2.0 * mean25);
   return EXIT_SUCCESS;
 }

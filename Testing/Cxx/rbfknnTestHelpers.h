@@ -24,6 +24,8 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #define RBFKNN_CHECK(cond)                                                                         \
@@ -39,6 +41,29 @@
 namespace rbfknn_test
 {
 using Point = std::array<double, 3>;
+
+/// A captured VTK error or warning without its "ERROR: In <file>, line <n>" header and
+/// the object's address, one line: what a test prints (VTK's test functions fail a
+/// test whose output holds "ERROR: ").
+inline std::string MessageText(const std::string& message)
+{
+  std::istringstream lines(message);
+  std::string line, text;
+  while (std::getline(lines, line))
+  {
+    if (line.empty() || line.rfind("ERROR: In ", 0) == 0 || line.rfind("Warning: In ", 0) == 0)
+    {
+      continue;
+    }
+    const size_t colon = line.find("): ");
+    if (line.rfind("vtk", 0) == 0 && colon != std::string::npos)
+    {
+      line = line.substr(0, line.find(" (")) + ": " + line.substr(colon + 3);
+    }
+    text += (text.empty() ? "" : " / ") + line;
+  }
+  return text;
+}
 
 /// A vtkPolyData holding `pts` (double, or float when `asFloat`) and one vertex per point.
 inline vtkSmartPointer<vtkPolyData> MakeCloud(const std::vector<Point>& pts, bool asFloat = false)

@@ -101,7 +101,7 @@ if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
       add_test(NAME "RBFKNN::PluginMPI-${ranks}ranks"
         COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${mpi_flags}
           ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi "${here}/TestRBFKNNPluginMPI.py"
-          --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}" ${MPIEXEC_POSTFLAGS})
+          --plugin "$<TARGET_FILE:RBFKNN>" --data "${sample}" ${MPIEXEC_POSTFLAGS})
       set_tests_properties("RBFKNN::PluginMPI-${ranks}ranks" PROPERTIES
         LABELS "RBFKNN;python;mpi;plugin"
         ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
@@ -117,7 +117,7 @@ find_program(RBFKNN_PVSERVER NAMES pvserver)
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON AND RBFKNN_PVSERVER AND MPIEXEC_EXECUTABLE)
   add_test(NAME "RBFKNN::PluginPvserver-2ranks"
     COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPluginMPI.py"
-      --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
+      --plugin "$<TARGET_FILE:RBFKNN>" --data "${sample}"
       --pvserver "${MPIEXEC_EXECUTABLE}" "${RBFKNN_PVSERVER}")
   set_tests_properties("RBFKNN::PluginPvserver-2ranks" PROPERTIES
     LABELS "RBFKNN;python;mpi;plugin"
@@ -132,13 +132,13 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     if (RBFKNN_${interpreter})
       string(TOLOWER "${interpreter}" lower)
       rbfknn_add_python_test(PluginProperties-${lower} COMMAND "${RBFKNN_${interpreter}}"
-        "${here}/TestRBFKNNPluginProperties.py" --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
+        "${here}/TestRBFKNNPluginProperties.py" --plugin "$<TARGET_FILE:RBFKNN>" --data "${sample}"
         LABELS plugin)
     endif ()
   endforeach ()
   if (RBFKNN_PVBATCH)
     rbfknn_add_python_test(PluginImage COMMAND "${RBFKNN_PVBATCH}"
-      "${here}/TestRBFKNNPluginImage.py" --plugin "${RBFKNN_PLUGIN_FILE}" --data "${sample}"
+      "${here}/TestRBFKNNPluginImage.py" --plugin "$<TARGET_FILE:RBFKNN>" --data "${sample}"
       -V "${baseline_dir}/TestRBFKNNPluginImage.png" -T "${temp_dir}"
       LABELS plugin rendering)
   endif ()
@@ -151,7 +151,7 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     set_tests_properties("RBFKNN::PluginGui" PROPERTIES
       LABELS "RBFKNN;plugin;rendering"
       RESOURCE_LOCK x_display
-      ENVIRONMENT "RBFKNN_PLUGIN=${RBFKNN_PLUGIN_FILE};RBFKNN_DATA=${sample};RBFKNN_RESULT=${temp_dir}/gui/result.txt")
+      ENVIRONMENT "RBFKNN_PLUGIN=$<TARGET_FILE:RBFKNN>;RBFKNN_DATA=${sample};RBFKNN_PARAMETERS=${PROJECT_SOURCE_DIR}/Documentation/Parameters.md;RBFKNN_RESULT=${temp_dir}/gui/result.txt")
   endif ()
 endif ()
 
@@ -180,7 +180,7 @@ set_tests_properties("RBFKNN::ConsumerInstalled" PROPERTIES FIXTURES_REQUIRED in
 if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PluginInstalled COMMAND "${RBFKNN_PVPYTHON}"
     "${here}/TestRBFKNNPluginProperties.py"
-    --plugin "${prefix}/${CMAKE_INSTALL_LIBDIR}/${RBFKNN_PLUGIN_SUBDIRECTORY}/RBFKNN/RBFKNN.so"
+    --plugin "${prefix}/${CMAKE_INSTALL_LIBDIR}/${RBFKNN_PLUGIN_SUBDIRECTORY}/RBFKNN/$<TARGET_FILE_NAME:RBFKNN>"
     --data "${sample}"
     PYTHONPATH "${prefix}/${RBFKNN_PYTHON_DESTINATION}"
     LABELS plugin package PROPERTIES FIXTURES_REQUIRED installed)
