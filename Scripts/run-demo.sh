@@ -4,8 +4,10 @@
 #
 # The main job: set up and build, then, with pvbatch, smooth the embedded sample
 # Data/scan.vtp (4 iterations, as in the paper's figures) and decimate the result on
-# a 50^3 grid (as in its Fig. 5), into results/: both clouds as VTP and a PNG of the
-# three. Extra arguments go to Examples/rbfknn_tool.py (see its --help).
+# a 50^3 grid (as in its Fig. 5); smooth it again in the Tangent Plane mode; and draw
+# a thin slice of the input and of the three clouds, seen from above, where the noise
+# is the thickness of the outline. Into results/: the clouds as VTP and the PNG.
+# Extra arguments go to both runs of Examples/rbfknn_tool.py (see its --help).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 results=${RBFKNN_RESULTS_DIR:-"$top/results"}
@@ -18,6 +20,10 @@ fi
 pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_decimated.vtp" \
   --smooth --iterations 4 --decimate --grid 50 50 50 \
   --save-smoothed "$results/scan_smoothed.vtp" "$@"
+pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_smoothed_tangent.vtp" \
+  --smooth --iterations 4 --mapping tangent-plane "$@"
 "${run[@]}" pvbatch "$top/Examples/render_clouds.py" "$top/Data/scan.vtp" \
-  "$results/scan_smoothed.vtp" "$results/scan_decimated.vtp" \
-  --output "$results/scan_three_clouds.png"
+  "$results/scan_smoothed.vtp" "$results/scan_smoothed_tangent.vtp" "$results/scan_decimated.vtp" \
+  --slab y --slab-width 0.01 --zoom 1.0 --point-size 3 \
+  --titles "input,Distance (paper),Tangent Plane,Distance + decimated" \
+  --output "$results/scan_slices.png"
