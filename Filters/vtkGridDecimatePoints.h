@@ -6,81 +6,45 @@
  *
  * vtkGridDecimatePoints implements the decimation of R. Morales, Y. Wang, Z. Zhang,
  * "Unstructured Point Cloud Surface Denoising and Decimation Using Distance RBF
- * K-Nearest Neighbor Kernel" (section 4), as fixed by the project's ALGORITHM.md.
- * A regular grid of (u+1) x (v+1) x (w+1) nodes spans the cloud's bounding box; each
- * node gathers its support set L = NNSearch(node, k, r), the up-to-k points nearest
- * to it within r, and a node with at least MinimumSupport of them yields one output
- * point, the mean of L (Eq. 7).
+ * K-Nearest Neighbor Kernel" (section 4). A regular grid of (u+1) x (v+1) x (w+1)
+ * nodes spans the cloud's bounding box (GridResolution (u, v, w), both ends of each
+ * axis included); each node gathers its support set L = NNSearch(node, k, r), the
+ * up-to-k points nearest to it within r, and a node with at least MinimumSupport of
+ * them yields one output point, the mean of L (Eq. 7). Documentation/Algorithm.md
+ * ("Decimation") is the exact definition; where the paper is open this class reads:
+ * - r = |h| / 3 for the spacing h; or Radius when > 0; or, with RadiusMode
+ *   DENSITY_RADIUS, the density radius of vtkRBFKNNSmoothFilter on the input;
+ * - an axis of range 0 has one node index; all points equal give one point;
+ * - output in ascending node id, ties in distance to the smaller point id.
  *
- * 1. p_min = the per-axis minimum of the points, range = max - min, spacing
- *    h = (range_x / u, range_y / v, range_z / w) (Eq. 6) for GridResolution (u, v, w).
- * 2. r = |h| / 3 (section 4.1); or Radius when Radius > 0; or, with
- *    RadiusMode = DENSITY_RADIUS, the density radius of vtkRBFKNNSmoothFilter computed
- *    on the input (the paper's "or (r_min)": the distance from the point nearest the
- *    mean to its k-th neighbour, rounded up on the search InitialRadius +
- *    j * RadiusStep in units of the cloud's standard deviation).
- * 3. Nodes p_min + h * (i, j, l), both ends of each axis included. An axis whose
- *    range is 0 has the single index 0 (all points equal: one node, one point).
- * 4. NNSearch(node, k, r): distances <= r, nearest first, ties by point id.
- * 5. Output order: ascending node id i + c_x (j + c_y l), c_a being the node count
- *    of axis a (u+1, or 1 on an axis of range 0). Deterministic for any thread count.
+ * Only nodes with points within r are visited (they are enumerated from the points),
+ * so time and memory do not grow with the empty nodes: a 2000^3 grid is fine. How the
+ * support sets are found is SearchStrategy: BINNING (the default) bins each point to
+ * the nodes within r of it, with no search structure; LOCATOR queries the locator
+ * (SetLocator; a vtkKdTreePointLocator by default, used as a prototype and never
+ * reconfigured). Both give the same output, bit for bit.
  *
- * Sparse by construction: the candidate nodes are enumerated from the points (per
- * axis, the node indices within r of each point), so neither time nor memory grows
- * with the number of empty nodes; a 2000^3 grid is fine. Node counts are computed in
- * 64 bits, and a resolution whose node count overflows them is an error.
+ * Point data: every input array survives, reduced over L: floating-point arrays by
+ * the mean, the normals by the re-normalized mean, single-component integer arrays
+ * (labels) by the most frequent value (ties to the smallest), multi-component integer
+ * arrays (colours) by the rounded mean, other arrays by the nearest point's value.
+ * Added: point data "SupportCount" (|L|); field data "GridDecimateRadius" (r) and
+ * "GridSpacing" (h), also GetComputedRadius() and GetComputedSpacing().
  *
- * Point data. Every array of the input survives, reduced over each node's L:
- * - floating-point arrays (float, double): the mean, accumulated in double;
- * - the array set as the normals: the mean, re-normalized (zero stays zero);
- * - single-component integer arrays (classification, segment labels): the most
- *   frequent value of L, ties to the smallest;
- * - multi-component integer arrays (RGB colours): the mean rounded to the nearest
- *   integer (halves away from zero);
- * - other arrays (strings, variants): the value of the nearest support point.
- * Added: point data "SupportCount" (vtkIntArray, |L|); field data
- * "GridDecimateRadius" (r in data units) and "GridSpacing" (h, 3 components).
+ * Input: any vtkPointSet (composite inputs block by block). Points with a NaN or
+ * infinite coordinate are skipped with a warning. Errors, with an empty output: a node
+ * count that overflows 64 bits, a box whose squared extent overflows a double, a
+ * radius that would give over 2^27 candidate nodes (Documentation/Robustness.md).
+ * Output: vtkPolyData with one vertex cell per point, float or double points as
+ * OutputPointsPrecision says; distances and means are computed in double.
  *
- * Input: any vtkPointSet; points with a NaN or infinite coordinate are skipped with
- * a warning (their point data stays with them). Errors, with an empty output: a node
- * count that overflows 64 bits, a box whose squared extent overflows a double
- * (coordinates beyond about 1e154), a radius whose candidate nodes would number
- * more than 2^27. Progress and abort checks come only from the calling thread,
- * between slabs of the node pass; an abort request stops it at the next slab and
- * leaves an empty output. Output: vtkPolyData with one vertex cell per point; points float or
- * double as OutputPointsPrecision says (DEFAULT_PRECISION: float for float input,
- * double otherwise). Distances and means are computed in double, relative to p_min.
- *
- * Neighbour search. While the locator is the filter's own default (a
- * vtkKdTreePointLocator) or null, the filter needs no search structure: it bins every
- * point to the nodes within r of it, with its exact distance, and one sort of the
- * (node, distance, point id) triples makes each node's run its support set in
- * NNSearch order. Set a locator (SetLocator) and the candidate nodes query NNSearch
- * through it instead, as a prototype: the filter builds its own instance of that
- * class and never reconfigures the one set. Both paths compute every distance the
- * same way and give the same output, bit for bit (tested).
- *
- * Where the points' boxes overlap massively (over 32 nodes a point on average: a
- * dense cluster on an anisotropic grid, a large Radius), the candidate nodes come
- * from the occupied grid cells instead, and are queried through the locator (the
- * default kd-tree when none is set): same output, cost bounded by the nodes, not by
- * points times nodes. Exact duplicates count once in the search. See
- * GetNumberOfCandidatesExamined() and Documentation/Robustness.md.
- *
- * Distributed runs (pvbatch or pvserver under mpirun; see SetController): with
- * several MPI processes each rank's input is its piece of one cloud. The bounds, and
- * so the grid, and the radius are reduced over all ranks; every rank receives the
- * other ranks' points (with their point data) within 2r of its own, and a node is
- * computed by the one rank that holds the first point of its support set (its
- * nearest, ties to the smallest global id): that point lies within r of the node,
- * so the node's whole support set is within 2r of the rank's points. Each node thus
- * comes out once, on one rank, as in serial; each rank's output is in node order.
+ * Under MPI (SetController; the global controller by default) each node comes out
+ * once, on one rank, as in serial (Documentation/Parallel.md).
  *
  * @warning
- * This class is threaded with vtkSMPTools over the candidate nodes. Like
- * vtkRBFKNNSmoothFilter, it runs on a parallel backend when VTK's active one is the
- * default Sequential and VTK_SMP_BACKEND_IN_USE is unset; the output is
- * bit-identical for any thread count and backend.
+ * This class is threaded with vtkSMPTools over the points and the nodes, as
+ * vtkRBFKNNPointCloudAlgorithm describes; the output is bit-identical for any thread
+ * count and backend. Progress and abort checks run on the calling thread only.
  *
  * @sa
  * vtkRBFKNNSmoothFilter vtkVoxelGrid vtkQuadricClustering
