@@ -169,10 +169,11 @@ int TestRBFKNNSmoothTangentPlane(int, char*[])
                 "mean spacing in the plane x%.3f (Distance mode x%.3f)\n",
       std::sqrt(along / across), std::sqrt(height / before), spacingT / spacing0,
       spacingD / spacing0);
-    RBFKNN_CHECK(std::sqrt(along / across) < 0.1);
-    RBFKNN_CHECK(std::sqrt(height / before) < 0.4);
+    // Bounds about 15% beyond what the filter reaches (0.069, x0.206, x1.000, x0.265).
+    RBFKNN_CHECK(std::sqrt(along / across) < 0.08);
+    RBFKNN_CHECK(std::sqrt(height / before) < 0.24);
     RBFKNN_CHECK(spacingT > 0.97 * spacing0);
-    RBFKNN_CHECK(spacingD < 0.9 * spacing0);
+    RBFKNN_CHECK(spacingD < 0.31 * spacing0);
   }
   // Translation, rotation and uniform scaling commute with the filter.
   {
@@ -247,8 +248,9 @@ int TestRBFKNNSmoothTangentPlane(int, char*[])
     std::printf("noisy sphere, 4 iterations: RMS x%.3f (Distance x%.3f), coverage x%.3f "
                 "(Distance x%.3f)\n",
       rmsT / rms0, rmsD / rms0, covT / cov0, covD / cov0);
-    RBFKNN_CHECK(rmsT < 0.4 * rms0);
-    RBFKNN_CHECK(covT < 0.9 * cov0 && covD > cov0);
+    // Bounds about 15% beyond what the filter reaches (x0.227, x0.784, x1.774).
+    RBFKNN_CHECK(rmsT < 0.26 * rms0);
+    RBFKNN_CHECK(covT < 0.86 * cov0 && covD > 1.5 * cov0);
   }
   return EXIT_SUCCESS;
 }
