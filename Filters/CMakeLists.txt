@@ -13,6 +13,7 @@ set(sources
 
 set(private_headers
   rbfknnDistributed.h
+  rbfknnFeatureFit.h
   rbfknnNeighborhood.h
   rbfknnNormals.h
   rbfknnPointCloud.h

@@ -3,6 +3,7 @@
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnDistributed.h"
+#include "rbfknnFeatureFit.h"
 #include "rbfknnNeighborhood.h"
 #include "rbfknnNormals.h"
 #include "rbfknnPointCloud.h"
@@ -115,6 +116,7 @@ public:
   double* MeanDistance = nullptr;    // d_i, STATISTICAL outlier mode only
   const NeighborSearch* Search = nullptr;
   const SpiralKernel* Kernel = nullptr;
+  const rbfknn::detail::FeatureFit* Features = nullptr; // FeaturePreserving, or null
   int OutlierThreshold = 0;
   bool CountRule = true; // NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
   bool TangentPlane = false;
@@ -130,6 +132,7 @@ public:
     std::vector<double> Offsets; // n_j - p_i
     std::vector<double> CellSum; // the heights in each mask cell
     std::vector<int> CellCount;
+    rbfknn::detail::FeatureScratch Feature;
   };
 
   void Run(vtkIdType begin, vtkIdType end)
@@ -163,7 +166,12 @@ public:
     }
     if (this->TangentPlane)
     {
-      this->MovedNow[i] = this->AlongNormal(x, neighbors, scratch, y) ? 1 : 0;
+      const bool moved = this->Features
+        ? this->Features->Move(
+            this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; },
+            std::sqrt(neighbors.back().Dist2), x, scratch.Feature, y)
+        : this->AlongNormal(x, neighbors, scratch, y);
+      this->MovedNow[i] = moved ? 1 : 0;
       return;
     }
     const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, scratch.Weights);
@@ -702,6 +710,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
     this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
 
     const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
+    const rbfknn::detail::FeatureFit features(kernel.TangentMask(), kernel.GetMaskSide(), side);
     const int passes = std::max(this->NumberOfIterations, 1);
     const int stages = passes + (this->ComputeNormals ? 1 : 0); // for the progress
     std::vector<unsigned char> outlier;
@@ -751,6 +760,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.Kernel = &kernel;
       work.OutlierThreshold = this->OutlierThreshold;
       work.TangentPlane = this->MappingMode == TANGENT_PLANE;
+      work.Features = work.TangentPlane && this->FeaturePreserving ? &features : nullptr;
       work.Radius = radius;
       work.MatrixSide = side;
       work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
@@ -952,6 +962,7 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "MappingMode: " << this->GetMappingModeAsString() << "\n";
+  os << indent << "FeaturePreserving: " << (this->FeaturePreserving ? "On" : "Off") << "\n";
   os << indent << "OutlierMode: " << this->GetOutlierModeAsString() << "\n";
   os << indent << "OutlierDeviations: " << this->OutlierDeviations << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";

@@ -320,6 +320,22 @@ public:
   const char* GetMappingModeAsString();
   ///@}
 
+  ///@{
+  /**
+   * TANGENT_PLANE mapping only: fit each point to its own face rather than across a
+   * crease (Documentation/FeaturePreserving.md). The plane starts from the nearest
+   * half of the neighbourhood; then, twice, every member is weighted by Tukey's
+   * biweight of its distance to the plane (cutoff 3 robust standard deviations,
+   * 1.4826 times the median distance) and the plane refitted, so that members across
+   * a crease get little or no weight; the heights are the weighted ones. It rounds
+   * edges less (about 0.9x the error near them after 4 passes) at about 1.05x the
+   * error elsewhere and 1.5x the time. Default off; ignored in the DISTANCE mode.
+   */
+  vtkSetMacro(FeaturePreserving, bool);
+  vtkGetMacro(FeaturePreserving, bool);
+  vtkBooleanMacro(FeaturePreserving, bool);
+  ///@}
+
   /// Values of OutlierMode.
   enum OutlierModes
   {
@@ -462,6 +478,7 @@ private:
   bool RemoveOutliers = true;
   int NumberOfIterations = 1;
   int MappingMode = DISTANCE;
+  bool FeaturePreserving = false;
   int OutlierMode = NEIGHBOR_COUNT;
   double OutlierDeviations = 3.0;
   bool ComputeNormals = false;
