@@ -50,6 +50,7 @@
 #include "vtkVersion.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -73,14 +74,12 @@ vtkSmartPointer<vtkPolyData> Triangulate(vtkAlgorithmOutput* port)
   return triangles->GetOutput();
 }
 
-/// An L-shaped profile (2 x 2 with a 1 x 1 notch) extruded by 1.5.
-vtkSmartPointer<vtkPolyData> Bracket()
+/// A polygonal profile in the plane z = 0 extruded by `height`, capped.
+vtkSmartPointer<vtkPolyData> Prism(const std::vector<std::array<double, 2>>& profile, double height)
 {
-  const double profile[6][2] = { { 0, 0 }, { 2, 0 }, { 2, 0.8 }, { 0.8, 0.8 }, { 0.8, 2 },
-    { 0, 2 } };
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
-  polys->InsertNextCell(6);
+  polys->InsertNextCell(static_cast<int>(profile.size()));
   for (const auto& p : profile)
   {
     polys->InsertCellPoint(points->InsertNextPoint(p[0], p[1], 0.0));
@@ -91,9 +90,22 @@ vtkSmartPointer<vtkPolyData> Bracket()
   vtkNew<vtkLinearExtrusionFilter> extrude;
   extrude->SetInputData(outline);
   extrude->SetExtrusionTypeToVectorExtrusion();
-  extrude->SetVector(0, 0, 1.5);
+  extrude->SetVector(0, 0, height);
   extrude->CappingOn();
   return Triangulate(extrude->GetOutputPort());
+}
+
+/// An L-shaped profile (2 x 2 with a 1 x 1 notch) extruded by 1.5.
+vtkSmartPointer<vtkPolyData> Bracket()
+{
+  return Prism({ { 0, 0 }, { 2, 0 }, { 2, 0.8 }, { 0.8, 0.8 }, { 0.8, 2 }, { 0, 2 } }, 1.5);
+}
+
+/// A CAD-like block: a 2 x 2 x 1 box with one vertical edge chamfered at 45 degrees
+/// (so 90- and 45-degree creases, and corners where three faces meet).
+vtkSmartPointer<vtkPolyData> Block()
+{
+  return Prism({ { 0, 0 }, { 2, 0 }, { 2, 1.2 }, { 1.2, 2 }, { 0, 2 } }, 1.0);
 }
 
 vtkSmartPointer<vtkPolyData> Cylinder()
@@ -274,6 +286,65 @@ struct Truth
 {
   vtkSmartPointer<vtkStaticCellLocator> Surface;
   std::vector<double> Dense;
+  vtkSmartPointer<vtkPolyData> EdgeLines;      // the sharp edges, or none
+  vtkSmartPointer<vtkStaticCellLocator> Edges; // on EdgeLines
+  double Band = 0.0;                           // "near a crease": within this of an edge
+
+  /// The surface, its dense samples, and its sharp edges: those whose faces' normals
+  /// differ by more than 30 degrees; near them means within 1% of the diagonal.
+  Truth(vtkPolyData* mesh, std::uint64_t seed)
+  {
+    this->Surface = vtkSmartPointer<vtkStaticCellLocator>::New();
+    this->Surface->SetDataSet(mesh);
+    this->Surface->BuildLocator();
+    std::mt19937_64 denseRng(seed + 1000);
+    this->Dense = Sample(mesh, 100000, denseRng);
+    vtkNew<vtkCleanPolyData> merge;
+    merge->SetInputData(mesh);
+    vtkNew<vtkFeatureEdges> edges;
+    edges->SetInputConnection(merge->GetOutputPort());
+    edges->FeatureEdgesOn();
+    edges->SetFeatureAngle(30.0);
+    edges->BoundaryEdgesOff();
+    edges->NonManifoldEdgesOff();
+    edges->ManifoldEdgesOff();
+    edges->Update();
+    this->Band = 0.01 * mesh->GetLength();
+    if (edges->GetOutput()->GetNumberOfLines() > 0)
+    {
+      this->EdgeLines = edges->GetOutput();
+      this->Edges = vtkSmartPointer<vtkStaticCellLocator>::New();
+      this->Edges->SetDataSet(this->EdgeLines);
+      this->Edges->BuildLocator();
+    }
+  }
+
+  /// The RMS distance to the surface of the points within Band of a sharp edge; -1
+  /// without sharp edges (or without such points).
+  double CreaseRMS(vtkPoints* points) const
+  {
+    if (!this->Edges)
+    {
+      return -1.0;
+    }
+    vtkNew<vtkGenericCell> cell;
+    double sum = 0.0;
+    vtkIdType count = 0;
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double x[3], closest[3], d2;
+      vtkIdType cellId;
+      int subId;
+      points->GetPoint(i, x);
+      this->Edges->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+      if (d2 <= this->Band * this->Band)
+      {
+        sum += this->Distance2(points, i, cell);
+        ++count;
+      }
+    }
+    return count > 0 ? std::sqrt(sum / count) : -1.0;
+  }
 
   /// The squared distance from point i of `points` to the surface.
   double Distance2(vtkPoints* points, vtkIdType i, vtkGenericCell* cell) const
@@ -341,7 +412,7 @@ struct Row
 {
   std::string Surface, Cloud, Mapping, Outliers;
   int Iterations = 0;
-  double RMS = 0, Coverage = 0, Seconds = 0;
+  double RMS = 0, Creases = 0, Coverage = 0, Seconds = 0;
   vtkIdType Removed = 0, OutliersRemoved = 0, TrueRemoved = 0, OutlierCount = 0, TrueCount = 0;
   vtkIdType FarRemoved = 0, FarCount = 0, FarLeft = 0;
 };
@@ -356,6 +427,18 @@ vtkIdType CountLabelled(vtkPolyData* cloud, int label)
     count += flag->GetValue(i) >= label ? 1 : 0;
   }
   return count;
+}
+
+/// A ratio with three decimals, "-" when undefined (negative).
+std::string Ratio(double value)
+{
+  if (value < 0)
+  {
+    return "-";
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f", value);
+  return text;
 }
 
 std::string Percent(vtkIdType part, vtkIdType whole)
@@ -618,6 +701,91 @@ bool NormalsTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
     verdict(costOk), worstCost);
   return errorOk && outwardOk && facingOk && costOk;
 }
+
+/// The FeaturePreserving table: the noise cloud of each surface, TangentPlane with and
+/// without FeaturePreserving, 1 and 4 iterations; the RMS near the sharp edges and
+/// everywhere in % of the diagonal, the coverage relative to the input's, the time
+/// (median of the repeats, the four runs interleaved); then the targets at 4 iterations.
+/// False when a target is missed.
+bool FeatureTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& surfaces,
+  vtkIdType n, int repeats, std::uint64_t seed)
+{
+  std::printf("\nFeaturePreserving: RMS distance to the true surface of the output points within "
+              "1%% of the diagonal of a sharp edge (faces' normals more than 30 degrees apart) "
+              "and of all of them, in %% of the diagonal; coverage relative to the noisy "
+              "input's; time (median of %d); noise cloud, TangentPlane, NeighborCount.\n\n",
+    repeats);
+  std::printf("| surface | method | it. | near creases | everywhere | coverage | time |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  bool creaseOk = true, rmsOk = true, coverageOk = true, timeOk = true;
+  double worstCrease = 0, worstRms = 0, worstCoverage = 0, worstTime = 0;
+  for (const auto& surface : surfaces)
+  {
+    const Truth truth(surface.second, seed);
+    auto cloud = NoisyCloud(surface.second, n, false, seed);
+    const double percent = 100.0 / surface.second->GetLength();
+    const double coverage0 = truth.Coverage(cloud);
+    auto crease = [&](vtkPoints* points)
+    {
+      const double rms = truth.CreaseRMS(points);
+      return rms < 0 ? std::string("-") : Ratio(percent * rms) + "%";
+    };
+    std::printf("| %s | noisy input | - | %s | %.3f%% | 1.000 | - |\n", surface.first.c_str(),
+      crease(cloud->GetPoints()).c_str(), percent * truth.RMS(cloud->GetPoints()));
+    // 0: 1 it., 1: 1 it. + FP, 2: 4 it., 3: 4 it. + FP.
+    vtkSmartPointer<vtkRBFKNNSmoothFilter> runs[4];
+    std::vector<double> times[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      runs[c] = vtkSmartPointer<vtkRBFKNNSmoothFilter>::New();
+      runs[c]->SetInputData(cloud);
+      runs[c]->SetMappingModeToTangentPlane();
+      runs[c]->SetNumberOfIterations(c < 2 ? 1 : 4);
+      runs[c]->SetFeaturePreserving(c % 2 == 1);
+    }
+    for (int r = 0; r < repeats; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        times[c].push_back(MedianSeconds(runs[c], 1));
+      }
+    }
+    double creases[4], rms[4], coverage[4], seconds[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      std::sort(times[c].begin(), times[c].end());
+      seconds[c] = times[c][times[c].size() / 2];
+      vtkPolyData* out = runs[c]->GetOutput();
+      creases[c] = truth.CreaseRMS(out->GetPoints());
+      rms[c] = truth.RMS(out->GetPoints());
+      coverage[c] = truth.Coverage(out) / coverage0;
+      std::printf("| %s | %s | %d | %s | %.3f%% | %.3f | %.0f ms |\n", surface.first.c_str(),
+        c % 2 ? "TangentPlane + FeaturePreserving" : "TangentPlane", c < 2 ? 1 : 4,
+        crease(out->GetPoints()).c_str(), percent * rms[c], coverage[c], 1e3 * seconds[c]);
+      std::fflush(stdout);
+    }
+    if (creases[2] > 0)
+    {
+      worstCrease = std::max(worstCrease, creases[3] / creases[2]);
+      creaseOk = creaseOk && creases[3] <= 0.6 * creases[2];
+    }
+    worstRms = std::max(worstRms, rms[3] / rms[2]);
+    rmsOk = rmsOk && rms[3] <= 1.05 * rms[2];
+    worstCoverage = std::max(worstCoverage, coverage[3] / coverage[2]);
+    coverageOk = coverageOk && coverage[3] <= coverage[2];
+    worstTime = std::max(worstTime, seconds[3] / seconds[2]);
+    timeOk = timeOk && seconds[3] <= 1.5 * seconds[2];
+  }
+  auto verdict = [](bool ok) { return ok ? "holds" : "MISSED"; };
+  std::printf("\nFeaturePreserving targets, 4 iterations, against TangentPlane alone, on every "
+              "surface (worst case in brackets):\n");
+  std::printf("- near creases <= 0.6x (surfaces with sharp edges): %s (%.3fx)\n", verdict(creaseOk),
+    worstCrease);
+  std::printf("- everywhere <= 1.05x: %s (%.3fx); coverage no worse: %s (%.3fx)\n", verdict(rmsOk),
+    worstRms, verdict(coverageOk), worstCoverage);
+  std::printf("- time <= 1.5x: %s (%.2fx)\n", verdict(timeOk), worstTime);
+  return creaseOk && rmsOk && coverageOk && timeOk;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -626,13 +794,22 @@ int main(int argc, char* argv[])
   int repeats = 3;
   std::uint64_t seed = 1;
   std::vector<std::string> meshes;
-  bool normalsOnly = false;
+  bool normalsOnly = false, featuresOnly = false;
+  std::string only; // --surface: that surface alone
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
     if (arg == "--normals-only")
     {
       normalsOnly = true;
+    }
+    else if (arg == "--features-only")
+    {
+      featuresOnly = true;
+    }
+    else if (arg == "--surface" && a + 1 < argc)
+    {
+      only = argv[++a];
     }
     else if (arg == "--points" && a + 1 < argc)
     {
@@ -649,7 +826,8 @@ int main(int argc, char* argv[])
     else if (arg == "--help" || arg == "-h")
     {
       std::printf(
-        "usage: %s [--points N] [--repeats R] [--seed S] [--normals-only] [mesh.ply ...]\n",
+        "usage: %s [--points N] [--repeats R] [--seed S] [--normals-only] [--features-only] "
+        "[--surface NAME] [mesh.ply ...]\n",
         argv[0]);
       return EXIT_SUCCESS;
     }
@@ -660,7 +838,7 @@ int main(int argc, char* argv[])
   }
 
   std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> surfaces = {
-    { "Bracket", Bracket() }, { "Cylinder", Cylinder() }, { "Bumps", Bumps() }
+    { "Bracket", Bracket() }, { "Block", Block() }, { "Cylinder", Cylinder() }, { "Bumps", Bumps() }
   };
   for (const auto& path : meshes)
   {
@@ -673,6 +851,21 @@ int main(int argc, char* argv[])
     surfaces.emplace_back(path.substr(path.find_last_of('/') + 1), mesh);
   }
 
+  if (!only.empty())
+  {
+    surfaces.erase(std::remove_if(surfaces.begin(), surfaces.end(),
+                     [&](const std::pair<std::string, vtkSmartPointer<vtkPolyData>>& s)
+                     { return s.first != only; }),
+      surfaces.end());
+  }
+  if (featuresOnly)
+  {
+    std::printf("RBFKNN quality benchmark, VTK %s: %lld points per cloud, noise sd = 0.5%% of "
+                "the bounding-box diagonal.\n",
+      vtkVersion::GetVTKVersion(), static_cast<long long>(n));
+    FeatureTable(surfaces, n, repeats, seed);
+    return EXIT_SUCCESS;
+  }
   if (normalsOnly)
   {
     std::printf("RBFKNN quality benchmark, VTK %s: %lld points per cloud, noise sd = 0.5%% of "
@@ -685,24 +878,20 @@ int main(int argc, char* argv[])
               "bounding-box diagonal, outliers 1%% uniform in the bounding box; default "
               "parameters (k = 25); ratios relative to the noisy input; time: median of %d.\n\n",
     vtkVersion::GetVTKVersion(), static_cast<long long>(n), repeats);
-  std::printf("| surface | cloud | mapping | outliers | it. | RMS | coverage | removed | "
-              "outliers removed | of those > 3 sd off | still > 3 sd off | true points removed | "
-              "time |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| surface | cloud | mapping | outliers | it. | RMS | near creases | coverage | "
+              "removed | outliers removed | of those > 3 sd off | still > 3 sd off | true points "
+              "removed | time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 
   std::vector<Row> rows;
   for (const auto& surface : surfaces)
   {
-    Truth truth;
-    truth.Surface = vtkSmartPointer<vtkStaticCellLocator>::New();
-    truth.Surface->SetDataSet(surface.second);
-    truth.Surface->BuildLocator();
-    std::mt19937_64 denseRng(seed + 1000);
-    truth.Dense = Sample(surface.second, 100000, denseRng);
+    const Truth truth(surface.second, seed);
     for (bool outliers : { false, true })
     {
       auto cloud = NoisyCloud(surface.second, n, outliers, seed);
       const double rms0 = truth.RMS(cloud->GetPoints());
+      const double creases0 = truth.CreaseRMS(cloud->GetPoints());
       const double coverage0 = truth.Coverage(cloud);
       const double diagonal = surface.second->GetLength();
       const vtkIdType farCount = truth.FarOutliers(cloud, 3 * 0.005 * diagonal, true);
@@ -728,6 +917,7 @@ int main(int argc, char* argv[])
             row.Outliers = filter->GetOutlierModeAsString();
             row.Iterations = iterations;
             row.RMS = truth.RMS(out->GetPoints()) / rms0;
+            row.Creases = creases0 > 0 ? truth.CreaseRMS(out->GetPoints()) / creases0 : -1.0;
             row.Coverage = truth.Coverage(out) / coverage0;
             row.Seconds = seconds;
             row.Removed = n - out->GetNumberOfPoints();
@@ -738,10 +928,11 @@ int main(int argc, char* argv[])
             row.FarRemoved = farCount - CountLabelled(out, 2);
             row.TrueRemoved = row.Removed - row.OutliersRemoved;
             row.FarLeft = truth.FarOutliers(out, 3 * 0.005 * diagonal, false);
-            std::printf(
-              "| %s | %s | %s | %s | %d | %.3f | %.3f | %lld | %s | %s | %s | %s | %.0f ms |\n",
+            std::printf("| %s | %s | %s | %s | %d | %.3f | %s | %.3f | %lld | %s | %s | %s | %s | "
+                        "%.0f ms |\n",
               row.Surface.c_str(), row.Cloud.c_str(), row.Mapping.c_str(), row.Outliers.c_str(),
-              iterations, row.RMS, row.Coverage, static_cast<long long>(row.Removed),
+              iterations, row.RMS, Ratio(row.Creases).c_str(), row.Coverage,
+              static_cast<long long>(row.Removed),
               Percent(row.OutliersRemoved, outlierCount).c_str(),
               Percent(row.FarRemoved, farCount).c_str(), Percent(row.FarLeft, farCount).c_str(),
               Percent(row.TrueRemoved, row.TrueCount).c_str(), 1e3 * row.Seconds);
@@ -820,5 +1011,6 @@ int main(int argc, char* argv[])
   std::printf("- time <= 1.5x Distance (noise, NeighborCount, 4 iterations): %s (%.2fx)\n",
     verdict(timeOk), worstTime);
   NormalsTable(surfaces, n, repeats, seed);
+  FeatureTable(surfaces, n, repeats, seed);
   return EXIT_SUCCESS;
 }
