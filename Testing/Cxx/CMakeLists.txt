@@ -14,6 +14,7 @@ set(rbfknn_cxx_tests
   TestRBFKNNSmoothCells
   TestRBFKNNSmoothProgress
   TestRBFKNNSmoothTangentPlane
+  TestRBFKNNSmoothFeatures
   TestRBFKNNSmoothNormals
   TestRBFKNNSmoothDiagnostics
   TestGridDecimateReference

@@ -1,0 +1,510 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+// FeaturePreserving (TANGENT_PLANE): the filter against a literal version (brute-force
+// NNSearch, the frames from vtkMath::Jacobi, the median by a full sort, the m x m
+// matrix of weighted mean heights and the least-squares fit of A + Q (a^2 + b^2) over
+// the mask from its normal equations) to 1e-12 relative; then its properties: exact
+// planes stay put, translation, rotation and scaling commute with it, a noisy cube's
+// 90-degree edges come out sharper than without it (4 passes), 1 and 2 threads the same
+// bits, and the switch off (or in the DISTANCE mode) changes nothing.
+#include "vtkRBFKNNSmoothFilter.h"
+
+#include "rbfknnTestHelpers.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkMath.h"
+#include "vtkSMPTools.h"
+#include "vtkTransform.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace
+{
+using rbfknn_test::Point;
+
+struct Options
+{
+  int K = 25;
+  int KernelSize = 5;
+  double SigmaScale = 1.0;
+  double Radius = 0.5; // data units, fixed: the estimation is tested elsewhere
+  int Iterations = 1;
+};
+
+/// A weighted plane: centre, normal, tangent axes; false where TANGENT_PLANE's frame is
+/// undefined.
+struct Plane
+{
+  Point C, T1, T2, N;
+};
+
+bool JacobiPlane(const std::vector<Point>& d, const std::vector<double>& w, Plane& plane)
+{
+  double total = std::accumulate(w.begin(), w.end(), 0.0);
+  if (!(total > 0))
+  {
+    return false;
+  }
+  plane.C = { 0, 0, 0 };
+  for (size_t j = 0; j < d.size(); ++j)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      plane.C[a] += w[j] * d[j][a] / total;
+    }
+  }
+  double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (size_t j = 0; j < d.size(); ++j)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        cov[a][b] += w[j] * (d[j][a] - plane.C[a]) * (d[j][b] - plane.C[b]);
+      }
+    }
+  }
+  double lambda[3], v[3][3];
+  double* rows[3] = { cov[0], cov[1], cov[2] };
+  double* vectors[3] = { v[0], v[1], v[2] };
+  vtkMath::Jacobi(rows, lambda, vectors);
+  if (!(lambda[0] > 0) || lambda[1] <= 1e-12 * lambda[0] || lambda[0] == lambda[2])
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    plane.T1[a] = v[a][0];
+    plane.T2[a] = v[a][1];
+    plane.N[a] = v[a][2];
+  }
+  return true;
+}
+
+double Dot(const Point& a, const Point& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// The robust weights and plane: the nearest half, then two rounds of Tukey's biweight
+/// with the cutoff 3 * 1.4826 * median |residual|. False where no plane is defined.
+bool RobustPlane(const std::vector<Point>& d, std::vector<double>& w, Plane& plane)
+{
+  const size_t kp = d.size();
+  w.assign(kp, 0.0);
+  std::fill(w.begin(), w.begin() + (kp + 1) / 2, 1.0);
+  if (!JacobiPlane(d, w, plane))
+  {
+    w.assign(kp, 1.0);
+    if (!JacobiPlane(d, w, plane))
+    {
+      return false;
+    }
+  }
+  for (int round = 0; round < 2; ++round)
+  {
+    std::vector<double> r(kp);
+    for (size_t j = 0; j < kp; ++j)
+    {
+      const Point e{ d[j][0] - plane.C[0], d[j][1] - plane.C[1], d[j][2] - plane.C[2] };
+      r[j] = std::abs(Dot(e, plane.N));
+    }
+    std::vector<double> sorted(r);
+    std::sort(sorted.begin(), sorted.end());
+    const double s = 1.4826 * sorted[(kp - 1) / 2];
+    if (!(s > 0))
+    {
+      break;
+    }
+    std::vector<double> next(kp);
+    for (size_t j = 0; j < kp; ++j)
+    {
+      const double u = r[j] / (3.0 * s);
+      next[j] = u < 1 ? (1 - u * u) * (1 - u * u) : 0.0;
+    }
+    Plane refit;
+    if (!JacobiPlane(d, next, refit))
+    {
+      break;
+    }
+    w = next;
+    plane = refit;
+  }
+  return true;
+}
+
+/// FeaturePreserving for q[i] with neighbourhood nb (indices into q, nearest first).
+Point FeatureMove(
+  const std::vector<Point>& q, size_t i, const std::vector<int>& nb, int m, const Options& opt)
+{
+  const size_t kp = nb.size();
+  if (kp < 3)
+  {
+    return q[i];
+  }
+  std::vector<Point> d(kp);
+  for (size_t j = 0; j < kp; ++j)
+  {
+    d[j] = { q[nb[j]][0] - q[i][0], q[nb[j]][1] - q[i][1], q[nb[j]][2] - q[i][2] };
+  }
+  std::vector<double> w;
+  Plane plane;
+  if (!RobustPlane(d, w, plane))
+  {
+    return q[i];
+  }
+  // The m x m matrix of weighted mean heights; cells without weight hold the weighted
+  // mean height of the neighbourhood.
+  const int half = m / 2;
+  const double cell = 2.0 * std::sqrt(Dot(d.back(), d.back())) / m;
+  std::vector<std::vector<double>> sum(m, std::vector<double>(m, 0.0)), weight = sum;
+  double meanSum = 0, meanWeight = 0;
+  for (size_t j = 0; j < kp; ++j)
+  {
+    const double h = Dot(d[j], plane.N);
+    const int row =
+      std::max(-half, std::min(half, int(std::floor(Dot(d[j], plane.T2) / cell + 0.5))));
+    const int col =
+      std::max(-half, std::min(half, int(std::floor(Dot(d[j], plane.T1) / cell + 0.5))));
+    sum[half + row][half + col] += w[j] * h;
+    weight[half + row][half + col] += w[j];
+    meanSum += w[j] * h;
+    meanWeight += w[j];
+  }
+  // Weighted least squares of H = A + Q R over the g x g window, weights G.
+  const int g = opt.KernelSize, hg = g / 2;
+  double s0 = 0, s1 = 0, s2 = 0, b0 = 0, b1 = 0;
+  for (int a = -hg; a <= hg; ++a)
+  {
+    for (int b = -hg; b <= hg; ++b)
+    {
+      const double R = a * a + b * b;
+      const double G = std::exp(-R / (2 * opt.SigmaScale * opt.SigmaScale));
+      const double W = weight[half + a][half + b];
+      const double H = W > 0 ? sum[half + a][half + b] / W : meanSum / meanWeight;
+      s0 += G;
+      s1 += G * R;
+      s2 += G * R * R;
+      b0 += G * H;
+      b1 += G * R * H;
+    }
+  }
+  const double det = s0 * s2 - s1 * s1;
+  const double A = det > 1e-12 * s0 * s2 ? (s2 * b0 - s1 * b1) / det : b0 / s0;
+  return { q[i][0] + A * plane.N[0], q[i][1] + A * plane.N[1], q[i][2] + A * plane.N[2] };
+}
+
+/// The literal filter: normalization, brute-force NNSearch within the fixed radius,
+/// the neighbour-count outliers (fewer than 3) removed after each pass.
+std::vector<Point> Literal(const std::vector<Point>& input, const Options& opt)
+{
+  const double n = static_cast<double>(input.size());
+  Point mu{ 0, 0, 0 };
+  for (const auto& p : input)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      mu[c] += p[c] / n;
+    }
+  }
+  double var = 0;
+  for (const auto& p : input)
+  {
+    var += rbfknn_test::Dist2(p, mu) / (3 * n);
+  }
+  const double s = std::sqrt(var), r = opt.Radius / s;
+  std::vector<Point> q;
+  for (const auto& p : input)
+  {
+    q.push_back({ (p[0] - mu[0]) / s, (p[1] - mu[1]) / s, (p[2] - mu[2]) / s });
+  }
+  const int m = vtkRBFKNNSmoothFilter::GetMappingMatrixSide(opt.K);
+  for (int it = 0; it < opt.Iterations; ++it)
+  {
+    std::vector<Point> next;
+    for (size_t i = 0; i < q.size(); ++i)
+    {
+      std::vector<int> order(q.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(),
+        [&](int a, int b)
+        {
+          const double da = rbfknn_test::Dist2(q[a], q[i]), db = rbfknn_test::Dist2(q[b], q[i]);
+          return da < db || (da == db && a < b);
+        });
+      std::vector<int> nb;
+      for (int id : order)
+      {
+        if (static_cast<int>(nb.size()) == opt.K || rbfknn_test::Dist2(q[id], q[i]) > r * r)
+        {
+          break;
+        }
+        nb.push_back(id);
+      }
+      if (nb.size() >= 3) // fewer: an outlier, removed
+      {
+        next.push_back(FeatureMove(q, i, nb, m, opt));
+      }
+    }
+    q.swap(next);
+  }
+  for (auto& p : q)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      p[c] = mu[c] + s * p[c];
+    }
+  }
+  return q;
+}
+
+vtkSmartPointer<vtkRBFKNNSmoothFilter> Features(int iterations, bool on = true)
+{
+  auto filter = vtkSmartPointer<vtkRBFKNNSmoothFilter>::New();
+  filter->SetMappingModeToTangentPlane();
+  filter->SetFeaturePreserving(on);
+  filter->SetNumberOfIterations(iterations);
+  return filter;
+}
+
+/// n points on the surface of the unit cube, with Gaussian noise of sd sigma.
+std::vector<Point> NoisyCube(int n, double sigma, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, sigma);
+  std::vector<Point> pts(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const int face = i % 6;
+    pts[i] = { unit(rng), unit(rng), unit(rng) };
+    pts[i][face / 2] = face % 2;
+    for (double& c : pts[i])
+    {
+      c += noise(rng);
+    }
+  }
+  return pts;
+}
+
+/// The distances from p to the unit cube's surface and to its nearest edge.
+void CubeDistances(const Point& p, double& surface, double& edge)
+{
+  double outside = 0, inside = 1e300;
+  for (double c : p)
+  {
+    const double excess = std::max({ -c, c - 1.0, 0.0 });
+    outside += excess * excess;
+    inside = std::min({ inside, c, 1.0 - c });
+  }
+  surface = outside > 0 ? std::sqrt(outside) : inside;
+  edge = 1e300;
+  for (int a = 0; a < 3; ++a) // the edges along axis a
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    const double along = std::max({ -p[a], p[a] - 1.0, 0.0 });
+    for (double eb : { 0.0, 1.0 })
+    {
+      for (double ec : { 0.0, 1.0 })
+      {
+        edge = std::min(
+          edge, std::sqrt((p[b] - eb) * (p[b] - eb) + (p[c] - ec) * (p[c] - ec) + along * along));
+      }
+    }
+  }
+}
+
+/// The RMS distance to the cube's surface of the points within `band` of an edge.
+double CreaseRMS(const std::vector<Point>& pts, double band)
+{
+  double sum = 0;
+  int count = 0;
+  for (const auto& p : pts)
+  {
+    double surface, edge;
+    CubeDistances(p, surface, edge);
+    if (edge <= band)
+    {
+      sum += surface * surface;
+      ++count;
+    }
+  }
+  return std::sqrt(sum / std::max(count, 1));
+}
+
+std::vector<double> Bits(vtkPolyData* out)
+{
+  auto* data = vtkDoubleArray::SafeDownCast(out->GetPoints()->GetData());
+  return std::vector<double>(
+    data->GetPointer(0), data->GetPointer(0) + 3 * out->GetNumberOfPoints());
+}
+
+int CompareWithLiteral(const char* name, const std::vector<Point>& pts, const Options& opt)
+{
+  const auto expected = Literal(pts, opt);
+  auto filter = Features(opt.Iterations);
+  filter->SetNumberOfNeighbors(opt.K);
+  filter->SetKernelSize(opt.KernelSize);
+  filter->SetSigmaScale(opt.SigmaScale);
+  filter->SetRadius(opt.Radius);
+  const auto got = rbfknn_test::GetPoints(rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts)));
+  double scale = 1.0;
+  for (const auto& p : expected)
+  {
+    scale = std::max({ scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2]) });
+  }
+  const double diff =
+    got.size() == expected.size() ? rbfknn_test::MaxDifference(got, expected) : 1e300;
+  std::printf("literal, %-22s k=%2d g=%d it=%d: %zu -> %zu points (literal %zu), max diff %.3g\n",
+    name, opt.K, opt.KernelSize, opt.Iterations, pts.size(), got.size(), expected.size(), diff);
+  return diff <= 1e-12 * scale ? 0 : 1;
+}
+} // namespace
+
+int TestRBFKNNSmoothFeatures(int, char*[])
+{
+  // The literal version: a noisy cube (edges, corners), a noisy sphere, a sparse box
+  // (k' < k, outliers).
+  {
+    const auto cube = NoisyCube(600, 0.01, 51);
+    const auto sphere = rbfknn_test::NoisySphere(400, 1.0, 0.03, 52);
+    const auto sparse = rbfknn_test::UniformBox(60, 0.0, 2.0, 53);
+    int failures = 0, cases = 0;
+    for (int k : { 9, 25 })
+    {
+      for (int g : { 3, 5 })
+      {
+        for (int it = 1; it <= 3 && g <= vtkRBFKNNSmoothFilter::GetMappingMatrixSide(k); it += 2)
+        {
+          Options opt;
+          opt.K = k;
+          opt.KernelSize = g;
+          opt.Iterations = it;
+          opt.Radius = 0.3;
+          failures += CompareWithLiteral("cube", cube, opt);
+          opt.Radius = 0.5;
+          failures += CompareWithLiteral("sphere", sphere, opt);
+          failures += CompareWithLiteral("sparse box", sparse, opt);
+          cases += 3;
+        }
+      }
+    }
+    Options wide;
+    wide.SigmaScale = 2.5;
+    wide.Iterations = 2;
+    failures += CompareWithLiteral("cube, SigmaScale 2.5", cube, wide);
+    ++cases;
+    std::printf("%d of %d cases agree with the literal version\n", cases - failures, cases);
+    RBFKNN_CHECK(failures == 0);
+  }
+  // An exact, tilted plane: every height is 0 up to rounding, so nothing moves.
+  {
+    std::mt19937_64 rng(54);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Point> plane(3000);
+    for (auto& p : plane)
+    {
+      const double a = unit(rng), b = unit(rng);
+      p = { 3 + 0.8 * a - 0.36 * b, -2 + 0.6 * a + 0.48 * b, 5 + 0.8 * b };
+    }
+    const auto out =
+      rbfknn_test::GetPoints(rbfknn_test::Run(Features(3), rbfknn_test::MakeCloud(plane)));
+    const double moved = rbfknn_test::MaxDifference(out, plane);
+    std::printf("tilted plane, 3 iterations: points moved at most %.3g\n", moved);
+    RBFKNN_CHECK(out.size() == plane.size() && moved <= 1e-14);
+  }
+  // Translation, rotation and uniform scaling commute with the filter.
+  const auto cube = NoisyCube(6000, 0.008, 55);
+  {
+    const auto base =
+      rbfknn_test::GetPoints(rbfknn_test::Run(Features(2), rbfknn_test::MakeCloud(cube)));
+    struct Motion
+    {
+      const char* Name;
+      double Translate[3], Angle, Axis[3], Scale;
+    };
+    const Motion motions[] = { { "translation", { 1000, -2000, 500 }, 0, { 0, 0, 1 }, 1 },
+      { "rotation", { 0, 0, 0 }, 37, { 1, 2, 3 }, 1 },
+      { "scaling x37.5", { 0, 0, 0 }, 0, { 0, 0, 1 }, 37.5 },
+      { "scaling x1e-4", { 0, 0, 0 }, 0, { 0, 0, 1 }, 1e-4 } };
+    for (const auto& m : motions)
+    {
+      vtkNew<vtkTransform> transform;
+      transform->Translate(m.Translate);
+      transform->RotateWXYZ(m.Angle, m.Axis);
+      transform->Scale(m.Scale, m.Scale, m.Scale);
+      std::vector<Point> moved(cube.size()), expected(base.size());
+      for (size_t i = 0; i < cube.size(); ++i)
+      {
+        transform->TransformPoint(cube[i].data(), moved[i].data());
+      }
+      for (size_t i = 0; i < base.size(); ++i)
+      {
+        transform->TransformPoint(base[i].data(), expected[i].data());
+      }
+      const auto got =
+        rbfknn_test::GetPoints(rbfknn_test::Run(Features(2), rbfknn_test::MakeCloud(moved)));
+      const double diff =
+        got.size() == expected.size() ? rbfknn_test::MaxDifference(got, expected) : 1e300;
+      std::printf("%-14s: %zu points, max difference %.3g\n", m.Name, got.size(), diff);
+      RBFKNN_CHECK(diff <= 1e-9 * (m.Scale + std::abs(m.Translate[0]) + std::abs(m.Translate[1])));
+    }
+  }
+  // A noisy cube (0.5% of the diagonal): after 4 passes its 90-degree edges come out
+  // sharper with the option than without (after 1 pass, about the same).
+  {
+    const auto noisy = NoisyCube(30000, 0.005 * std::sqrt(3.0), 56);
+    const double band = 0.01 * std::sqrt(3.0);
+    const double input = CreaseRMS(noisy, band);
+    for (int it : { 1, 4 })
+    {
+      const auto plain = rbfknn_test::GetPoints(
+        rbfknn_test::Run(Features(it, false), rbfknn_test::MakeCloud(noisy)));
+      const auto sharp =
+        rbfknn_test::GetPoints(rbfknn_test::Run(Features(it), rbfknn_test::MakeCloud(noisy)));
+      const double p = CreaseRMS(plain, band), f = CreaseRMS(sharp, band);
+      std::printf("noisy cube, %d iteration(s): RMS near the edges %.5f (input %.5f), %.5f with "
+                  "FeaturePreserving (x%.3f)\n",
+        it, p, input, f, f / p);
+      RBFKNN_CHECK(it == 1 || f < 0.97 * p); // one pass: about the same
+    }
+  }
+  // 1 and 2 threads: the same bits; off, or in the DISTANCE mode: nothing changes.
+  {
+    auto cloud = rbfknn_test::MakeCloud(cube);
+    RBFKNN_CHECK(vtkSMPTools::SetBackend("STDThread"));
+    std::vector<double> reference;
+    for (int threads : { 1, 2 })
+    {
+      vtkSMPTools::Initialize(threads);
+      const auto bits = Bits(rbfknn_test::Run(Features(2), cloud));
+      if (reference.empty())
+      {
+        reference = bits;
+      }
+      std::printf("%d thread(s): %zu values\n", threads, bits.size());
+      RBFKNN_CHECK(bits.size() == reference.size() &&
+        std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
+    }
+    auto toggled = Features(2);
+    toggled->FeaturePreservingOn();
+    toggled->FeaturePreservingOff();
+    const auto plain = Bits(rbfknn_test::Run(Features(2, false), cloud));
+    const auto off = Bits(rbfknn_test::Run(toggled, cloud));
+    RBFKNN_CHECK(plain == off && plain != reference);
+    vtkNew<vtkRBFKNNSmoothFilter> distance, distanceFeatures;
+    distanceFeatures->FeaturePreservingOn();
+    RBFKNN_CHECK(
+      Bits(rbfknn_test::Run(distance, cloud)) == Bits(rbfknn_test::Run(distanceFeatures, cloud)));
+    RBFKNN_CHECK(!vtkNew<vtkRBFKNNSmoothFilter>()->GetFeaturePreserving());
+    std::printf("off, and in the Distance mode: unchanged\n");
+  }
+  return EXIT_SUCCESS;
+}
