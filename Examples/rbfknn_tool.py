@@ -315,6 +315,9 @@ def build_parser():
     s.add_argument("--mapping", choices=("distance", "tangent-plane"), default="distance",
                    help="MappingMode: the paper's distance ranks, or tangent-plane positions "
                         "with motion along the normal only (distance)")
+    s.add_argument("--feature-preserving", action="store_true",
+                   help="FeaturePreserving, --mapping tangent-plane: fit each point to its own "
+                        "face, so sharp edges are rounded less")
     s.add_argument("--outliers", choices=("count", "statistical"), default="count",
                    help="OutlierMode: fewer than --outlier-threshold neighbours, or a mean "
                         "neighbour distance beyond --outlier-deviations sd (count)")
@@ -403,6 +406,7 @@ def main(argv=None):
         f.SetInitialRadius(args.initial_radius)
         f.SetRadiusStep(args.radius_step)
         f.SetMappingMode(1 if args.mapping == "tangent-plane" else 0)
+        f.SetFeaturePreserving(args.feature_preserving)
         f.SetOutlierMode(1 if args.outliers == "statistical" else 0)
         f.SetOutlierThreshold(args.outlier_threshold)
         f.SetOutlierDeviations(args.outlier_deviations)
@@ -421,7 +425,9 @@ def main(argv=None):
         kept = total(data.GetNumberOfPoints())
         say(f"smoothed  {kept} points ({count - kept} "
             f"outliers removed), {args.iterations} iteration(s), "
-            f"{f.GetMappingModeAsString()} mapping, {f.GetOutlierModeAsString()} outliers, radius "
+            f"{f.GetMappingModeAsString()} mapping" +
+            (" (feature-preserving)" if f.GetFeaturePreserving() else "") +
+            f", {f.GetOutlierModeAsString()} outliers, radius "
             f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms" +
             (f", normals ({f.GetNormalOrientationModeAsString()} orientation)"
              if args.normals else ""))

@@ -65,6 +65,16 @@ The labels are the paraview.simple names: keep them stable.
         <Documentation>How the neighbours fill the mapping matrix. Distance (the paper): by distance rank; the point moves to the weighted average, which also slides points along the surface, so they clump and leave gaps. Tangent Plane: by their position in the local tangent plane; the point moves along the local normal only, so the sampling stays even. Pick Tangent Plane for scans whose spacing matters (meshing, decimation afterwards), Distance to reproduce the paper.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="FeaturePreserving" command="SetFeaturePreserving"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Tangent Plane mapping: fit each point to its own face rather than across a sharp edge. Each neighbourhood's plane starts from its nearest half and is refitted twice with robust weights (Tukey's biweight of each neighbour's distance to the plane, cut off at 3 robust standard deviations), so neighbours across a crease get little or no weight. Edges are rounded less over several iterations (about 0.9x the error near them after 4), at a slightly higher error elsewhere and about 1.5x the time.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="MappingMode" value="1" />
+        </Hints>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OutlierMode" command="SetOutlierMode"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

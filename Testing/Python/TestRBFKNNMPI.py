@@ -12,7 +12,8 @@ as RedistributeDataSet does in ParaView; then rank 1's piece is emptied and the 
 rank's made all NaN, and the serial reference is the pieces in rank order. The
 pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank 0,
 controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
-iterations in the default modes and with TangentPlane + Statistical; the normals
+iterations in the default modes, with TangentPlane + Statistical and with
+TangentPlane + FeaturePreserving; the normals
 (NONE and VIEWPOINT orientation), curvature, displacement and outlier flags, with
 outliers kept; the CONSISTENT orientation, refused with an error on more than one
 rank (and run on one); decimation on
@@ -151,6 +152,8 @@ def main():
               {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetOutlierMode": 1}),
              ("smoothing, TangentPlane + NeighborCount, 2 iterations", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 2, "SetMappingMode": 1}),
+             ("smoothing, TangentPlane + FeaturePreserving, 4 iterations", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetFeaturePreserving": 1}),
              ("smoothing, Distance + Statistical, 2 iterations", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 2, "SetOutlierMode": 1}),
              ("decimation, 10^3", vtkGridDecimatePoints, {"SetGridResolution": (10, 10, 10)}),

@@ -117,7 +117,12 @@ def main():
         "InitialRadius": 0.01, "RadiusStep": 0.2, "OutputPointsPrecision": "Double",
         "MappingMode": "Tangent Plane", "OutlierMode": "Statistical", "OutlierDeviations": 2.5,
         "ComputeNormals": 1, "NormalOrientationMode": "Consistent", "Viewpoint": [1.0, -2.0, 3.5],
-        "ComputeDisplacement": 1, "ComputeOutlierFlags": 1})
+        "ComputeDisplacement": 1, "ComputeOutlierFlags": 1, "FeaturePreserving": 1})
+    # FeaturePreserving shows in the Tangent Plane mode only.
+    hints = smooth.SMProxy.GetProperty("FeaturePreserving").GetHints()
+    decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+    check(decorator is not None and decorator.GetAttribute("property") == "MappingMode" and
+          decorator.GetAttribute("value") == "1", "FeaturePreserving: shown with Tangent Plane")
     # The orientation shows with the normals only, the viewpoint for its mode only.
     hints = smooth.SMProxy.GetProperty("NormalOrientationMode").GetHints()
     decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None

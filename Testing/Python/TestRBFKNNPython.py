@@ -86,6 +86,7 @@ def main():
         "OutlierModeAsString": "NeighborCount", "ComputeNormals": False,
         "NormalOrientationMode": 0, "NormalOrientationModeAsString": "None",
         "Viewpoint": (0.0, 0.0, 0.0), "ComputeDisplacement": False, "ComputeOutlierFlags": False,
+        "FeaturePreserving": False,
     }
     for name, value in defaults.items():
         got = getattr(f, "Get" + name)()
@@ -116,6 +117,9 @@ def main():
     t.SetMappingModeToTangentPlane()
     t.SetOutlierModeToStatistical()
     t.SetOutlierDeviations(3.0)
+    t.FeaturePreservingOn()
+    check(t.GetFeaturePreserving(), "FeaturePreservingOn")
+    t.FeaturePreservingOff()
     check(t.GetMappingMode() == vtkRBFKNNSmoothFilter.TANGENT_PLANE and
           t.GetOutlierMode() == vtkRBFKNNSmoothFilter.STATISTICAL, "mode helpers and enums")
     t.SetInputData(cloud)

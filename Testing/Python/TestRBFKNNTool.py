@@ -110,6 +110,10 @@ def main():
     check(code == 0 and "TangentPlane mapping, Statistical outliers" in out and
           0 < count_points(tangent) <= 3000,
           f"--mapping tangent-plane --outliers statistical ({out.strip()})")
+    code, out = tool(ply, tangent, "--mapping", "tangent-plane", "--feature-preserving",
+                     "--iterations", "2")
+    check(code == 0 and "TangentPlane mapping (feature-preserving)" in out and
+          0 < count_points(tangent) <= 3000, f"--feature-preserving ({out.strip()})")
 
     both = os.path.join(args.temp, "both.ply")
     middle = os.path.join(args.temp, "middle.vtp")
