@@ -4,10 +4,13 @@
  * RBFKNN's quality benchmark: how close vtkRBFKNNSmoothFilter brings noisy samples of
  * known surfaces to the truth, for each MappingMode and OutlierMode.
  *
- *   RBFKNNQuality [--points 40000] [--repeats 3] [--seed 1] [mesh.ply ...]
+ *   RBFKNNQuality [--points 40000] [--repeats 3] [--seed 1] [--normals-only]
+ *                 [--features-only] [--surface NAME] [mesh.ply ...]
  *
  * Surfaces (triangle meshes; each is sampled uniformly by area):
  * - Bracket: an L-shaped extruded block, sharp convex and concave edges;
+ * - Block: a box with one vertical edge chamfered, 90- and 45-degree creases and
+ *   corners where three faces meet;
  * - Cylinder: a capped cylinder, curved sides and sharp circular rims;
  * - Bumps: a unit sphere with a fine radial ripple (0.05 sin 12x sin 12y sin 12z);
  * - every PLY mesh given (with faces), e.g. ../shared/data/bun_zipper.ply.
@@ -17,11 +20,17 @@
  *
  * For each cloud, each mode pair and 1 and 4 iterations (all other parameters at
  * their defaults) it prints, relative to the noisy input's: RMS (the root mean square
- * distance from the output points to the true surface), coverage (the mean distance
+ * distance from the output points to the true surface), near creases (the same RMS over
+ * the output points within 1% of the diagonal of a sharp edge: an edge of the mesh whose
+ * faces' normals differ by more than 30 degrees), coverage (the mean distance
  * from 100,000 other true-surface samples to the nearest output point; it grows when
  * points clump and leave gaps), and the points removed, split into outliers and true
  * points; plus the run time (median of --repeats). It ends with the targets of the
- * tangent-plane mode and whether each holds on every surface.
+ * tangent-plane mode and whether each holds on every surface. Then the normals table
+ * (--normals-only: that alone) and the FeaturePreserving table (--features-only: that
+ * alone): TangentPlane with and without FeaturePreserving, 1 and 4 iterations, the RMS
+ * near the creases and everywhere in % of the diagonal, coverage and time, and the
+ * option's targets. --surface NAME keeps one of the built-in surfaces.
  */
 #include "vtkRBFKNNSmoothFilter.h"
 
@@ -467,6 +476,26 @@ double MedianSeconds(vtkAlgorithm* filter, int repeats)
   return seconds[seconds.size() / 2];
 }
 
+/// The median time of each of `count` filters over `repeats` runs, the runs interleaved
+/// so that a change of the machine's load hits all alike.
+void InterleavedMedians(
+  const vtkSmartPointer<vtkRBFKNNSmoothFilter>* runs, int count, int repeats, double* median)
+{
+  std::vector<std::vector<double>> times(count);
+  for (int r = 0; r < repeats; ++r)
+  {
+    for (int c = 0; c < count; ++c)
+    {
+      times[c].push_back(MedianSeconds(runs[c], 1));
+    }
+  }
+  for (int c = 0; c < count; ++c)
+  {
+    std::sort(times[c].begin(), times[c].end());
+    median[c] = times[c][times[c].size() / 2];
+  }
+}
+
 /// The true normals of a surface's noisy cloud: the sampled triangles' normals, signed
 /// outward (by the closest cell of the mesh with vtkPolyDataNormals' auto-oriented cell
 /// normals) when the mesh is closed.
@@ -633,7 +662,6 @@ bool NormalsTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
     // The smoothing without normals (0) and with each orientation mode (1 + mode), the
     // repeats interleaved so that a change of the machine's load hits all alike.
     vtkSmartPointer<vtkRBFKNNSmoothFilter> runs[4];
-    std::vector<double> times[4];
     for (int c = 0; c < 4; ++c)
     {
       runs[c] = vtkSmartPointer<vtkRBFKNNSmoothFilter>::New();
@@ -644,19 +672,8 @@ bool NormalsTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
       runs[c]->SetNormalOrientationMode(std::max(c - 1, 0));
       runs[c]->SetViewpoint(viewpoint[0], viewpoint[1], viewpoint[2]);
     }
-    for (int r = 0; r < repeats; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        times[c].push_back(MedianSeconds(runs[c], 1));
-      }
-    }
     double median[4];
-    for (int c = 0; c < 4; ++c)
-    {
-      std::sort(times[c].begin(), times[c].end());
-      median[c] = times[c][times[c].size() / 2];
-    }
+    InterleavedMedians(runs, 4, repeats, median);
     const double base = median[0];
     for (int mode : { vtkRBFKNNSmoothFilter::NONE, vtkRBFKNNSmoothFilter::VIEWPOINT,
            vtkRBFKNNSmoothFilter::CONSISTENT })
@@ -734,7 +751,6 @@ bool FeatureTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
       crease(cloud->GetPoints()).c_str(), percent * truth.RMS(cloud->GetPoints()));
     // 0: 1 it., 1: 1 it. + FP, 2: 4 it., 3: 4 it. + FP.
     vtkSmartPointer<vtkRBFKNNSmoothFilter> runs[4];
-    std::vector<double> times[4];
     for (int c = 0; c < 4; ++c)
     {
       runs[c] = vtkSmartPointer<vtkRBFKNNSmoothFilter>::New();
@@ -743,18 +759,10 @@ bool FeatureTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
       runs[c]->SetNumberOfIterations(c < 2 ? 1 : 4);
       runs[c]->SetFeaturePreserving(c % 2 == 1);
     }
-    for (int r = 0; r < repeats; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        times[c].push_back(MedianSeconds(runs[c], 1));
-      }
-    }
     double creases[4], rms[4], coverage[4], seconds[4];
+    InterleavedMedians(runs, 4, repeats, seconds);
     for (int c = 0; c < 4; ++c)
     {
-      std::sort(times[c].begin(), times[c].end());
-      seconds[c] = times[c][times[c].size() / 2];
       vtkPolyData* out = runs[c]->GetOutput();
       creases[c] = truth.CreaseRMS(out->GetPoints());
       rms[c] = truth.RMS(out->GetPoints());

@@ -29,15 +29,6 @@ namespace
 {
 using rbfknn_test::Point;
 
-struct Options
-{
-  int K = 25;
-  int KernelSize = 5;
-  double SigmaScale = 1.0;
-  double Radius = 0.5; // data units, fixed: the estimation is tested elsewhere
-  int Iterations = 1;
-};
-
 /// A weighted plane: centre, normal, tangent axes; false where TANGENT_PLANE's frame is
 /// undefined.
 struct Plane
@@ -141,8 +132,8 @@ bool RobustPlane(const std::vector<Point>& d, std::vector<double>& w, Plane& pla
 }
 
 /// FeaturePreserving for q[i] with neighbourhood nb (indices into q, nearest first).
-Point FeatureMove(
-  const std::vector<Point>& q, size_t i, const std::vector<int>& nb, int m, const Options& opt)
+Point FeatureMove(const std::vector<Point>& q, size_t i, const std::vector<int>& nb, int m,
+  vtkRBFKNNSmoothFilter* opt)
 {
   const size_t kp = nb.size();
   if (kp < 3)
@@ -179,14 +170,14 @@ Point FeatureMove(
     meanWeight += w[j];
   }
   // Weighted least squares of H = A + Q R over the g x g window, weights G.
-  const int g = opt.KernelSize, hg = g / 2;
+  const int g = opt->GetKernelSize(), hg = g / 2;
   double s0 = 0, s1 = 0, s2 = 0, b0 = 0, b1 = 0;
   for (int a = -hg; a <= hg; ++a)
   {
     for (int b = -hg; b <= hg; ++b)
     {
       const double R = a * a + b * b;
-      const double G = std::exp(-R / (2 * opt.SigmaScale * opt.SigmaScale));
+      const double G = std::exp(-R / (2 * opt->GetSigmaScale() * opt->GetSigmaScale()));
       const double W = weight[half + a][half + b];
       const double H = W > 0 ? sum[half + a][half + b] / W : meanSum / meanWeight;
       s0 += G;
@@ -203,7 +194,7 @@ Point FeatureMove(
 
 /// The literal filter: normalization, brute-force NNSearch within the fixed radius,
 /// the neighbour-count outliers (fewer than 3) removed after each pass.
-std::vector<Point> Literal(const std::vector<Point>& input, const Options& opt)
+std::vector<Point> Literal(const std::vector<Point>& input, vtkRBFKNNSmoothFilter* opt)
 {
   const double n = static_cast<double>(input.size());
   Point mu{ 0, 0, 0 };
@@ -219,14 +210,14 @@ std::vector<Point> Literal(const std::vector<Point>& input, const Options& opt)
   {
     var += rbfknn_test::Dist2(p, mu) / (3 * n);
   }
-  const double s = std::sqrt(var), r = opt.Radius / s;
+  const double s = std::sqrt(var), r = opt->GetRadius() / s;
   std::vector<Point> q;
   for (const auto& p : input)
   {
     q.push_back({ (p[0] - mu[0]) / s, (p[1] - mu[1]) / s, (p[2] - mu[2]) / s });
   }
-  const int m = vtkRBFKNNSmoothFilter::GetMappingMatrixSide(opt.K);
-  for (int it = 0; it < opt.Iterations; ++it)
+  const int m = vtkRBFKNNSmoothFilter::GetMappingMatrixSide(opt->GetNumberOfNeighbors());
+  for (int it = 0; it < opt->GetNumberOfIterations(); ++it)
   {
     std::vector<Point> next;
     for (size_t i = 0; i < q.size(); ++i)
@@ -242,7 +233,8 @@ std::vector<Point> Literal(const std::vector<Point>& input, const Options& opt)
       std::vector<int> nb;
       for (int id : order)
       {
-        if (static_cast<int>(nb.size()) == opt.K || rbfknn_test::Dist2(q[id], q[i]) > r * r)
+        if (static_cast<int>(nb.size()) == opt->GetNumberOfNeighbors() ||
+          rbfknn_test::Dist2(q[id], q[i]) > r * r)
         {
           break;
         }
@@ -346,14 +338,11 @@ std::vector<double> Bits(vtkPolyData* out)
     data->GetPointer(0), data->GetPointer(0) + 3 * out->GetNumberOfPoints());
 }
 
-int CompareWithLiteral(const char* name, const std::vector<Point>& pts, const Options& opt)
+/// The filter, configured, against the literal version with its parameters.
+int CompareWithLiteral(
+  const char* name, const std::vector<Point>& pts, vtkRBFKNNSmoothFilter* filter)
 {
-  const auto expected = Literal(pts, opt);
-  auto filter = Features(opt.Iterations);
-  filter->SetNumberOfNeighbors(opt.K);
-  filter->SetKernelSize(opt.KernelSize);
-  filter->SetSigmaScale(opt.SigmaScale);
-  filter->SetRadius(opt.Radius);
+  const auto expected = Literal(pts, filter);
   const auto got = rbfknn_test::GetPoints(rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts)));
   double scale = 1.0;
   for (const auto& p : expected)
@@ -363,7 +352,8 @@ int CompareWithLiteral(const char* name, const std::vector<Point>& pts, const Op
   const double diff =
     got.size() == expected.size() ? rbfknn_test::MaxDifference(got, expected) : 1e300;
   std::printf("literal, %-22s k=%2d g=%d it=%d: %zu -> %zu points (literal %zu), max diff %.3g\n",
-    name, opt.K, opt.KernelSize, opt.Iterations, pts.size(), got.size(), expected.size(), diff);
+    name, filter->GetNumberOfNeighbors(), filter->GetKernelSize(), filter->GetNumberOfIterations(),
+    pts.size(), got.size(), expected.size(), diff);
   return diff <= 1e-12 * scale ? 0 : 1;
 }
 } // namespace
@@ -383,22 +373,21 @@ int TestRBFKNNSmoothFeatures(int, char*[])
       {
         for (int it = 1; it <= 3 && g <= vtkRBFKNNSmoothFilter::GetMappingMatrixSide(k); it += 2)
         {
-          Options opt;
-          opt.K = k;
-          opt.KernelSize = g;
-          opt.Iterations = it;
-          opt.Radius = 0.3;
-          failures += CompareWithLiteral("cube", cube, opt);
-          opt.Radius = 0.5;
-          failures += CompareWithLiteral("sphere", sphere, opt);
-          failures += CompareWithLiteral("sparse box", sparse, opt);
+          auto filter = Features(it);
+          filter->SetNumberOfNeighbors(k);
+          filter->SetKernelSize(g);
+          filter->SetRadius(0.3);
+          failures += CompareWithLiteral("cube", cube, filter);
+          filter->SetRadius(0.5);
+          failures += CompareWithLiteral("sphere", sphere, filter);
+          failures += CompareWithLiteral("sparse box", sparse, filter);
           cases += 3;
         }
       }
     }
-    Options wide;
-    wide.SigmaScale = 2.5;
-    wide.Iterations = 2;
+    auto wide = Features(2);
+    wide->SetSigmaScale(2.5);
+    wide->SetRadius(0.5);
     failures += CompareWithLiteral("cube, SigmaScale 2.5", cube, wide);
     ++cases;
     std::printf("%d of %d cases agree with the literal version\n", cases - failures, cases);
@@ -425,36 +414,36 @@ int TestRBFKNNSmoothFeatures(int, char*[])
   {
     const auto base =
       rbfknn_test::GetPoints(rbfknn_test::Run(Features(2), rbfknn_test::MakeCloud(cube)));
-    struct Motion
+    vtkNew<vtkTransform> translation, rotation, growth, shrinking;
+    translation->Translate(1000, -2000, 500);
+    rotation->RotateWXYZ(37, 1, 2, 3);
+    growth->Scale(37.5, 37.5, 37.5);
+    shrinking->Scale(1e-4, 1e-4, 1e-4);
+    for (vtkTransform* transform :
+      { translation.Get(), rotation.Get(), growth.Get(), shrinking.Get() })
     {
-      const char* Name;
-      double Translate[3], Angle, Axis[3], Scale;
-    };
-    const Motion motions[] = { { "translation", { 1000, -2000, 500 }, 0, { 0, 0, 1 }, 1 },
-      { "rotation", { 0, 0, 0 }, 37, { 1, 2, 3 }, 1 },
-      { "scaling x37.5", { 0, 0, 0 }, 0, { 0, 0, 1 }, 37.5 },
-      { "scaling x1e-4", { 0, 0, 0 }, 0, { 0, 0, 1 }, 1e-4 } };
-    for (const auto& m : motions)
-    {
-      vtkNew<vtkTransform> transform;
-      transform->Translate(m.Translate);
-      transform->RotateWXYZ(m.Angle, m.Axis);
-      transform->Scale(m.Scale, m.Scale, m.Scale);
-      std::vector<Point> moved(cube.size()), expected(base.size());
-      for (size_t i = 0; i < cube.size(); ++i)
+      auto apply = [&](const std::vector<Point>& pts)
       {
-        transform->TransformPoint(cube[i].data(), moved[i].data());
-      }
-      for (size_t i = 0; i < base.size(); ++i)
-      {
-        transform->TransformPoint(base[i].data(), expected[i].data());
-      }
+        std::vector<Point> out(pts.size());
+        for (size_t i = 0; i < pts.size(); ++i)
+        {
+          transform->TransformPoint(pts[i].data(), out[i].data());
+        }
+        return out;
+      };
+      const auto expected = apply(base);
       const auto got =
-        rbfknn_test::GetPoints(rbfknn_test::Run(Features(2), rbfknn_test::MakeCloud(moved)));
+        rbfknn_test::GetPoints(rbfknn_test::Run(Features(2), rbfknn_test::MakeCloud(apply(cube))));
+      double magnitude = 0;
+      for (const auto& p : expected)
+      {
+        magnitude = std::max({ magnitude, std::abs(p[0]), std::abs(p[1]), std::abs(p[2]) });
+      }
       const double diff =
         got.size() == expected.size() ? rbfknn_test::MaxDifference(got, expected) : 1e300;
-      std::printf("%-14s: %zu points, max difference %.3g\n", m.Name, got.size(), diff);
-      RBFKNN_CHECK(diff <= 1e-9 * (m.Scale + std::abs(m.Translate[0]) + std::abs(m.Translate[1])));
+      std::printf("transformed: %zu points, max difference %.3g (coordinates up to %.3g)\n",
+        got.size(), diff, magnitude);
+      RBFKNN_CHECK(diff <= 1e-10 * magnitude);
     }
   }
   // A noisy cube (0.5% of the diagonal): after 4 passes its 90-degree edges come out
