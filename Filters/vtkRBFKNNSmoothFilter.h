@@ -327,9 +327,10 @@ public:
    * half of the neighbourhood; then, twice, every member is weighted by Tukey's
    * biweight of its distance to the plane (cutoff 3 robust standard deviations,
    * 1.4826 times the median distance) and the plane refitted, so that members across
-   * a crease get little or no weight; the heights are the weighted ones. It rounds
-   * edges less (about 0.9x the error near them after 4 passes) at about 1.05x the
-   * error elsewhere and 1.5x the time. Default off; ignored in the DISTANCE mode.
+   * a crease get little or no weight; the heights are the weighted ones. On the
+   * quality benchmark (4 passes) it rounds edges less (about 0.9x the error near
+   * them), for 0.99-1.08x the error overall and 1.1-1.5x the time. Default off;
+   * ignored in the DISTANCE mode.
    */
   vtkSetMacro(FeaturePreserving, bool);
   vtkGetMacro(FeaturePreserving, bool);

@@ -68,7 +68,7 @@ The labels are the paraview.simple names: keep them stable.
       <IntVectorProperty name="FeaturePreserving" command="SetFeaturePreserving"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Tangent Plane mapping: fit each point to its own face rather than across a sharp edge. Each neighbourhood's plane starts from its nearest half and is refitted twice with robust weights (Tukey's biweight of each neighbour's distance to the plane, cut off at 3 robust standard deviations), so neighbours across a crease get little or no weight. Edges are rounded less over several iterations (about 0.9x the error near them after 4), at a slightly higher error elsewhere and about 1.5x the time.</Documentation>
+        <Documentation>Tangent Plane mapping: fit each point to its own face rather than across a sharp edge. Each neighbourhood's plane starts from its nearest half and is refitted twice with robust weights (Tukey's biweight of each neighbour's distance to the plane, cut off at 3 robust standard deviations), so neighbours across a crease get little or no weight. Edges are rounded less over several iterations (about 0.9x the error near them after 4), for 0.99-1.08x the error overall and 1.1-1.5x the time; with 1 iteration it does not help.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="MappingMode" value="1" />
