@@ -18,6 +18,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothTangentPlane.cxx
   TestRBFKNNSmoothNormals.cxx
   TestRBFKNNSmoothDiagnostics.cxx
+  TestRBFKNNSmoothFeatures.cxx
   TestGridDecimateReference.cxx
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
