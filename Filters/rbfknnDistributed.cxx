@@ -549,3 +549,56 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
 
 } // namespace detail
 } // namespace rbfknn
+
+namespace rbfknn
+{
+namespace detail
+{
+std::vector<vtkIdType> GlobalIds(const Distributed& distributed, const PointBuffer& cloud)
+{
+  std::vector<vtkIdType> ids(distributed.Active() ? cloud.Size() : 0);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(ids.size()); ++i)
+  {
+    ids[i] = distributed.GlobalId(cloud.InputId(i));
+  }
+  return ids;
+}
+
+void GatherNodeStageSet(const Distributed& distributed, const PointBuffer& cloud,
+  const std::vector<vtkIdType>& globalIds, vtkPointData* inputData, double margin,
+  NodeStageSet& set)
+{
+  if (!distributed.Active())
+  {
+    set.XYZ = &cloud.XYZ;
+    set.Data = inputData;
+    set.InputIds = cloud.IdMap();
+    set.Owned = nullptr;
+    return;
+  }
+  const vtkIdType n = cloud.Size();
+  vtkNew<vtkIdList> inputList;
+  inputList->SetNumberOfIds(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    inputList->SetId(i, cloud.InputId(i));
+  }
+  vtkNew<vtkPointData> ownData;
+  ownData->CopyAllocate(inputData, n);
+  ownData->CopyData(inputData, inputList, static_cast<vtkIdType>(0));
+  set.HaloData = vtkSmartPointer<vtkPointData>::New();
+  std::vector<vtkIdType> haloIds;
+  distributed.GatherHalo(
+    cloud.XYZ, globalIds.data(), margin, set.HaloXYZ, haloIds, ownData, set.HaloData);
+  set.HaloOwned.resize(haloIds.size());
+  for (size_t j = 0; j < haloIds.size(); ++j)
+  {
+    set.HaloOwned[j] = std::binary_search(globalIds.begin(), globalIds.end(), haloIds[j]) ? 1 : 0;
+  }
+  set.XYZ = &set.HaloXYZ;
+  set.Data = set.HaloData;
+  set.InputIds = nullptr;
+  set.Owned = set.HaloOwned.empty() ? nullptr : set.HaloOwned.data();
+}
+} // namespace detail
+} // namespace rbfknn

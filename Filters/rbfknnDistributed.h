@@ -94,4 +94,40 @@ private:
 } // namespace detail
 } // namespace rbfknn
 
+namespace rbfknn
+{
+namespace detail
+{
+/**
+ * The working set of vtkGridDecimatePoints' node stage, one type for serial and MPI
+ * runs. Serial: the cloud itself (XYZ the cloud's coordinates, Data the input's point
+ * data, InputIds the cloud's id map, Owned null: every node is this rank's). Under
+ * MPI: the points of all ranks within the margin of this rank's, sorted by global id,
+ * with their point data (InputIds null), and Owned[j] = 1 for this rank's own points:
+ * a node is computed by the rank that owns the nearest point of its support set.
+ */
+struct NodeStageSet
+{
+  const Coordinates* XYZ = nullptr;
+  vtkPointData* Data = nullptr;
+  const vtkIdType* InputIds = nullptr;
+  const unsigned char* Owned = nullptr;
+
+  Coordinates HaloXYZ; ///< the storage of the MPI case
+  vtkSmartPointer<vtkPointData> HaloData;
+  std::vector<unsigned char> HaloOwned;
+};
+
+/// The global id of each point of `cloud` (Distributed::GlobalId of its input id)
+/// under MPI; empty in serial.
+std::vector<vtkIdType> GlobalIds(const Distributed& distributed, const PointBuffer& cloud);
+
+/// Fill `set` for `cloud` (whose point data is `inputData`, its ids `globalIds`);
+/// collective under MPI, with the halo of `margin` (Distributed::GatherHalo()).
+void GatherNodeStageSet(const Distributed& distributed, const PointBuffer& cloud,
+  const std::vector<vtkIdType>& globalIds, vtkPointData* inputData, double margin,
+  NodeStageSet& set);
+} // namespace detail
+} // namespace rbfknn
+
 #endif

@@ -10,7 +10,6 @@
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkFieldData.h"
-#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -26,6 +25,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -34,6 +34,9 @@ vtkStandardNewMacro(vtkGridDecimatePoints);
 
 namespace
 {
+using rbfknn::detail::Buffer;
+using rbfknn::detail::Coordinates;
+using rbfknn::detail::Neighbor;
 using rbfknn::detail::NeighborScratch;
 using rbfknn::detail::NeighborSearch;
 
@@ -41,15 +44,74 @@ using rbfknn::detail::NeighborSearch;
 /// grid: each pair costs 8 bytes, so this caps the enumeration at 1 GiB.
 constexpr std::int64_t MaximumCandidatePairs = std::int64_t(1) << 27;
 
-/// The grid of ALGORITHM.md in the frame of p_min: node (i, j, l) at h * (i, j, l).
-struct Grid
-{
-  double Spacing[3] = { 0.0, 0.0, 0.0 };
-  std::int64_t Count[3] = { 1, 1, 1 }; ///< nodes per axis
-  double Radius = 0.0;
+/// Boxes holding more than this many nodes per point on average make the binning
+/// strategy's point-node pairs redundant (a dense cluster seen by the same nodes over
+/// and over): the candidate nodes then come from the occupied grid cells instead.
+constexpr std::int64_t DenseBoxes = 32;
 
-  /// Node indices along `axis` within Radius of coordinate x (local frame), widened by
-  /// a rounding margin; the exact NNSearch decides afterwards.
+/// a * b, or -1 when it overflows int64 (a, b > 0).
+std::int64_t CheckedProduct(std::int64_t a, std::int64_t b)
+{
+  return a > std::numeric_limits<std::int64_t>::max() / b ? -1 : a * b;
+}
+
+/**
+ * The grid of Documentation/Algorithm.md (the decimation) in the frame of p_min: node
+ * (i, j, l) at h * (i, j, l), node id i + c_x (j + c_y l), and what both search
+ * strategies ask of it: the nodes near a point, distances, the candidate nodes.
+ */
+class DecimationGrid
+{
+public:
+  /**
+   * Spacing h = range / resolution and resolution + 1 nodes on each axis of range > 0
+   * (one node on a flat axis). False when the node count overflows 64 bits.
+   */
+  bool Define(const double range[3], const int resolution[3])
+  {
+    std::int64_t total = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (range[a] > 0.0)
+      {
+        this->Spacing[a] = range[a] / resolution[a];
+        this->Count[a] = static_cast<std::int64_t>(resolution[a]) + 1;
+      }
+      total = total < 0 ? -1 : CheckedProduct(total, this->Count[a]);
+    }
+    this->NumberOfNodes = total;
+    return total > 0;
+  }
+  void SetRadius(double radius) { this->Radius = radius; }
+  double GetRadius() const { return this->Radius; }
+  const double* GetSpacing() const { return this->Spacing; }
+  std::int64_t GetNumberOfNodes() const { return this->NumberOfNodes; }
+  /// |h| / 3, the paper's r_bin.
+  double BinRadius() const
+  {
+    const double* h = this->Spacing;
+    return std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]) / 3.0;
+  }
+
+  /// The node id of (i, j, l).
+  std::int64_t Id(std::int64_t i, std::int64_t j, std::int64_t l) const
+  {
+    return i + this->Count[0] * (j + this->Count[1] * l);
+  }
+
+  /// The position of node `id`.
+  void Node(std::int64_t id, double x[3]) const
+  {
+    const std::int64_t i = id % this->Count[0];
+    const std::int64_t j = (id / this->Count[0]) % this->Count[1];
+    const std::int64_t l = id / (this->Count[0] * this->Count[1]);
+    x[0] = this->Spacing[0] * static_cast<double>(i);
+    x[1] = this->Spacing[1] * static_cast<double>(j);
+    x[2] = this->Spacing[2] * static_cast<double>(l);
+  }
+
+  /// Node indices along `axis` within Radius of coordinate x, widened by a rounding
+  /// margin; the exact Within() decides afterwards.
   void Range(int axis, double x, std::int64_t& lo, std::int64_t& hi) const
   {
     const double h = this->Spacing[axis];
@@ -65,86 +127,59 @@ struct Grid
     hi = static_cast<std::int64_t>(std::min(last, static_cast<double>(this->Count[axis] - 1)));
   }
 
-  void Node(std::int64_t id, double x[3]) const
-  {
-    const std::int64_t i = id % this->Count[0];
-    const std::int64_t j = (id / this->Count[0]) % this->Count[1];
-    const std::int64_t l = id / (this->Count[0] * this->Count[1]);
-    x[0] = this->Spacing[0] * static_cast<double>(i);
-    x[1] = this->Spacing[1] * static_cast<double>(j);
-    x[2] = this->Spacing[2] * static_cast<double>(l);
-  }
-};
-
-/// a * b, or -1 when it overflows int64 (a, b > 0).
-std::int64_t CheckedProduct(std::int64_t a, std::int64_t b)
-{
-  return a > std::numeric_limits<std::int64_t>::max() / b ? -1 : a * b;
-}
-
-/// What the node stage yields: per kept node, in node order, |L| and the mean of L
-/// (relative to p_min).
-struct Decimation
-{
-  rbfknn::detail::Buffer<int> Support;
-  rbfknn::detail::Coordinates Means;
-};
-
-/// Boxes holding more than this many nodes per point on average make the binning
-/// path's point-node pairs redundant (a dense cluster seen by the same nodes over
-/// and over): the candidate nodes then come from the occupied grid cells instead.
-constexpr std::int64_t DenseBoxes = 32;
-
-/**
- * Steps 3-5 of ALGORITHM.md on the candidate nodes, by either of two exact paths:
- * - ByLocator: the candidate nodes (CandidateNodes(): from the points' boxes, or
- *   from the occupied cells' boxes where the points' boxes overlap massively) each
- *   query NNSearch through a locator;
- * - ByBinning: every point is binned to the nodes within r of it, with its exact
- *   distance; sorting the (node, distance, id) triples makes each node's run its
- *   support set in NNSearch order. No search structure, one sort.
- * Both compute each distance as (point - node) in the frame of p_min, so they give
- * the same bits. A node with no point within r yields nothing on either path, so a
- * superset of the candidate nodes changes nothing but the work.
- */
-struct NodeStage
-{
-  vtkGridDecimatePoints* Filter;
-  const Grid& G;
-  rbfknn::detail::Coordinates& Q; // the points relative to p_min
-  int K;
-  int MinimumSupport;
-  vtkPointData* InPD;
-  vtkPointData* OutPD;
-  const vtkIdType* InputIds; // the input id of each point of Q
-  /// Under MPI: 1 for the points of Q this rank owns. A node is this rank's when the
-  /// first point of its support set is; null: every node is.
-  const unsigned char* Owned = nullptr;
-
-  bool Mine(vtkIdType first) const { return !this->Owned || this->Owned[first]; }
-
-  /// The candidates examined (GetNumberOfCandidatesExamined): the point-node pairs
-  /// tested by CountPairs(offsets, true), or the searches' of ByLocator().
-  vtkTypeInt64 Examined = 0;
-
-  /// The number of nodes in the box of point i (per axis, the nodes within r).
-  std::int64_t BoxVolume(vtkIdType i) const
+  /// The number of nodes in the box of point p (per axis, the nodes within r).
+  std::int64_t BoxVolume(const double* p) const
   {
     std::int64_t volume = 1;
     for (int a = 0; a < 3; ++a)
     {
       std::int64_t lo, hi;
-      this->G.Range(a, this->Q[3 * i + a], lo, hi);
+      this->Range(a, p[a], lo, hi);
       volume = hi < lo ? 0 : std::min(volume * (hi - lo + 1), MaximumCandidatePairs + 1);
     }
     return volume;
   }
 
-  /// The nodes in all the points' boxes, counted with repetition, at most
-  /// MaximumCandidatePairs + 1.
-  std::int64_t TotalBoxVolume() const
+  /// Call visit(node id, node position) for each node in the box of point p.
+  template <typename Visit>
+  void ForEachBoxNode(const double* p, Visit&& visit) const
   {
-    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
+    std::int64_t box[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Range(a, p[a], box[2 * a], box[2 * a + 1]);
+    }
+    for (std::int64_t l = box[4]; l <= box[5]; ++l)
+    {
+      for (std::int64_t j = box[2]; j <= box[3]; ++j)
+      {
+        for (std::int64_t i = box[0]; i <= box[1]; ++i)
+        {
+          const double x[3] = { this->Spacing[0] * static_cast<double>(i),
+            this->Spacing[1] * static_cast<double>(j), this->Spacing[2] * static_cast<double>(l) };
+          visit(this->Id(i, j, l), x);
+        }
+      }
+    }
+  }
+
+  /// Whether point p lies within r of node position x, with its squared distance:
+  /// (point - node), the expression NeighborSearch uses, so both strategies agree to
+  /// the bit.
+  bool Within(const double* p, const double* x, double& d2) const
+  {
+    const double dx = p[0] - x[0];
+    const double dy = p[1] - x[1];
+    const double dz = p[2] - x[2];
+    d2 = dx * dx + dy * dy + dz * dz;
+    return d2 <= this->Radius * this->Radius;
+  }
+
+  /// The nodes in all the boxes of the points `q`, counted with repetition, at most
+  /// MaximumCandidatePairs + 1.
+  std::int64_t TotalBoxVolume(const Coordinates& q) const
+  {
+    const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
     std::atomic<std::int64_t> boxes{ 0 };
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
@@ -152,7 +187,7 @@ struct NodeStage
         std::int64_t local = 0;
         for (vtkIdType i = b; i < e; ++i)
         {
-          local = std::min(local + this->BoxVolume(i), MaximumCandidatePairs + 1);
+          local = std::min(local + this->BoxVolume(&q[3 * i]), MaximumCandidatePairs + 1);
         }
         boxes += local;
       });
@@ -160,317 +195,601 @@ struct NodeStage
   }
 
   /**
-   * offsets[i + 1] - offsets[i] = the number of nodes within r of point i (the exact
-   * count ByBinning needs), after TotalBoxVolume() <= MaximumCandidatePairs.
+   * The candidate nodes of the locator strategy, sorted and distinct: the nodes in
+   * the points' boxes, or with `byCells` the superset DilatedCells() gives, which a
+   * dense cluster occupies few times. False when they exceed MaximumCandidatePairs.
    */
-  void CountPairs(rbfknn::detail::Buffer<std::int64_t>& offsets)
-  {
-    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    offsets.resize(n + 1);
-    offsets[0] = 0;
-    std::atomic<std::int64_t> tested{ 0 };
-    vtkSMPTools::For(0, n,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        std::int64_t local = 0;
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          std::int64_t count = 0;
-          this->ForEachBoxNode(i,
-            [&](std::int64_t, const double* x)
-            {
-              double d2;
-              count += this->Within(i, x, d2) ? 1 : 0;
-              ++local;
-            });
-          offsets[i + 1] = count;
-        }
-        tested += local;
-      });
-    this->Examined += tested.load();
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      offsets[i + 1] += offsets[i];
-    }
-  }
+  bool CandidateNodes(const Coordinates& q, bool byCells, Buffer<std::int64_t>& nodes) const;
 
-  /**
-   * A superset of the nodes within r of some point, each once, from the occupied
-   * grid cells (cell c spans [h c, h (c + 1)] per axis): a point in cell c lies
-   * within r only of nodes c - A .. c + 1 + A along each axis, A = floor(r / h): a
-   * node j within r of x has |j h - x| <= r, so c - r / h <= j <= c + 1 + r / h, up
-   * to a rounding of x / h far below the 1e-6 added to r / h. Their union is the occupied cells
-   * dilated by that range, one axis after the other; each pass merges the ranges along each line of
-   * the axis, so its cost is that of its output, however many points share a cell
-   * and however far r reaches. False when the union exceeds MaximumCandidatePairs.
-   */
-  bool DilatedCells(rbfknn::detail::Buffer<std::int64_t>& nodes) const
-  {
-    using Cell = std::array<std::int64_t, 3>;
-    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    // The occupied cells, as the node id of their lower corner, each once.
-    rbfknn::detail::Buffer<std::int64_t> ids(n);
-    vtkSMPTools::For(0, n,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          std::int64_t c[3];
-          for (int a = 0; a < 3; ++a)
-          {
-            const double h = this->G.Spacing[a];
-            const double index = h > 0.0 ? std::floor(this->Q[3 * i + a] / h) : 0.0;
-            c[a] = static_cast<std::int64_t>(
-              std::max(0.0, std::min(index, static_cast<double>(this->G.Count[a] - 1))));
-          }
-          ids[i] = c[0] + this->G.Count[0] * (c[1] + this->G.Count[1] * c[2]);
-        }
-      });
-    vtkSMPTools::Sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    std::vector<Cell> cells(ids.size());
-    for (size_t k = 0; k < ids.size(); ++k)
-    {
-      cells[k][0] = ids[k] % this->G.Count[0];
-      cells[k][1] = (ids[k] / this->G.Count[0]) % this->G.Count[1];
-      cells[k][2] = ids[k] / (this->G.Count[0] * this->G.Count[1]);
-    }
-    rbfknn::detail::Buffer<std::int64_t>().swap(ids);
-    std::vector<Cell> dilated;
-    for (int a = 0; a < 3; ++a)
-    {
-      const std::int64_t last = this->G.Count[a] - 1;
-      const double h = this->G.Spacing[a];
-      const std::int64_t reach = h > 0.0
-        ? static_cast<std::int64_t>(
-            std::min(std::floor(this->G.Radius / h + 1e-6), static_cast<double>(last + 1)))
-        : 0;
-      // Lines along axis a: sorted by the two other axes, then a.
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      vtkSMPTools::Sort(cells.begin(), cells.end(),
-        [&](const Cell& x, const Cell& y)
-        { return x[b] != y[b] ? x[b] < y[b] : (x[c] != y[c] ? x[c] < y[c] : x[a] < y[a]); });
-      dilated.clear();
-      for (size_t k = 0; k < cells.size();)
-      {
-        // One line: merge the ranges [index - reach, index + 1 + reach].
-        size_t end = k;
-        std::int64_t lo = std::max<std::int64_t>(0, cells[k][a] - reach), hi = -1;
-        for (; end < cells.size() && cells[end][b] == cells[k][b] && cells[end][c] == cells[k][c];
-             ++end)
-        {
-          const std::int64_t from = std::max<std::int64_t>(0, cells[end][a] - reach);
-          const std::int64_t to = std::min(last, cells[end][a] + 1 + reach);
-          if (from > hi + 1 && hi >= lo)
-          {
-            for (std::int64_t v = lo; v <= hi; ++v)
-            {
-              dilated.push_back(cells[k]);
-              dilated.back()[a] = v;
-            }
-            lo = from;
-          }
-          hi = std::max(hi, to);
-        }
-        for (std::int64_t v = lo; v <= hi; ++v)
-        {
-          dilated.push_back(cells[k]);
-          dilated.back()[a] = v;
-        }
-        if (static_cast<std::int64_t>(dilated.size()) > MaximumCandidatePairs)
-        {
-          return false;
-        }
-        k = end;
-      }
-      cells.swap(dilated);
-    }
-    nodes.resize(cells.size());
-    for (size_t k = 0; k < cells.size(); ++k)
-    {
-      nodes[k] = cells[k][0] + this->G.Count[0] * (cells[k][1] + this->G.Count[1] * cells[k][2]);
-    }
-    return true;
-  }
+private:
+  using Cell = std::array<std::int64_t, 3>;
+  bool BoxNodes(const Coordinates& q, Buffer<std::int64_t>& nodes) const;
+  std::vector<Cell> OccupiedCells(const Coordinates& q) const;
+  bool DilatedCells(const Coordinates& q, Buffer<std::int64_t>& nodes) const;
+  bool DilateAlong(int axis, std::vector<Cell>& cells, std::vector<Cell>& dilated) const;
 
-  /**
-   * The candidate nodes of ByLocator, sorted and distinct: the nodes in the points'
-   * boxes, or with `byCells` the superset of DilatedCells(), which a dense cluster
-   * occupies few times. False when they hold more than MaximumCandidatePairs nodes.
-   */
-  bool CandidateNodes(rbfknn::detail::Buffer<std::int64_t>& nodes, bool byCells) const
+  double Spacing[3] = { 0.0, 0.0, 0.0 };
+  std::int64_t Count[3] = { 1, 1, 1 }; ///< nodes per axis
+  std::int64_t NumberOfNodes = 1;
+  double Radius = 0.0;
+};
+
+bool DecimationGrid::CandidateNodes(
+  const Coordinates& q, bool byCells, Buffer<std::int64_t>& nodes) const
+{
+  if (!(byCells ? this->DilatedCells(q, nodes) : this->BoxNodes(q, nodes)))
   {
-    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    if (!byCells)
-    {
-      rbfknn::detail::Buffer<std::int64_t> offsets(n + 1);
-      offsets[0] = 0;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        offsets[i + 1] = offsets[i] + this->BoxVolume(i);
-        if (offsets[i + 1] > MaximumCandidatePairs)
-        {
-          return false;
-        }
-      }
-      nodes.resize(offsets[n]);
-      vtkSMPTools::For(0, n,
-        [&](vtkIdType b, vtkIdType e)
-        {
-          for (vtkIdType i = b; i < e; ++i)
-          {
-            std::int64_t* out = nodes.data() + offsets[i];
-            this->ForEachBoxNode(i, [&](std::int64_t id, const double*) { *out++ = id; });
-          }
-        });
-    }
-    else if (!this->DilatedCells(nodes))
+    return false;
+  }
+  vtkSMPTools::Sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return true;
+}
+
+/// The nodes in each point's box, with repetition; false beyond MaximumCandidatePairs.
+bool DecimationGrid::BoxNodes(const Coordinates& q, Buffer<std::int64_t>& nodes) const
+{
+  const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
+  Buffer<std::int64_t> offsets(n + 1);
+  offsets[0] = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offsets[i + 1] = offsets[i] + this->BoxVolume(&q[3 * i]);
+    if (offsets[i + 1] > MaximumCandidatePairs)
     {
       return false;
     }
-    vtkSMPTools::Sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    return true;
   }
-
-  /// Whether point i lies within r of x, with its squared distance: (point - node),
-  /// the expression NeighborSearch uses, so both paths agree to the bit.
-  bool Within(vtkIdType i, const double* x, double& d2) const
-  {
-    const double* p = &this->Q[3 * i];
-    const double dx = p[0] - x[0];
-    const double dy = p[1] - x[1];
-    const double dz = p[2] - x[2];
-    d2 = dx * dx + dy * dy + dz * dz;
-    return d2 <= this->G.Radius * this->G.Radius;
-  }
-
-  /// Call visit(node id) for each node of the box {lo_x, hi_x, lo_y, hi_y, lo_z, hi_z}.
-  template <typename Visit>
-  void ForEachNode(const std::int64_t box[6], Visit&& visit) const
-  {
-    for (std::int64_t l = box[4]; l <= box[5]; ++l)
+  nodes.resize(offsets[n]);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
     {
-      for (std::int64_t j = box[2]; j <= box[3]; ++j)
+      for (vtkIdType i = b; i < e; ++i)
       {
-        for (std::int64_t c = box[0]; c <= box[1]; ++c)
+        std::int64_t* out = nodes.data() + offsets[i];
+        this->ForEachBoxNode(&q[3 * i], [&](std::int64_t id, const double*) { *out++ = id; });
+      }
+    });
+  return true;
+}
+
+/// The occupied grid cells (cell c spans [h c, h (c + 1)] per axis), each once.
+std::vector<DecimationGrid::Cell> DecimationGrid::OccupiedCells(const Coordinates& q) const
+{
+  const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
+  Buffer<std::int64_t> ids(n); // the node id of each point's cell's lower corner
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        std::int64_t c[3];
+        for (int a = 0; a < 3; ++a)
         {
-          visit(c + this->G.Count[0] * (j + this->G.Count[1] * l));
+          const double h = this->Spacing[a];
+          const double index = h > 0.0 ? std::floor(q[3 * i + a] / h) : 0.0;
+          c[a] = static_cast<std::int64_t>(
+            std::max(0.0, std::min(index, static_cast<double>(this->Count[a] - 1))));
         }
+        ids[i] = this->Id(c[0], c[1], c[2]);
       }
-    }
-  }
-
-  /// Call visit(node id, node position) for each node in the box of point i.
-  template <typename Visit>
-  void ForEachBoxNode(vtkIdType i, Visit&& visit) const
+    });
+  vtkSMPTools::Sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<Cell> cells(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k)
   {
-    std::int64_t box[6];
+    cells[k][0] = ids[k] % this->Count[0];
+    cells[k][1] = (ids[k] / this->Count[0]) % this->Count[1];
+    cells[k][2] = ids[k] / (this->Count[0] * this->Count[1]);
+  }
+  return cells;
+}
+
+/**
+ * A superset of the nodes within r of some point, each once, from the occupied
+ * cells: a point in cell c lies within r only of nodes c - A .. c + 1 + A along each
+ * axis, A = floor(r / h): a node j within r of x has |j h - x| <= r, so
+ * c - r / h <= j <= c + 1 + r / h, up to a rounding of x / h far below the 1e-6 added
+ * to r / h. Their union is the occupied cells dilated by that range, one axis after
+ * the other (DilateAlong()), so its cost is that of its output, however many points
+ * share a cell and however far r reaches. False when the union exceeds
+ * MaximumCandidatePairs.
+ */
+bool DecimationGrid::DilatedCells(const Coordinates& q, Buffer<std::int64_t>& nodes) const
+{
+  std::vector<Cell> cells = this->OccupiedCells(q);
+  std::vector<Cell> dilated;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!this->DilateAlong(a, cells, dilated))
+    {
+      return false;
+    }
+    cells.swap(dilated);
+  }
+  nodes.resize(cells.size());
+  for (size_t k = 0; k < cells.size(); ++k)
+  {
+    nodes[k] = this->Id(cells[k][0], cells[k][1], cells[k][2]);
+  }
+  return true;
+}
+
+/// `dilated` = `cells` dilated along `axis` (see DilatedCells()): each line of cells
+/// along the axis merges its ranges [index - reach, index + 1 + reach].
+bool DecimationGrid::DilateAlong(
+  int axis, std::vector<Cell>& cells, std::vector<Cell>& dilated) const
+{
+  const int a = axis;
+  const std::int64_t last = this->Count[a] - 1;
+  const double h = this->Spacing[a];
+  const std::int64_t reach = h > 0.0
+    ? static_cast<std::int64_t>(
+        std::min(std::floor(this->Radius / h + 1e-6), static_cast<double>(last + 1)))
+    : 0;
+  // Lines along axis a: sorted by the two other axes, then a.
+  const int b = (a + 1) % 3, c = (a + 2) % 3;
+  vtkSMPTools::Sort(cells.begin(), cells.end(),
+    [&](const Cell& x, const Cell& y)
+    { return x[b] != y[b] ? x[b] < y[b] : (x[c] != y[c] ? x[c] < y[c] : x[a] < y[a]); });
+  dilated.clear();
+  auto emit = [&](const Cell& line, std::int64_t lo, std::int64_t hi)
+  {
+    for (std::int64_t v = lo; v <= hi; ++v)
+    {
+      dilated.push_back(line);
+      dilated.back()[a] = v;
+    }
+  };
+  for (size_t k = 0; k < cells.size();)
+  {
+    size_t end = k;
+    std::int64_t lo = std::max<std::int64_t>(0, cells[k][a] - reach), hi = -1;
+    for (; end < cells.size() && cells[end][b] == cells[k][b] && cells[end][c] == cells[k][c];
+         ++end)
+    {
+      const std::int64_t from = std::max<std::int64_t>(0, cells[end][a] - reach);
+      const std::int64_t to = std::min(last, cells[end][a] + 1 + reach);
+      if (from > hi + 1 && hi >= lo)
+      {
+        emit(cells[k], lo, hi);
+        lo = from;
+      }
+      hi = std::max(hi, to);
+    }
+    emit(cells[k], lo, hi);
+    if (static_cast<std::int64_t>(dilated.size()) > MaximumCandidatePairs)
+    {
+      return false;
+    }
+    k = end;
+  }
+  return true;
+}
+
+/**
+ * The points the node stage reads (relative to p_min), their point data and the
+ * input tuple of each (null: the identity), and under MPI which of them this rank
+ * owns: a node is this rank's when the first point of its support set is (null:
+ * every node is).
+ */
+class StagePoints
+{
+public:
+  StagePoints(const Coordinates& xyz, vtkPointData* data, const vtkIdType* inputIds,
+    const unsigned char* owned)
+    : XYZ(xyz)
+    , Data(data)
+    , InputIds(inputIds)
+    , Owned(owned)
+  {
+  }
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->XYZ.size() / 3); }
+  const Coordinates& GetXYZ() const { return this->XYZ; }
+  const double* Point(vtkIdType i) const { return &this->XYZ[3 * i]; }
+  vtkPointData* GetData() const { return this->Data; }
+  const vtkIdType* GetInputIds() const { return this->InputIds; }
+  bool Mine(vtkIdType first) const { return !this->Owned || this->Owned[first]; }
+
+private:
+  const Coordinates& XYZ;
+  vtkPointData* Data;
+  const vtkIdType* InputIds;
+  const unsigned char* Owned;
+};
+
+/// What the node stage yields: per kept node, in node order, |L| and the mean of L
+/// (relative to p_min).
+struct Decimation
+{
+  Buffer<int> Support;
+  Coordinates Means;
+};
+
+/// The mean of a support set, summed in its order from `xyz` (by slot).
+void Mean(const Neighbor* support, int count, const Coordinates& xyz, double* mean)
+{
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  for (int s = 0; s < count; ++s)
+  {
     for (int a = 0; a < 3; ++a)
     {
-      this->G.Range(a, this->Q[3 * i + a], box[2 * a], box[2 * a + 1]);
+      sum[a] += xyz[3 * support[s].Slot + a];
     }
-    this->ForEachNode(box,
-      [&](std::int64_t id)
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    mean[a] = sum[a] / static_cast<double>(count);
+  }
+}
+
+/**
+ * SearchStrategy BINNING: every point is binned to the nodes within r of it, with its
+ * exact distance, by a counting sort on buckets of consecutive node ids (two passes
+ * over the points, threaded over chunks of points); each bucket is then ordered by
+ * node and each node keeps its k nearest by (distance, id), with std::nth_element and
+ * a sort of those k only (threaded over buckets). No search structure and no
+ * comparison sort of the whole pair list. The pairs of a node may arrive in any
+ * order: (distance, id) is a total order, so the output does not depend on threads.
+ */
+class BinningStrategy
+{
+public:
+  BinningStrategy(vtkGridDecimatePoints* filter, const DecimationGrid& grid,
+    const StagePoints& points, int k, int minimumSupport)
+    : Filter(filter)
+    , Grid(grid)
+    , Points(points)
+    , K(k)
+    , MinimumSupport(minimumSupport)
+  {
+  }
+
+  /// Steps 3-5 of Documentation/Algorithm.md; the reduced point data go to `outPD`.
+  Decimation Run(vtkPointData* outPD)
+  {
+    this->ChooseBuckets();
+    this->CountPairs();
+    this->WritePairs();
+    this->SelectSupports();
+    return this->WriteNodes(outPD);
+  }
+
+  /// The point-node pairs tested (GetNumberOfCandidatesExamined()).
+  vtkTypeInt64 GetExamined() const { return this->Examined; }
+
+private:
+  /// One point within r of one node.
+  struct Pair
+  {
+    std::int64_t Node;
+    double Dist2;
+    vtkIdType Id;
+  };
+  static bool Nearer(const Pair& a, const Pair& b)
+  {
+    return a.Dist2 < b.Dist2 || (a.Dist2 == b.Dist2 && a.Id < b.Id);
+  }
+
+  /// Buckets of 2^Shift consecutive node ids, about a quarter as many as points;
+  /// one chunk of points per thread (one for small clouds).
+  void ChooseBuckets()
+  {
+    const vtkIdType n = this->Points.Size();
+    const std::int64_t target = std::max<std::int64_t>(1, n / 4);
+    const std::int64_t last = this->Grid.GetNumberOfNodes() - 1;
+    while ((last >> this->Shift) + 1 > target)
+    {
+      ++this->Shift;
+    }
+    this->NumberOfBuckets = (last >> this->Shift) + 1;
+    const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 32768));
+  }
+
+  /// The points [first, last) of chunk c.
+  void ChunkRange(vtkIdType c, vtkIdType& first, vtkIdType& last) const
+  {
+    const vtkIdType n = this->Points.Size();
+    first = n * c / this->Chunks;
+    last = n * (c + 1) / this->Chunks;
+  }
+
+  /// Counts[c * NumberOfBuckets + b]: the pairs of chunk c in bucket b; then their
+  /// offsets, bucket after bucket, chunk after chunk within a bucket.
+  void CountPairs()
+  {
+    const std::int64_t nb = this->NumberOfBuckets;
+    this->Counts.resize(this->Chunks * nb);
+    std::atomic<vtkTypeInt64> tested{ 0 };
+    vtkSMPTools::For(0, this->Chunks, 1,
+      [&](vtkIdType c0, vtkIdType c1)
       {
-        double x[3];
-        this->G.Node(id, x);
-        visit(id, x);
+        for (vtkIdType c = c0; c < c1; ++c)
+        {
+          std::uint32_t* row = this->Counts.data() + c * nb;
+          std::fill_n(row, nb, 0u);
+          vtkIdType first, last;
+          this->ChunkRange(c, first, last);
+          vtkTypeInt64 local = 0;
+          for (vtkIdType i = first; i < last; ++i)
+          {
+            const double* p = this->Points.Point(i);
+            this->Grid.ForEachBoxNode(p,
+              [&](std::int64_t id, const double* x)
+              {
+                double d2;
+                row[id >> this->Shift] += this->Grid.Within(p, x, d2) ? 1 : 0;
+                ++local;
+              });
+          }
+          tested += local;
+        }
       });
-  }
-
-  /// The mean of a support set, summed in its order from `xyz` (by slot).
-  static void Mean(const std::vector<rbfknn::detail::Neighbor>& support,
-    const rbfknn::detail::Coordinates& xyz, double* mean)
-  {
-    double sum[3] = { 0.0, 0.0, 0.0 };
-    for (const auto& nb : support)
+    this->Examined += tested.load();
+    this->BucketStart.resize(nb + 1);
+    std::uint32_t running = 0;
+    for (std::int64_t b = 0; b < nb; ++b)
     {
-      for (int a = 0; a < 3; ++a)
+      this->BucketStart[b] = running;
+      for (vtkIdType c = 0; c < this->Chunks; ++c)
       {
-        sum[a] += xyz[3 * nb.Slot + a];
+        const std::uint32_t count = this->Counts[c * nb + b];
+        this->Counts[c * nb + b] = running;
+        running += count;
       }
     }
-    for (int a = 0; a < 3; ++a)
+    this->BucketStart[nb] = running;
+  }
+
+  /// Each pair at its chunk's cursor in its bucket.
+  void WritePairs()
+  {
+    const std::int64_t nb = this->NumberOfBuckets;
+    this->Pairs.resize(this->BucketStart[nb]);
+    vtkSMPTools::For(0, this->Chunks, 1,
+      [&](vtkIdType c0, vtkIdType c1)
+      {
+        for (vtkIdType c = c0; c < c1; ++c)
+        {
+          std::uint32_t* cursor = this->Counts.data() + c * nb;
+          vtkIdType first, last;
+          this->ChunkRange(c, first, last);
+          for (vtkIdType i = first; i < last; ++i)
+          {
+            const double* p = this->Points.Point(i);
+            this->Grid.ForEachBoxNode(p,
+              [&](std::int64_t id, const double* x)
+              {
+                double d2;
+                if (this->Grid.Within(p, x, d2))
+                {
+                  this->Pairs[cursor[id >> this->Shift]++] = Pair{ id, d2, i };
+                }
+              });
+          }
+        }
+      });
+    Buffer<std::uint32_t>().swap(this->Counts);
+  }
+
+  /// Call visit(first, size) for each node's run of pairs in bucket b (ordered by node).
+  template <typename Visit>
+  void ForEachRun(std::int64_t b, Visit&& visit) const
+  {
+    const std::int64_t end = this->BucketStart[b + 1];
+    for (std::int64_t p = this->BucketStart[b]; p < end;)
     {
-      mean[a] = sum[a] / static_cast<double>(support.size());
+      std::int64_t e = p + 1;
+      while (e < end && this->Pairs[e].Node == this->Pairs[p].Node)
+      {
+        ++e;
+      }
+      visit(p, e - p);
+      p = e;
     }
   }
 
-  /// `nodes` from CandidateNodes().
-  Decimation ByLocator(
-    const rbfknn::detail::Buffer<std::int64_t>& nodes, vtkAbstractPointLocator* prototype)
+  /// Whether the run at `first` with `size` pairs (its k nearest first) gives a point.
+  bool Kept(std::int64_t first, std::int64_t size) const
+  {
+    return std::min<std::int64_t>(size, this->K) >= this->MinimumSupport &&
+      this->Points.Mine(this->Pairs[first].Id);
+  }
+
+  /// Order each bucket by node and put each node's k nearest first, in NNSearch order;
+  /// KeptBefore[b]: the kept nodes of the buckets before b.
+  void SelectSupports()
+  {
+    const std::int64_t nb = this->NumberOfBuckets;
+    this->KeptBefore.resize(nb + 1);
+    this->KeptBefore[0] = 0;
+    vtkSMPTools::For(0, nb,
+      [&](std::int64_t b0, std::int64_t b1)
+      {
+        for (std::int64_t b = b0; b < b1; ++b)
+        {
+          Pair* first = this->Pairs.data() + this->BucketStart[b];
+          Pair* last = this->Pairs.data() + this->BucketStart[b + 1];
+          if (this->Shift > 0 && last - first > 1)
+          {
+            std::sort(first, last, [](const Pair& x, const Pair& y) { return x.Node < y.Node; });
+          }
+          std::uint32_t kept = 0;
+          this->ForEachRun(b,
+            [&](std::int64_t p, std::int64_t size)
+            {
+              Pair* run = this->Pairs.data() + p;
+              const std::int64_t k = std::min<std::int64_t>(size, this->K);
+              if (size > k)
+              {
+                std::nth_element(run, run + k - 1, run + size, Nearer);
+              }
+              std::sort(run, run + k, Nearer);
+              kept += this->Kept(p, size) ? 1 : 0;
+            });
+          this->KeptBefore[b + 1] = kept;
+        }
+      });
+    for (std::int64_t b = 0; b < nb; ++b)
+    {
+      this->KeptBefore[b + 1] += this->KeptBefore[b];
+    }
+  }
+
+  /// The support count, mean and point data of every kept node, in node order.
+  Decimation WriteNodes(vtkPointData* outPD)
+  {
+    const std::int64_t nb = this->NumberOfBuckets;
+    const vtkIdType kept = this->KeptBefore[nb];
+    Decimation result;
+    result.Support.resize(kept);
+    result.Means.resize(3 * kept);
+    std::unique_ptr<rbfknn::detail::PointDataReduction> reduction;
+    if (this->Points.GetData()->GetNumberOfArrays() > 0 && kept > 0)
+    {
+      reduction.reset(new rbfknn::detail::PointDataReduction(
+        this->Points.GetData(), outPD, kept, this->Points.GetInputIds()));
+    }
+    vtkSMPThreadLocal<std::vector<Neighbor>> scratch;
+    rbfknn::detail::ForWithProgress(this->Filter, nb, 0.0, 1.0,
+      [&](vtkIdType b0, vtkIdType b1)
+      {
+        std::vector<Neighbor>& support = scratch.Local();
+        for (vtkIdType b = b0; b < b1; ++b)
+        {
+          vtkIdType o = this->KeptBefore[b];
+          this->ForEachRun(b,
+            [&](std::int64_t p, std::int64_t size)
+            {
+              if (!this->Kept(p, size))
+              {
+                return;
+              }
+              const int count = static_cast<int>(std::min<std::int64_t>(size, this->K));
+              support.resize(count);
+              for (int s = 0; s < count; ++s)
+              {
+                const Pair& pair = this->Pairs[p + s];
+                support[s] = Neighbor{ pair.Dist2, pair.Id, pair.Id };
+              }
+              result.Support[o] = count;
+              Mean(support.data(), count, this->Points.GetXYZ(), &result.Means[3 * o]);
+              if (reduction)
+              {
+                reduction->Reduce(support.data(), count, o);
+              }
+              ++o;
+            });
+        }
+      });
+    if (reduction && !this->Filter->GetAbortOutput())
+    {
+      reduction->Finish();
+    }
+    return result;
+  }
+
+  vtkGridDecimatePoints* Filter;
+  const DecimationGrid& Grid;
+  const StagePoints& Points;
+  int K;
+  int MinimumSupport;
+  vtkTypeInt64 Examined = 0;
+  int Shift = 0;
+  std::int64_t NumberOfBuckets = 1;
+  vtkIdType Chunks = 1;
+  Buffer<std::uint32_t> Counts;      ///< per chunk and bucket: counts, then cursors
+  Buffer<std::uint32_t> BucketStart; ///< the first pair of each bucket, and the total
+  Buffer<std::uint32_t> KeptBefore;  ///< per bucket: the kept nodes before it
+  Buffer<Pair> Pairs;
+};
+
+/**
+ * SearchStrategy LOCATOR (and the binning's dense-cluster fallback): each candidate
+ * node (DecimationGrid::CandidateNodes()) queries NNSearch through a locator of the
+ * prototype's class built on a copy of the points sorted for locality. Two passes:
+ * the support count and mean of every candidate, then the point data of the kept
+ * ones, over the same support sets.
+ */
+class LocatorStrategy
+{
+public:
+  LocatorStrategy(vtkGridDecimatePoints* filter, const DecimationGrid& grid,
+    const StagePoints& points, int k, int minimumSupport, vtkAbstractPointLocator* prototype)
+    : Filter(filter)
+    , Grid(grid)
+    , Points(points)
+    , K(k)
+    , MinimumSupport(minimumSupport)
+    , Cloud(rbfknn::detail::MakeSearchCloud(points.GetXYZ(), prototype, true))
+    , Search(this->Cloud.Locator, this->Cloud.LocationXYZ(), this->Cloud.LocationStart(),
+        this->Cloud.Sorted.Order.data(), grid.GetRadius(), k)
+  {
+  }
+
+  /// Steps 3-5 of Documentation/Algorithm.md on `nodes`; point data to `outPD`.
+  Decimation Run(const Buffer<std::int64_t>& nodes, vtkPointData* outPD)
+  {
+    const bool withArrays = this->Points.GetData()->GetNumberOfArrays() > 0;
+    Decimation result;
+    std::vector<vtkIdType> outputIds;
+    this->Means(nodes, withArrays ? 0.6 : 1.0, result, outputIds);
+    const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
+    if (withArrays && kept > 0 && !this->Filter->GetAbortOutput())
+    {
+      rbfknn::detail::PointDataReduction reduction(
+        this->Points.GetData(), outPD, kept, this->Points.GetInputIds());
+      this->ForEachSupport(
+        nodes, 0.6, 0.4, [&](vtkIdType c) { return outputIds[c] >= 0; },
+        [&](vtkIdType c, const std::vector<Neighbor>& neighbors)
+        { reduction.Reduce(neighbors.data(), static_cast<int>(neighbors.size()), outputIds[c]); });
+      if (!this->Filter->GetAbortOutput())
+      {
+        reduction.Finish();
+      }
+    }
+    return result;
+  }
+
+  /// The candidates the searches examined (GetNumberOfCandidatesExamined()).
+  vtkTypeInt64 GetExamined()
+  {
+    vtkTypeInt64 examined = 0;
+    for (const NeighborScratch& local : this->Scratch)
+    {
+      examined += local.Examined;
+    }
+    return examined;
+  }
+
+private:
+  /// Pass 1: every candidate's support set, its size and mean; the kept ones into
+  /// `result` in node order, outputIds[c] their output id (-1: dropped).
+  void Means(const Buffer<std::int64_t>& nodes, double span, Decimation& result,
+    std::vector<vtkIdType>& outputIds)
   {
     const vtkIdType candidates = static_cast<vtkIdType>(nodes.size());
-
-    // The search reads the points from a copy sorted for locality.
-    const rbfknn::detail::SearchCloud cloudSearch =
-      rbfknn::detail::MakeSearchCloud(this->Q, prototype, true);
-    const rbfknn::detail::SortedCloud& sorted = cloudSearch.Sorted;
-    const NeighborSearch search(cloudSearch.Locator, cloudSearch.LocationXYZ(),
-      cloudSearch.LocationStart(), sorted.Order.data(), this->G.Radius, this->K);
-    const bool withArrays = this->InPD->GetNumberOfArrays() > 0;
-    vtkSMPThreadLocal<NeighborScratch> scratch;
-
-    // The support set of every candidate that `wanted` accepts, handed to `visit`, on
-    // all threads, with progress over [begin, begin + span].
-    auto forEachSupport = [&](double begin, double span, auto wanted, auto visit)
-    {
-      rbfknn::detail::ForWithProgress(this->Filter, candidates, begin, span,
-        [&](vtkIdType b, vtkIdType e)
-        {
-          NeighborScratch& neighbors = scratch.Local();
-          for (vtkIdType c = b; c < e; ++c)
-          {
-            if (wanted(c))
-            {
-              double x[3];
-              this->G.Node(nodes[c], x);
-              if (c == b || nodes[c] != nodes[c - 1] + 1)
-              {
-                // A new line of nodes: the points near it in Morton order bound its
-                // k-th distance (NeighborSearch::BoundGuess).
-                const vtkIdType at = sorted.Locate(x);
-                const vtkIdType first = std::max<vtkIdType>(0, at - this->K);
-                const vtkIdType last = std::min<vtkIdType>(sorted.Order.size(), at + this->K);
-                search.BoundGuess(x, &sorted.XYZ[3 * first], last - first, neighbors);
-              }
-              search.Find(x, neighbors);
-              visit(c, neighbors.Neighbors);
-            }
-          }
-        });
-    };
-
-    // Pass 1: every candidate's support set, its size and mean.
     std::vector<int> support(candidates, 0);
     std::vector<double> means(3 * candidates, 0.0);
-    forEachSupport(
-      0.0, withArrays ? 0.6 : 1.0, [](vtkIdType) { return true; },
-      [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+    this->ForEachSupport(
+      nodes, 0.0, span, [](vtkIdType) { return true; },
+      [&](vtkIdType c, const std::vector<Neighbor>& neighbors)
       {
-        support[c] = neighbors.empty() || !this->Mine(neighbors.front().Id)
+        support[c] = neighbors.empty() || !this->Points.Mine(neighbors.front().Id)
           ? 0
           : static_cast<int>(neighbors.size());
         if (support[c] >= this->MinimumSupport)
         {
-          Mean(neighbors, sorted.XYZ, &means[3 * c]);
+          Mean(neighbors.data(), support[c], this->Cloud.Sorted.XYZ, &means[3 * c]);
         }
       });
-    Decimation result;
-    auto countExamined = [&]()
-    {
-      for (const NeighborScratch& local : scratch)
-      {
-        this->Examined += local.Examined;
-      }
-    };
     if (this->Filter->GetAbortOutput())
     {
-      countExamined();
-      return result;
+      return;
     }
-    std::vector<vtkIdType> outputIds(candidates, -1);
+    outputIds.assign(candidates, -1);
     for (vtkIdType c = 0; c < candidates; ++c)
     {
       if (support[c] >= this->MinimumSupport)
@@ -480,124 +799,217 @@ struct NodeStage
         result.Means.insert(result.Means.end(), &means[3 * c], &means[3 * c] + 3);
       }
     }
-    // Pass 2: the point data of the kept nodes, over the same support sets.
-    const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
-    if (withArrays && kept > 0)
-    {
-      rbfknn::detail::PointDataReduction reduction(this->InPD, this->OutPD, kept, this->InputIds);
-      forEachSupport(
-        0.6, 0.4, [&](vtkIdType c) { return outputIds[c] >= 0; },
-        [&](vtkIdType c, const std::vector<rbfknn::detail::Neighbor>& neighbors)
-        { reduction.Reduce(neighbors.data(), static_cast<int>(neighbors.size()), outputIds[c]); });
-      if (!this->Filter->GetAbortOutput())
-      {
-        reduction.Finish();
-      }
-    }
-    countExamined();
-    return result;
   }
 
-  /// One point within r of one node.
-  struct Pair
+  /// The support set of every candidate that `wanted` accepts, handed to `visit`, on
+  /// all threads, with progress over [begin, begin + span].
+  template <typename Wanted, typename Visit>
+  void ForEachSupport(
+    const Buffer<std::int64_t>& nodes, double begin, double span, Wanted&& wanted, Visit&& visit)
   {
-    std::int64_t Node;
-    double Dist2;
-    vtkIdType Id;
-    bool operator<(const Pair& o) const
-    {
-      return this->Node < o.Node ||
-        (this->Node == o.Node &&
-          (this->Dist2 < o.Dist2 || (this->Dist2 == o.Dist2 && this->Id < o.Id)));
-    }
-  };
-
-  /// `offsets` from CountPairs().
-  Decimation ByBinning(rbfknn::detail::Buffer<std::int64_t>& offsets)
-  {
-    const vtkIdType n = static_cast<vtkIdType>(this->Q.size() / 3);
-    // Write the (node, distance, id) triples within r.
-    rbfknn::detail::Buffer<Pair> pairs(offsets[n]);
-    vtkSMPTools::For(0, n,
+    const rbfknn::detail::SortedCloud& sorted = this->Cloud.Sorted;
+    rbfknn::detail::ForWithProgress(this->Filter, static_cast<vtkIdType>(nodes.size()), begin, span,
       [&](vtkIdType b, vtkIdType e)
       {
-        for (vtkIdType i = b; i < e; ++i)
+        NeighborScratch& neighbors = this->Scratch.Local();
+        for (vtkIdType c = b; c < e; ++c)
         {
-          Pair* out = pairs.data() + offsets[i];
-          if (offsets[i + 1] > offsets[i])
+          if (!wanted(c))
           {
-            this->ForEachBoxNode(i,
-              [&](std::int64_t id, const double* x)
-              {
-                double d2;
-                if (this->Within(i, x, d2))
-                {
-                  *out++ = Pair{ id, d2, i };
-                }
-              });
+            continue;
           }
+          double x[3];
+          this->Grid.Node(nodes[c], x);
+          if (c == b || nodes[c] != nodes[c - 1] + 1)
+          {
+            // A new line of nodes: the points near it in Morton order bound its k-th
+            // distance (NeighborSearch::BoundGuess).
+            const vtkIdType at = sorted.Locate(x);
+            const vtkIdType first = std::max<vtkIdType>(0, at - this->K);
+            const vtkIdType last = std::min<vtkIdType>(sorted.Order.size(), at + this->K);
+            this->Search.BoundGuess(x, &sorted.XYZ[3 * first], last - first, neighbors);
+          }
+          this->Search.Find(x, neighbors);
+          visit(c, neighbors.Neighbors);
         }
       });
-    rbfknn::detail::Buffer<std::int64_t>().swap(offsets);
-    vtkSMPTools::Sort(pairs.begin(), pairs.end());
-
-    // Each node's run, cut to K, is its support set; keep those with enough.
-    std::vector<std::int64_t> runs; // start of each kept run
-    const std::int64_t total = static_cast<std::int64_t>(pairs.size());
-    for (std::int64_t p = 0; p < total;)
-    {
-      std::int64_t e = p + 1;
-      while (e < total && pairs[e].Node == pairs[p].Node)
-      {
-        ++e;
-      }
-      if (std::min<std::int64_t>(e - p, this->K) >= this->MinimumSupport && this->Mine(pairs[p].Id))
-      {
-        runs.push_back(p);
-      }
-      p = e;
-    }
-    const vtkIdType kept = static_cast<vtkIdType>(runs.size());
-    Decimation result;
-    result.Support.resize(kept);
-    result.Means.resize(3 * kept);
-    const bool withArrays = this->InPD->GetNumberOfArrays() > 0 && kept > 0;
-    std::unique_ptr<rbfknn::detail::PointDataReduction> reduction;
-    if (withArrays)
-    {
-      reduction.reset(
-        new rbfknn::detail::PointDataReduction(this->InPD, this->OutPD, kept, this->InputIds));
-    }
-    vtkSMPThreadLocal<std::vector<rbfknn::detail::Neighbor>> scratch;
-    rbfknn::detail::ForWithProgress(this->Filter, kept, 0.0, 1.0,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        std::vector<rbfknn::detail::Neighbor>& support = scratch.Local();
-        for (vtkIdType o = b; o < e; ++o)
-        {
-          const std::int64_t start = runs[o];
-          support.clear();
-          for (std::int64_t p = start; p < total && pairs[p].Node == pairs[start].Node &&
-               static_cast<int>(support.size()) < this->K;
-               ++p)
-          {
-            support.push_back(rbfknn::detail::Neighbor{ pairs[p].Dist2, pairs[p].Id, pairs[p].Id });
-          }
-          result.Support[o] = static_cast<int>(support.size());
-          Mean(support, this->Q, &result.Means[3 * o]);
-          if (reduction)
-          {
-            reduction->Reduce(support.data(), static_cast<int>(support.size()), o);
-          }
-        }
-      });
-    if (reduction && !this->Filter->GetAbortOutput())
-    {
-      reduction->Finish();
-    }
-    return result;
   }
+
+  vtkGridDecimatePoints* Filter;
+  const DecimationGrid& Grid;
+  const StagePoints& Points;
+  int K;
+  int MinimumSupport;
+  const rbfknn::detail::SearchCloud Cloud;
+  const NeighborSearch Search;
+  vtkSMPThreadLocal<NeighborScratch> Scratch;
 };
+
+/// The per-axis minimum and maximum of the points (threaded; exact, so the same for
+/// any thread count).
+void Bounds(const Coordinates& xyz, double lo[3], double hi[3])
+{
+  using Box = std::array<double, 6>;
+  const Box empty = { HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  vtkSMPThreadLocal<Box> boxes(empty);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(xyz.size() / 3),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      Box& box = boxes.Local();
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          box[a] = std::min(box[a], xyz[3 * i + a]);
+          box[3 + a] = std::max(box[3 + a], xyz[3 * i + a]);
+        }
+      }
+    });
+  std::copy_n(empty.data(), 3, lo);
+  std::copy_n(empty.data() + 3, 3, hi);
+  for (const Box& box : boxes)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], box[a]);
+      hi[a] = std::max(hi[a], box[3 + a]);
+    }
+  }
+}
+
+/**
+ * Steps 1-3 of Documentation/Algorithm.md, global under MPI: p_min into `origin`, the
+ * spacing and node counts (64-bit, checked) and the radius into `grid`. False, with
+ * an error, when the box's squared extent or the node count overflows.
+ */
+bool DefineGrid(vtkGridDecimatePoints* self, const rbfknn::detail::PointBuffer& cloud,
+  const rbfknn::detail::Distributed& distributed, const std::vector<vtkIdType>& globalIds,
+  DecimationGrid& grid, double origin[3])
+{
+  double lo[3], hi[3], range[3];
+  Bounds(cloud.XYZ, lo, hi);
+  distributed.Min(lo, 3);
+  distributed.Max(hi, 3);
+  for (int a = 0; a < 3; ++a)
+  {
+    origin[a] = lo[a];
+    range[a] = hi[a] - lo[a];
+    // Squared distances across the box must stay finite (range < 1.3e154).
+    if (!std::isfinite(range[a] * range[a] * 3.0))
+    {
+      vtkErrorWithObjectMacro(self,
+        "The bounding box of the points is too large: squared distances across it overflow a "
+        "double.");
+      return false;
+    }
+  }
+  const int* resolution = self->GetGridResolution();
+  if (!grid.Define(range, resolution))
+  {
+    vtkErrorWithObjectMacro(self,
+      "GridResolution " << resolution[0] << " x " << resolution[1] << " x " << resolution[2]
+                        << " has more nodes than a 64-bit integer can count.");
+    return false;
+  }
+  if (self->GetRadius() > 0.0)
+  {
+    grid.SetRadius(self->GetRadius());
+  }
+  else if (self->GetRadiusMode() == vtkGridDecimatePoints::DENSITY_RADIUS)
+  {
+    const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
+    if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
+    {
+      Coordinates q = cloud.XYZ;
+      rbfknn::detail::ToFrame(frame, q);
+      grid.SetRadius(frame.Scale *
+        distributed.EstimateDensityRadius(q, globalIds.data(), self->GetNumberOfNeighbors(),
+          self->GetInitialRadius(), self->GetRadiusStep()));
+    }
+  }
+  else
+  {
+    grid.SetRadius(grid.BinRadius());
+  }
+  return true;
+}
+
+/**
+ * Steps 3-5 on the node stage's working set (the cloud, or under MPI its halo):
+ * the strategy SearchStrategy names; the locator strategy on the candidate nodes
+ * where the binning's point boxes overlap massively. Adds to `examined` the
+ * candidates examined. False, with an error, when the candidate nodes are too many.
+ */
+bool DecimateNodes(vtkGridDecimatePoints* self, const rbfknn::detail::NodeStageSet& set,
+  const DecimationGrid& grid, vtkPointData* outPD, Decimation& result, vtkTypeInt64& examined)
+{
+  const StagePoints points(*set.XYZ, set.Data, set.InputIds, set.Owned);
+  const int k = self->GetNumberOfNeighbors();
+  const int minimumSupport = self->GetMinimumSupport();
+  const std::int64_t boxes = grid.TotalBoxVolume(points.GetXYZ());
+  const bool dense =
+    boxes > std::min(MaximumCandidatePairs, DenseBoxes * static_cast<std::int64_t>(points.Size()));
+  if (self->GetSearchStrategy() == vtkGridDecimatePoints::BINNING && !dense)
+  {
+    BinningStrategy binning(self, grid, points, k, minimumSupport);
+    result = binning.Run(outPD);
+    examined += binning.GetExamined();
+    return true;
+  }
+  Buffer<std::int64_t> nodes;
+  if (!grid.CandidateNodes(points.GetXYZ(), dense, nodes))
+  {
+    vtkErrorWithObjectMacro(self,
+      "The support radius " << grid.GetRadius() << " covers too many grid nodes (over "
+                            << MaximumCandidatePairs
+                            << " candidate nodes): lower Radius or GridResolution.");
+    return false;
+  }
+  LocatorStrategy search(self, grid, points, k, minimumSupport, self->GetLocator());
+  result = search.Run(nodes, outPD);
+  examined += search.GetExamined();
+  return true;
+}
+
+/// Output: the kept nodes in node order (means back in data units), one vertex each,
+/// the reduced point data, SupportCount and the field arrays.
+void AssembleOutput(vtkGridDecimatePoints* self, vtkPointSet* input, const double origin[3],
+  const Decimation& result, vtkPointData* outPD, vtkPolyData* output)
+{
+  const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataType(
+    rbfknn::detail::OutputPointsType(self->GetOutputPointsPrecision(), input->GetPoints()));
+  points->SetNumberOfPoints(kept);
+  vtkDataArray* pointData = points->GetData();
+  vtkNew<vtkIntArray> supportArray;
+  supportArray->SetName("SupportCount");
+  supportArray->SetNumberOfValues(kept);
+  vtkSMPTools::For(0, kept,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType o = b; o < e; ++o)
+      {
+        double x[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          x[a] = origin[a] + result.Means[3 * o + a];
+        }
+        pointData->SetTuple(o, x);
+        supportArray->SetValue(o, result.Support[o]);
+      }
+    });
+  output->SetPoints(points);
+  output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
+  output->GetPointData()->ShallowCopy(outPD);
+  output->GetPointData()->AddArray(supportArray);
+
+  output->GetFieldData()->PassData(input->GetFieldData());
+  const double radius = self->GetComputedRadius();
+  rbfknn::detail::AddFieldArray(output->GetFieldData(), "GridDecimateRadius", &radius, 1);
+  rbfknn::detail::AddFieldArray(
+    output->GetFieldData(), "GridSpacing", self->GetComputedSpacing(), 3);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -619,6 +1031,12 @@ void vtkGridDecimatePoints::SetGridResolution(int u, int v, int w)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkGridDecimatePoints::GetSearchStrategyAsString() const
+{
+  return this->SearchStrategy == LOCATOR ? "Locator" : "Binning";
+}
+
+//------------------------------------------------------------------------------
 int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
@@ -626,197 +1044,50 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
 
   rbfknn::detail::PointBuffer cloud;
   rbfknn::detail::GatherInputPoints(this, input, cloud);
-  const vtkIdType n = cloud.Size();
-  const int k = this->NumberOfNeighbors;
   // Under MPI: this rank's piece of one cloud (every call on `distributed` is
   // collective, so even an empty piece goes through all of them).
   const rbfknn::detail::Distributed distributed(
     this->GetController(), input->GetNumberOfPoints(), this->HaloTraffic);
-  const bool parallel = distributed.Active();
-  const vtkIdType globalN = distributed.Sum(n);
-  std::vector<vtkIdType> ownIds(parallel ? n : 0);
-  for (vtkIdType i = 0; i < static_cast<vtkIdType>(ownIds.size()); ++i)
-  {
-    ownIds[i] = distributed.GlobalId(cloud.InputId(i));
-  }
+  const bool any = distributed.Sum(cloud.Size()) > 0;
+  const std::vector<vtkIdType> globalIds = rbfknn::detail::GlobalIds(distributed, cloud);
 
-  // Steps 1-3: bounds, spacing, node counts (64-bit, checked), radius, all global.
-  rbfknn::detail::Frame local; // p_min, unit scale
-  Grid grid;
-  if (globalN > 0)
+  // Steps 1-3: bounds, spacing, node counts, radius.
+  DecimationGrid grid;
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  if (any && !DefineGrid(this, cloud, distributed, globalIds, grid, origin))
   {
-    double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        lo[a] = std::min(lo[a], cloud.XYZ[3 * i + a]);
-        hi[a] = std::max(hi[a], cloud.XYZ[3 * i + a]);
-      }
-    }
-    distributed.Min(lo, 3);
-    distributed.Max(hi, 3);
-    std::int64_t total = 1;
-    for (int a = 0; a < 3; ++a)
-    {
-      local.Center[a] = lo[a];
-      const double range = hi[a] - lo[a];
-      // Squared distances across the box must stay finite (range < 1.3e154).
-      if (!std::isfinite(range * range * 3.0))
-      {
-        vtkErrorMacro("The bounding box of the points is too large: squared distances across "
-                      "it overflow a double.");
-        return 0;
-      }
-      if (range > 0.0)
-      {
-        grid.Spacing[a] = range / this->GridResolution[a];
-        grid.Count[a] = static_cast<std::int64_t>(this->GridResolution[a]) + 1;
-      }
-      total = total < 0 ? -1 : CheckedProduct(total, grid.Count[a]);
-    }
-    if (total < 0)
-    {
-      vtkErrorMacro("GridResolution " << this->GridResolution[0] << " x " << this->GridResolution[1]
-                                      << " x " << this->GridResolution[2]
-                                      << " has more nodes than a 64-bit integer can count.");
-      return 0;
-    }
-    local.Scale = 1.0;
-    if (this->Radius > 0.0)
-    {
-      grid.Radius = this->Radius;
-    }
-    else if (this->RadiusMode == DENSITY_RADIUS)
-    {
-      const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
-      if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
-      {
-        rbfknn::detail::Coordinates q = cloud.XYZ;
-        rbfknn::detail::ToFrame(frame, q);
-        grid.Radius = frame.Scale *
-          distributed.EstimateDensityRadius(
-            q, ownIds.data(), k, this->InitialRadius, this->RadiusStep);
-      }
-    }
-    else
-    {
-      grid.Radius = std::sqrt(grid.Spacing[0] * grid.Spacing[0] +
-                      grid.Spacing[1] * grid.Spacing[1] + grid.Spacing[2] * grid.Spacing[2]) /
-        3.0;
-    }
-    this->ComputedRadius = grid.Radius;
-    std::copy_n(grid.Spacing, 3, this->ComputedSpacing);
+    return 0;
   }
+  this->ComputedRadius = grid.GetRadius();
+  std::copy_n(grid.GetSpacing(), 3, this->ComputedSpacing);
 
-  // Steps 3-5: the kept nodes in node order, their support counts and means.
+  // Steps 3-5: the kept nodes in node order, their support counts and means, on the
+  // points relative to p_min; under MPI, on the points within 2r of this rank's (a
+  // node whose nearest support point is this rank's lies within r of it, so its whole
+  // support set is in there: the node is this rank's, and no other rank's).
   Decimation result;
   vtkNew<vtkPointData> outPD;
-  rbfknn::detail::Coordinates* stagePoints = &cloud.XYZ;
-  vtkPointData* stageData = input->GetPointData();
-  const vtkIdType* inputIds = cloud.IdMap();
-  // Under MPI: the points within 2r of this rank's, with their point data. A node
-  // whose nearest support point is this rank's lies within r of it, so its whole
-  // support set is in there; the node is this rank's, and no other rank's.
-  rbfknn::detail::Coordinates halo;
-  std::vector<vtkIdType> haloIds;
-  vtkNew<vtkPointData> ownPD, haloPD;
-  std::vector<unsigned char> owned;
-  if (globalN > 0)
+  rbfknn::detail::NodeStageSet set;
+  if (any)
   {
+    const rbfknn::detail::Frame local{ { origin[0], origin[1], origin[2] }, 1.0 };
     rbfknn::detail::ToFrame(local, cloud.XYZ);
+    rbfknn::detail::GatherNodeStageSet(
+      distributed, cloud, globalIds, input->GetPointData(), 2.0 * grid.GetRadius(), set);
   }
-  if (globalN > 0 && parallel)
+  vtkTypeInt64 examined = 0;
+  if (set.XYZ && !set.XYZ->empty() && !DecimateNodes(this, set, grid, outPD, result, examined))
   {
-    vtkNew<vtkIdList> inputList;
-    inputList->SetNumberOfIds(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      inputList->SetId(i, cloud.InputId(i));
-    }
-    ownPD->CopyAllocate(input->GetPointData(), n);
-    ownPD->CopyData(input->GetPointData(), inputList, static_cast<vtkIdType>(0));
-    distributed.GatherHalo(
-      cloud.XYZ, ownIds.data(), 2.0 * grid.Radius, halo, haloIds, ownPD, haloPD);
-    owned.resize(haloIds.size());
-    for (size_t j = 0; j < haloIds.size(); ++j)
-    {
-      owned[j] = std::binary_search(ownIds.begin(), ownIds.end(), haloIds[j]) ? 1 : 0;
-    }
-    stagePoints = &halo;
-    stageData = haloPD;
-    inputIds = nullptr;
+    output->Initialize();
+    return 0;
   }
-  if (!stagePoints->empty())
-  {
-    NodeStage stage{ this, grid, *stagePoints, k, this->MinimumSupport, stageData, outPD, inputIds,
-      owned.empty() ? nullptr : owned.data() };
-    // Binning while the points' boxes are small; else a locator (the default one
-    // when none is set) on the candidate nodes, from the occupied cells where the
-    // boxes overlap massively (a dense cluster on an anisotropic grid).
-    const std::int64_t boxes = stage.TotalBoxVolume();
-    const bool dense = boxes > std::min(MaximumCandidatePairs,
-                                 DenseBoxes * static_cast<std::int64_t>(stagePoints->size() / 3));
-    rbfknn::detail::Buffer<std::int64_t> nodes;
-    if (this->HasDefaultLocator() && !dense)
-    {
-      rbfknn::detail::Buffer<std::int64_t> offsets;
-      stage.CountPairs(offsets);
-      result = stage.ByBinning(offsets);
-    }
-    else if (stage.CandidateNodes(nodes, dense))
-    {
-      result = stage.ByLocator(nodes, this->GetLocator());
-    }
-    else
-    {
-      vtkErrorMacro("The support radius " << grid.Radius << " covers too many grid nodes (over "
-                                          << MaximumCandidatePairs
-                                          << " candidate nodes): lower Radius or GridResolution.");
-      output->Initialize();
-      return 0;
-    }
-    this->AddCandidatesExamined(stage.Examined);
-  }
+  this->AddCandidatesExamined(examined);
   if (this->GetAbortOutput())
   {
     output->Initialize();
     return 1;
   }
-
-  // Output: kept nodes in node order, one vertex each.
-  const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataType(
-    rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()));
-  points->SetNumberOfPoints(kept);
-  vtkDataArray* pointData = points->GetData();
-  vtkNew<vtkIntArray> supportArray;
-  supportArray->SetName("SupportCount");
-  supportArray->SetNumberOfValues(kept);
-  vtkSMPTools::For(0, kept,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType o = b; o < e; ++o)
-      {
-        double x[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          x[a] = local.Center[a] + result.Means[3 * o + a];
-        }
-        pointData->SetTuple(o, x);
-        supportArray->SetValue(o, result.Support[o]);
-      }
-    });
-  output->SetPoints(points);
-  output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
-  output->GetPointData()->ShallowCopy(outPD);
-  output->GetPointData()->AddArray(supportArray);
-
-  output->GetFieldData()->PassData(input->GetFieldData());
-  rbfknn::detail::AddFieldArray(
-    output->GetFieldData(), "GridDecimateRadius", &this->ComputedRadius, 1);
-  rbfknn::detail::AddFieldArray(output->GetFieldData(), "GridSpacing", this->ComputedSpacing, 3);
+  AssembleOutput(this, input, origin, result, outPD, output);
   return 1;
 }
 
@@ -834,6 +1105,7 @@ void vtkGridDecimatePoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InitialRadius: " << this->InitialRadius << "\n";
   os << indent << "RadiusStep: " << this->RadiusStep << "\n";
   os << indent << "MinimumSupport: " << this->MinimumSupport << "\n";
+  os << indent << "SearchStrategy: " << this->GetSearchStrategyAsString() << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
   os << indent << "ComputedSpacing: " << this->ComputedSpacing[0] << " " << this->ComputedSpacing[1]
      << " " << this->ComputedSpacing[2] << "\n";

@@ -168,6 +168,32 @@ public:
   vtkGetMacro(MinimumSupport, int);
   ///@}
 
+  /// How the support sets of the nodes are found.
+  enum SearchStrategies
+  {
+    BINNING = 0, ///< bin every point to the nodes within r of it; no search structure
+    LOCATOR = 1  ///< query NNSearch at each candidate node through the locator
+  };
+
+  ///@{
+  /**
+   * How each node's support set L is found; both strategies give the same output, bit
+   * for bit (Documentation/Algorithm.md, the decimation). BINNING (the default) needs
+   * no search structure: every point is binned to the nodes within r of it with its
+   * exact distance, and each node keeps its k nearest; it ignores the locator except
+   * where the points' boxes overlap massively (a dense cluster, a large Radius), where
+   * the occupied cells give the candidate nodes and they query the locator instead.
+   * LOCATOR: every candidate node queries NNSearch through a locator of the class of
+   * GetLocator() (a vtkKdTreePointLocator by default, or when the locator is null),
+   * built by the filter; the locator set is never reconfigured.
+   */
+  vtkSetClampMacro(SearchStrategy, int, BINNING, LOCATOR);
+  vtkGetMacro(SearchStrategy, int);
+  void SetSearchStrategyToBinning() { this->SetSearchStrategy(BINNING); }
+  void SetSearchStrategyToLocator() { this->SetSearchStrategy(LOCATOR); }
+  const char* GetSearchStrategyAsString() const;
+  ///@}
+
   /// The support radius of the last execution in data units (0 before any).
   double GetComputedRadius() const { return this->ComputedRadius; }
 
@@ -193,6 +219,7 @@ private:
   double InitialRadius = 1e-6;
   double RadiusStep = 0.1;
   int MinimumSupport = 1;
+  int SearchStrategy = BINNING;
 
   double ComputedRadius = 0.0;
   double ComputedSpacing[3] = { 0.0, 0.0, 0.0 };

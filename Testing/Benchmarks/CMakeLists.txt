@@ -1,13 +1,27 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The speed benchmark: built with the project, never run by the test suite. Run it
-# with the `benchmark` target (cmake --build build --target benchmark), or directly:
+# The benchmarks are never built by a plain `cmake --build` nor run by the test suite
+# (EXCLUDE_FROM_ALL) unless RBFKNN_BUILD_BENCHMARKS is ON; their targets build them:
+#   cmake --build build --target benchmark   (speed, RBFKNNBenchmark)
+#   cmake --build build --target quality     (accuracy, RBFKNNQuality)
+# or build and run one directly:
+#   cmake --build build --target RBFKNNBenchmark
 #   build/bin/RBFKNNBenchmark [--sizes 40000,400000] [--repeats 5] [file.ply ...]
-add_executable(RBFKNNBenchmark RBFKNNBenchmark.cxx)
+# The PLY files the targets add come from RBFKNN_BENCHMARK_FILES (none by default).
+option(RBFKNN_BUILD_BENCHMARKS "Build the benchmarks with the project (else only their targets)" OFF)
+mark_as_advanced(RBFKNN_BUILD_BENCHMARKS)
+set(exclude EXCLUDE_FROM_ALL)
+if (RBFKNN_BUILD_BENCHMARKS)
+  set(exclude "")
+endif ()
+set(RBFKNN_BENCHMARK_FILES "" CACHE STRING "PLY files the benchmark and quality targets add")
+
+add_executable(RBFKNNBenchmark ${exclude} RBFKNNBenchmark.cxx)
 target_link_libraries(RBFKNNBenchmark PRIVATE
   RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersPoints VTK::IOPLY)
-# nanoflann (Debian's header-only libnanoflann-dev) times the k-NN floor; optional,
-# and for the benchmark only.
+
+# The peers, each optional and for the benchmark only; a missing one is reported as
+# skipped. nanoflann (Debian's header-only libnanoflann-dev) times the k-NN floor.
 find_path(RBFKNN_NANOFLANN_INCLUDE_DIR nanoflann.hpp)
 if (RBFKNN_NANOFLANN_INCLUDE_DIR)
   target_include_directories(RBFKNNBenchmark PRIVATE "${RBFKNN_NANOFLANN_INCLUDE_DIR}")
@@ -15,23 +29,43 @@ if (RBFKNN_NANOFLANN_INCLUDE_DIR)
 else ()
   target_compile_definitions(RBFKNNBenchmark PRIVATE RBFKNN_HAVE_NANOFLANN=0)
 endif ()
-# The paper's Table 1 data, when the shared scans sit beside the repository.
-set(bunny "${PROJECT_SOURCE_DIR}/../shared/data/bun_zipper.ply")
-if (EXISTS "${bunny}")
-  set(default_files "${bunny}")
+# CGAL's grid_simplify_point_set (header-only libcgal-dev).
+find_path(RBFKNN_CGAL_INCLUDE_DIR CGAL/grid_simplify_point_set.h)
+if (RBFKNN_CGAL_INCLUDE_DIR)
+  target_include_directories(RBFKNNBenchmark SYSTEM PRIVATE "${RBFKNN_CGAL_INCLUDE_DIR}")
+  target_compile_definitions(RBFKNNBenchmark PRIVATE RBFKNN_HAVE_CGAL=1)
 else ()
-  set(default_files "")
+  target_compile_definitions(RBFKNNBenchmark PRIVATE RBFKNN_HAVE_CGAL=0)
 endif ()
-set(RBFKNN_BENCHMARK_FILES "${default_files}" CACHE STRING "PLY files the benchmark target adds")
+# PCL's VoxelGrid: the runtime libraries (libpcl-filters1.13) and PCL's headers. On
+# Debian libpcl-dev conflicts with python3-paraview; unpack its headers anywhere
+# (apt-get download libpcl-dev && dpkg -x libpcl-dev_*.deb <dir>) and point
+# RBFKNN_PCL_INCLUDE_DIR at <dir>/usr/include/pcl-1.13. PCL's headers need Eigen.
+find_path(RBFKNN_PCL_INCLUDE_DIR pcl/filters/voxel_grid.h PATH_SUFFIXES pcl-1.13 pcl-1.14)
+find_path(RBFKNN_EIGEN_INCLUDE_DIR Eigen/Core PATH_SUFFIXES eigen3)
+find_library(RBFKNN_PCL_FILTERS_LIBRARY NAMES pcl_filters libpcl_filters.so.1.13 libpcl_filters.so.1.14)
+find_library(RBFKNN_PCL_COMMON_LIBRARY NAMES pcl_common libpcl_common.so.1.13 libpcl_common.so.1.14)
+if (RBFKNN_PCL_INCLUDE_DIR AND RBFKNN_EIGEN_INCLUDE_DIR AND RBFKNN_PCL_FILTERS_LIBRARY AND
+    RBFKNN_PCL_COMMON_LIBRARY)
+  target_include_directories(RBFKNNBenchmark SYSTEM PRIVATE
+    "${RBFKNN_PCL_INCLUDE_DIR}" "${RBFKNN_EIGEN_INCLUDE_DIR}")
+  target_link_libraries(RBFKNNBenchmark PRIVATE
+    "${RBFKNN_PCL_FILTERS_LIBRARY}" "${RBFKNN_PCL_COMMON_LIBRARY}")
+  target_compile_definitions(RBFKNNBenchmark PRIVATE RBFKNN_HAVE_PCL=1)
+  message(STATUS "RBFKNN benchmark: PCL VoxelGrid from ${RBFKNN_PCL_FILTERS_LIBRARY}")
+else ()
+  target_compile_definitions(RBFKNNBenchmark PRIVATE RBFKNN_HAVE_PCL=0)
+  message(STATUS "RBFKNN benchmark: PCL not found (set RBFKNN_PCL_INCLUDE_DIR), reported as skipped")
+endif ()
 add_custom_target(benchmark
   COMMAND RBFKNNBenchmark ${RBFKNN_BENCHMARK_FILES}
   USES_TERMINAL
   COMMENT "RBFKNN benchmark")
 
 # The quality benchmark: accuracy and coverage of each mode on noisy samples of known
-# surfaces (generated ones, and bun_zipper.ply when present). Run it with the
-# `quality` target, or directly: build/bin/RBFKNNQuality [--points 40000] [mesh.ply ...]
-add_executable(RBFKNNQuality RBFKNNQuality.cxx)
+# surfaces (generated ones, and the PLY files given). Run it with the `quality`
+# target, or directly: build/bin/RBFKNNQuality [--points 40000] [mesh.ply ...]
+add_executable(RBFKNNQuality ${exclude} RBFKNNQuality.cxx)
 target_link_libraries(RBFKNNQuality PRIVATE
   RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersCore VTK::FiltersModeling VTK::FiltersPoints VTK::FiltersSources VTK::IOPLY)

@@ -50,6 +50,16 @@
 #if RBFKNN_HAVE_NANOFLANN
 #include <nanoflann.hpp>
 #endif
+#if RBFKNN_HAVE_PCL
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#endif
+#if RBFKNN_HAVE_CGAL
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/grid_simplify_point_set.h>
+#include <CGAL/version_macros.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -98,14 +108,20 @@ struct Timing
   vtkIdType Output = 0;
 };
 
-/// Median time of up to `repeats` runs of `work` (one run when it takes over 10 s).
-Timing Measure(int repeats, const std::function<vtkIdType()>& work)
+/// Median time of up to `repeats` runs of `work` (one run when it takes over 10 s);
+/// `prepare`, when given, runs untimed before each run (a peer that edits its input).
+Timing Measure(int repeats, const std::function<vtkIdType()>& work,
+  const std::function<void()>& prepare = nullptr)
 {
   Timing timing;
   std::vector<double> times;
   const double before = ResidentMiB();
   for (int r = 0; r < repeats; ++r)
   {
+    if (prepare)
+    {
+      prepare();
+    }
     const auto start = Clock::now();
     timing.Output = work();
     times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
@@ -206,6 +222,80 @@ vtkIdType NanoflannPass(vtkPolyData* cloud, int k)
       found += local;
     });
   return found.load();
+}
+#endif
+
+/// The per-axis extent of a cloud's points: lo[3], range[3].
+void Extent(vtkPolyData* cloud, double lo[3], double range[3])
+{
+  double b[6];
+  cloud->GetPoints()->GetBounds(b);
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = b[2 * a];
+    range[a] = b[2 * a + 1] - b[2 * a];
+  }
+}
+
+#if RBFKNN_HAVE_PCL
+/// PCL's VoxelGrid (the centroid of each occupied voxel) with d voxels along each axis
+/// of the bounding box, as our grid has d intervals an axis. Input conversion untimed.
+Timing PclVoxelGrid(vtkPolyData* cloud, int d, int repeats)
+{
+  auto input = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  const vtkIdType n = cloud->GetNumberOfPoints();
+  input->resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    (*input)[i] =
+      pcl::PointXYZ(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+  }
+  double lo[3], range[3];
+  Extent(cloud, lo, range);
+  pcl::PointCloud<pcl::PointXYZ> output;
+  return Measure(repeats,
+    [&]()
+    {
+      pcl::VoxelGrid<pcl::PointXYZ> grid;
+      grid.setInputCloud(input);
+      grid.setLeafSize(static_cast<float>(std::max(range[0], 1e-30) / d),
+        static_cast<float>(std::max(range[1], 1e-30) / d),
+        static_cast<float>(std::max(range[2], 1e-30) / d));
+      grid.filter(output);
+      return static_cast<vtkIdType>(output.size());
+    });
+}
+#endif
+
+#if RBFKNN_HAVE_CGAL
+/// CGAL's grid_simplify_point_set (one point per occupied cube) with cubes of the
+/// largest of our grid spacings. It removes points from its input: each run gets a
+/// fresh copy, untimed.
+Timing CgalGridSimplify(vtkPolyData* cloud, int d, int repeats)
+{
+  using Point = CGAL::Simple_cartesian<double>::Point_3;
+  const vtkIdType n = cloud->GetNumberOfPoints();
+  std::vector<Point> input, work;
+  input.reserve(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    input.emplace_back(p[0], p[1], p[2]);
+  }
+  double lo[3], range[3];
+  Extent(cloud, lo, range);
+  const double epsilon = std::max({ range[0], range[1], range[2], 1e-30 }) / d;
+  return Measure(
+    repeats,
+    [&]()
+    {
+      work.erase(CGAL::grid_simplify_point_set(work, epsilon), work.end());
+      return static_cast<vtkIdType>(work.size());
+    },
+    [&]() { work = input; });
 }
 #endif
 
@@ -432,6 +522,18 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
     timing = Measure(repeats, [&]() { return NanoflannPass(cloud, 25); });
   }
 #endif
+#if RBFKNN_HAVE_PCL
+  else if (work == "pcl-voxel")
+  {
+    timing = PclVoxelGrid(cloud, d, repeats);
+  }
+#endif
+#if RBFKNN_HAVE_CGAL
+  else if (work == "cgal-grid")
+  {
+    timing = CgalGridSimplify(cloud, d, repeats);
+  }
+#endif
   else
   {
     std::fprintf(stderr, "unknown work %s\n", work.c_str());
@@ -519,6 +621,136 @@ std::string Memory(const Timing& t)
   char text[32];
   std::snprintf(text, sizeof(text), "%.0f MiB", t.PeakMiB);
   return text;
+}
+
+/// "12.3 ms, 30.8 ns/pt" (or "skipped").
+std::string TimeCell(const Timing& t, vtkIdType n)
+{
+  if (t.Seconds < 0)
+  {
+    return "skipped";
+  }
+  char text[64];
+  std::snprintf(text, sizeof(text), "%s, %.1f ns/pt", Seconds(t.Seconds).c_str(),
+    n > 0 ? t.Seconds * 1e9 / static_cast<double>(n) : 0.0);
+  return text;
+}
+
+/// "34 MiB, 8.9 B/pt" (or "-").
+std::string MemoryCell(const Timing& t, vtkIdType n)
+{
+  if (t.Seconds < 0)
+  {
+    return "-";
+  }
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.0f MiB, %.1f B/pt", t.PeakMiB,
+    n > 0 ? t.PeakMiB * 1048576.0 / static_cast<double>(n) : 0.0);
+  return text;
+}
+
+using CloudList = std::vector<std::pair<std::string, std::string>>; // name, spec
+
+/// The smoothing table: ours on 1 and `threads` threads against vtkPointSmoothingFilter
+/// (on `threads`) and the bare k-NN pass (on 1 and on `threads`).
+void PrintSmoothing(const std::string& self, const CloudList& clouds, int repeats, int threads,
+  bool full, bool oursOnly)
+{
+  std::printf("| cloud | points | work | RBFKNN, 1 thread | RBFKNN, %d threads | speed-up | "
+              "k-NN floor, 1 thread | k-NN floor, %d threads | RBFKNN / floor (1; %d threads) | "
+              "vtkPointSmoothingFilter, %d threads | RBFKNN peak memory | input |\n",
+    threads, threads, threads, threads);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& cloud : clouds)
+  {
+    vtkIdType n = 0;
+    const Timing ours1 = Spawn(self, "smooth", cloud.second, 1, repeats, 0, &n);
+    const Timing oursN = Spawn(self, "smooth", cloud.second, threads, repeats, 0);
+    Timing theirs, floor1, floorN;
+    if (!oursOnly && (full || n <= 500000))
+    {
+      theirs = Spawn(self, "vtk-smooth", cloud.second, threads, repeats, 0);
+    }
+    if (!oursOnly)
+    {
+      floor1 = Spawn(self, "floor", cloud.second, 1, repeats, 0);
+      floorN = Spawn(self, "floor", cloud.second, threads, repeats, 0);
+    }
+    std::printf("| %s | %lld | smooth k=25, 1 it. | %s | %s | %s | %s | %s | %s; %s | %s | %s | "
+                "%.0f MiB |\n",
+      cloud.first.c_str(), static_cast<long long>(n), TimeCell(ours1, n).c_str(),
+      TimeCell(oursN, n).c_str(), Ratio(ours1.Seconds, oursN.Seconds).c_str(),
+      TimeCell(floor1, n).c_str(), TimeCell(floorN, n).c_str(),
+      Ratio(ours1.Seconds, floor1.Seconds).c_str(), Ratio(oursN.Seconds, floorN.Seconds).c_str(),
+      TimeCell(theirs, n).c_str(), MemoryCell(oursN, n).c_str(), 3.0 * 8.0 * n / 1048576.0);
+    std::fflush(stdout);
+  }
+  std::printf("\nk-NN floor: nanoflann, k = 25 for every point, queries in the tree's leaf order, "
+              "index build included. vtkPointSmoothingFilter: NeighborhoodSize 25, 1 iteration; "
+              "skipped beyond 500,000 points unless --full.\n\n");
+}
+
+/// The faster of two timings (a skipped one, Seconds < 0, loses).
+double Fastest(const Timing& a, const Timing& b)
+{
+  if (a.Seconds < 0 || b.Seconds < 0)
+  {
+    return std::max(a.Seconds, b.Seconds);
+  }
+  return std::min(a.Seconds, b.Seconds);
+}
+
+/// The decimation table: ours on 1 and `threads` threads against PCL's VoxelGrid and
+/// CGAL's grid_simplify_point_set (1 thread each) and vtkVoxelGrid (on `threads`).
+void PrintDecimation(const std::string& self, const CloudList& clouds, int repeats, int threads,
+  bool full, bool oursOnly)
+{
+  std::printf("| cloud | points | grid | RBFKNN out | RBFKNN, 1 thread | RBFKNN, %d threads | "
+              "speed-up | PCL VoxelGrid, 1 thread (out) | CGAL grid_simplify, 1 thread (out) | "
+              "RBFKNN 1 thread / fastest peer | RBFKNN %d threads / fastest peer | "
+              "RBFKNN peak memory (%d threads) | PCL peak memory | CGAL peak memory | "
+              "vtkVoxelGrid, %d threads |\n",
+    threads, threads, threads, threads);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& cloud : clouds)
+  {
+    for (int d : { 50, 400, 1000 })
+    {
+      vtkIdType n = 0;
+      const Timing dec1 = Spawn(self, "decimate", cloud.second, 1, repeats, d, &n);
+      const Timing decN = Spawn(self, "decimate", cloud.second, threads, repeats, d);
+      Timing pcl, cgal, voxel;
+      if (!oursOnly)
+      {
+        pcl = Spawn(self, "pcl-voxel", cloud.second, 1, repeats, d);
+        cgal = Spawn(self, "cgal-grid", cloud.second, 1, repeats, d);
+        if (full || static_cast<double>(d) * d * d <= 1e8)
+        {
+          voxel = Spawn(self, "vtk-voxel", cloud.second, threads, repeats, d);
+        }
+      }
+      const double peer = Fastest(pcl, cgal);
+      std::printf(
+        "| %s | %lld | %d^3 | %lld | %s | %s | %s | %s (%lld) | %s (%lld) | %s | %s | %s | "
+        "%s | %s | %s |\n",
+        cloud.first.c_str(), static_cast<long long>(n), d, static_cast<long long>(decN.Output),
+        TimeCell(dec1, n).c_str(), TimeCell(decN, n).c_str(),
+        Ratio(dec1.Seconds, decN.Seconds).c_str(), TimeCell(pcl, n).c_str(),
+        static_cast<long long>(pcl.Output), TimeCell(cgal, n).c_str(),
+        static_cast<long long>(cgal.Output), Ratio(dec1.Seconds, peer).c_str(),
+        Ratio(decN.Seconds, peer).c_str(), MemoryCell(decN, n).c_str(), MemoryCell(pcl, n).c_str(),
+        MemoryCell(cgal, n).c_str(), TimeCell(voxel, n).c_str());
+      std::fflush(stdout);
+    }
+  }
+  std::printf(
+    "\nNot the same operation, compared as closely as the peers allow: RBFKNN gives, per grid "
+    "node, the mean of the up to k = 25 points nearest to the node within r = |h| / 3 "
+    "((d + 1)^3 nodes, h = box / d); PCL VoxelGrid the centroid of all the points of each "
+    "occupied voxel (d^3 voxels of size box / d, input converted to float untimed); CGAL "
+    "grid_simplify_point_set keeps one input point per occupied cube of side max(box) / d "
+    "(input copied untimed before each run); vtkVoxelGrid (manual divisions d, skipped beyond "
+    "1e8 bins unless --full) the mean per bin. A ratio is ours over the faster peer.\n");
 }
 
 /**
@@ -716,76 +948,32 @@ int main(int argc, char* argv[])
       }
     }
   }
-  std::printf("RBFKNN benchmark on %s, %d thread(s) (vtkSMPTools STDThread) unless noted, VTK %s; "
-              "median of %d runs (1 when a run takes over 10 s); each case in its own process, "
-              "peak memory = its resident-set growth over the loaded cloud%s\n\n",
-    cpu.c_str(), threads, vtkVersion::GetVTKVersion(), repeats,
-#if RBFKNN_HAVE_NANOFLANN
-    ""
+  std::printf("RBFKNN benchmark on %s, vtkSMPTools STDThread, VTK %s; median of %d runs (1 when "
+              "a run takes over 10 s); each case in its own process; time per point in ns/pt; "
+              "peak memory = the resident-set growth over the loaded cloud, per point in B/pt; "
+              "every peer on 1 thread, RBFKNN on 1 and %d threads\n",
+    cpu.c_str(), vtkVersion::GetVTKVersion(), repeats, threads);
+  std::printf("Peers (\"skipped\" when not built in or not run, never estimated): k-NN floor %s, "
+              "PCL VoxelGrid %s, CGAL grid_simplify_point_set %s\n\n",
+    RBFKNN_HAVE_NANOFLANN ? "nanoflann" : "not found",
+#if RBFKNN_HAVE_PCL
+    "PCL " PCL_VERSION_PRETTY,
 #else
-    "; nanoflann not found: no k-NN floor"
+    "not found",
+#endif
+#if RBFKNN_HAVE_CGAL
+    "CGAL " CGAL_STR(CGAL_VERSION)
+#else
+    "not found"
 #endif
   );
-  std::printf("| cloud | points | work | RBFKNN, 1 thread | RBFKNN, %d threads | speed-up | "
-              "RBFKNN points/s | VTK filter, %d threads | VTK / RBFKNN | k-NN floor | "
-              "RBFKNN / floor | RBFKNN peak memory | VTK peak memory |\n",
-    threads, threads);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-
-  for (const auto& cloud : clouds)
+  if (only.empty() || only == "smooth")
   {
-    if (only.empty() || only == "smooth")
-    {
-      vtkIdType n = 0;
-      const Timing ours1 = Spawn(self, "smooth", cloud.second, 1, repeats, 0, &n);
-      const Timing oursN = Spawn(self, "smooth", cloud.second, threads, repeats, 0);
-      Timing theirs, floor;
-      if (!oursOnly && (full || n <= 500000))
-      {
-        theirs = Spawn(self, "vtk-smooth", cloud.second, threads, repeats, 0);
-      }
-#if RBFKNN_HAVE_NANOFLANN
-      if (!oursOnly)
-      {
-        floor = Spawn(self, "floor", cloud.second, threads, repeats, 0);
-      }
-#endif
-      std::printf("| %s | %lld | smooth k=25, 1 it. | %s | %s | %s | %s | %s | %s | %s | %s | %s "
-                  "(input %.0f MiB) | %s |\n",
-        cloud.first.c_str(), static_cast<long long>(n), Seconds(ours1.Seconds).c_str(),
-        Seconds(oursN.Seconds).c_str(), Ratio(ours1.Seconds, oursN.Seconds).c_str(),
-        Rate(n, oursN.Seconds).c_str(), Seconds(theirs.Seconds).c_str(),
-        Ratio(theirs.Seconds, oursN.Seconds).c_str(), Seconds(floor.Seconds).c_str(),
-        Ratio(oursN.Seconds, floor.Seconds).c_str(), Memory(oursN).c_str(),
-        3.0 * 8.0 * n / 1048576.0, Memory(theirs).c_str());
-      std::fflush(stdout);
-    }
-    if (only.empty() || only == "decimate")
-    {
-      for (int d : { 50, 400, 1000 })
-      {
-        vtkIdType n = 0;
-        const Timing dec1 = Spawn(self, "decimate", cloud.second, 1, repeats, d, &n);
-        const Timing decN = Spawn(self, "decimate", cloud.second, threads, repeats, d);
-        Timing voxel;
-        if (!oursOnly && (full || static_cast<double>(d) * d * d <= 1e8))
-        {
-          voxel = Spawn(self, "vtk-voxel", cloud.second, threads, repeats, d);
-        }
-        std::printf("| %s | %lld | decimate %d^3 (%lld out) | %s | %s | %s | %s | %s | %s | - | "
-                    "- | %s | %s |\n",
-          cloud.first.c_str(), static_cast<long long>(n), d, static_cast<long long>(decN.Output),
-          Seconds(dec1.Seconds).c_str(), Seconds(decN.Seconds).c_str(),
-          Ratio(dec1.Seconds, decN.Seconds).c_str(), Rate(n, decN.Seconds).c_str(),
-          Seconds(voxel.Seconds).c_str(), Ratio(voxel.Seconds, decN.Seconds).c_str(),
-          Memory(decN).c_str(), Memory(voxel).c_str());
-        std::fflush(stdout);
-      }
-    }
+    PrintSmoothing(self, clouds, repeats, threads, full, oursOnly);
   }
-  std::printf("\nVTK filter: vtkPointSmoothingFilter (NeighborhoodSize 25, 1 iteration) for "
-              "smoothing, vtkVoxelGrid (manual divisions) for decimation. \"skipped\": "
-              "vtkPointSmoothingFilter beyond 500,000 points and vtkVoxelGrid beyond 1e8 bins, "
-              "unless --full.\n");
+  if (only.empty() || only == "decimate")
+  {
+    PrintDecimation(self, clouds, repeats, threads, full, oursOnly);
+  }
   return EXIT_SUCCESS;
 }
