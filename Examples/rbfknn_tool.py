@@ -349,6 +349,9 @@ def build_parser():
     d.add_argument("--radius-mode", choices=("grid", "density"), default="grid",
                    help="RadiusMode: grid |h|/3 or the density radius (grid)")
     d.add_argument("--minimum-support", type=int, default=1, help="MinimumSupport (1)")
+    d.add_argument("--search-strategy", choices=("binning", "locator"), default="binning",
+                   help="SearchStrategy: bin the points to the nodes, or query a k-d tree at "
+                        "each node; the same output either way (binning)")
     return parser
 
 
@@ -436,6 +439,7 @@ def main(argv=None):
         f.SetInitialRadius(args.initial_radius)
         f.SetRadiusStep(args.radius_step)
         f.SetMinimumSupport(args.minimum_support)
+        f.SetSearchStrategy(1 if args.search_strategy == "locator" else 0)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
         data, seconds = run(f, data, "decimating", args, (), rank0)
         grid = " x ".join(str(v) for v in f.GetGridResolution())

@@ -9,7 +9,9 @@
 #include "rbfknnSMPScope.h"
 
 #include "vtkAbstractPointLocator.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -28,6 +30,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkGridDecimatePoints);
@@ -48,6 +51,12 @@ constexpr std::int64_t MaximumCandidatePairs = std::int64_t(1) << 27;
 /// strategy's point-node pairs redundant (a dense cluster seen by the same nodes over
 /// and over): the candidate nodes then come from the occupied grid cells instead.
 constexpr std::int64_t DenseBoxes = 32;
+
+/// The binning strategy counts its pairs in 32 bits.
+constexpr std::int64_t MaximumBinnedPairs = std::numeric_limits<std::uint32_t>::max();
+
+/// TotalBoxVolume() counts up to this, above both limits.
+constexpr std::int64_t BoxVolumeCap = std::int64_t(1) << 40;
 
 /// a * b, or -1 when it overflows int64 (a, b > 0).
 std::int64_t CheckedProduct(std::int64_t a, std::int64_t b)
@@ -127,17 +136,33 @@ public:
     hi = static_cast<std::int64_t>(std::min(last, static_cast<double>(this->Count[axis] - 1)));
   }
 
-  /// The number of nodes in the box of point p (per axis, the nodes within r).
-  std::int64_t BoxVolume(const double* p) const
+  /// The box of point p: per axis, the node indices {lo_x, hi_x, lo_y, ...} within r.
+  void Box(const double* p, std::int64_t box[6]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Range(a, p[a], box[2 * a], box[2 * a + 1]);
+    }
+  }
+
+  /// The number of nodes in a box, at most MaximumCandidatePairs + 1.
+  static std::int64_t Volume(const std::int64_t box[6])
   {
     std::int64_t volume = 1;
     for (int a = 0; a < 3; ++a)
     {
-      std::int64_t lo, hi;
-      this->Range(a, p[a], lo, hi);
+      const std::int64_t lo = box[2 * a], hi = box[2 * a + 1];
       volume = hi < lo ? 0 : std::min(volume * (hi - lo + 1), MaximumCandidatePairs + 1);
     }
     return volume;
+  }
+
+  /// The number of nodes in the box of point p.
+  std::int64_t BoxVolume(const double* p) const
+  {
+    std::int64_t box[6];
+    this->Box(p, box);
+    return Volume(box);
   }
 
   /// Call visit(node id, node position) for each node in the box of point p.
@@ -145,10 +170,14 @@ public:
   void ForEachBoxNode(const double* p, Visit&& visit) const
   {
     std::int64_t box[6];
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Range(a, p[a], box[2 * a], box[2 * a + 1]);
-    }
+    this->Box(p, box);
+    this->ForEachNode(box, visit);
+  }
+
+  /// Call visit(node id, node position) for each node of `box`.
+  template <typename Visit>
+  void ForEachNode(const std::int64_t box[6], Visit&& visit) const
+  {
     for (std::int64_t l = box[4]; l <= box[5]; ++l)
     {
       for (std::int64_t j = box[2]; j <= box[3]; ++j)
@@ -176,7 +205,7 @@ public:
   }
 
   /// The nodes in all the boxes of the points `q`, counted with repetition, at most
-  /// MaximumCandidatePairs + 1.
+  /// BoxVolumeCap.
   std::int64_t TotalBoxVolume(const Coordinates& q) const
   {
     const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
@@ -187,11 +216,11 @@ public:
         std::int64_t local = 0;
         for (vtkIdType i = b; i < e; ++i)
         {
-          local = std::min(local + this->BoxVolume(&q[3 * i]), MaximumCandidatePairs + 1);
+          local = std::min(local + this->BoxVolume(&q[3 * i]), BoxVolumeCap);
         }
         boxes += local;
       });
-    return std::min(boxes.load(), MaximumCandidatePairs + 1);
+    return std::min(boxes.load(), BoxVolumeCap);
   }
 
   /**
@@ -447,26 +476,51 @@ public:
   }
 
   /// Steps 3-5 of Documentation/Algorithm.md; the reduced point data go to `outPD`.
-  Decimation Run(vtkPointData* outPD)
+  /// False, having done nothing else, when the points do not fit the strategy: their
+  /// boxes hold more than DenseBoxes nodes a point in all (a dense cluster: the pairs
+  /// are redundant) or more than 32-bit counts, or ids or node offsets need more bits.
+  bool Run(vtkPointData* outPD, Decimation& result)
   {
+    const vtkIdType n = this->Points.Size();
+    if (n > MaximumBinnedPairs || BucketShift(this->Grid, n) > 32)
+    {
+      return false;
+    }
     this->ChooseBuckets();
-    this->CountPairs();
+    if (!this->CountPairs(std::min<std::int64_t>(DenseBoxes * n, MaximumBinnedPairs)))
+    {
+      return false;
+    }
     this->WritePairs();
     this->SelectSupports();
-    return this->WriteNodes(outPD);
+    result = this->WriteNodes(outPD);
+    return true;
   }
 
   /// The point-node pairs tested (GetNumberOfCandidatesExamined()).
   vtkTypeInt64 GetExamined() const { return this->Examined; }
 
 private:
-  /// One point within r of one node.
+  /// One point within r of one node: the node as its offset in its bucket.
   struct Pair
   {
-    std::int64_t Node;
     double Dist2;
-    vtkIdType Id;
+    std::uint32_t Id;
+    std::uint32_t Node;
   };
+  /// Shift such that the buckets of 2^Shift node ids are about n / 4.
+  static int BucketShift(const DecimationGrid& grid, vtkIdType n)
+  {
+    const std::int64_t target = std::max<std::int64_t>(1, n / 4);
+    const std::int64_t last = grid.GetNumberOfNodes() - 1;
+    int shift = 0;
+    while ((last >> shift) + 1 > target)
+    {
+      ++shift;
+    }
+    return shift;
+  }
+
   static bool Nearer(const Pair& a, const Pair& b)
   {
     return a.Dist2 < b.Dist2 || (a.Dist2 == b.Dist2 && a.Id < b.Id);
@@ -477,13 +531,9 @@ private:
   void ChooseBuckets()
   {
     const vtkIdType n = this->Points.Size();
-    const std::int64_t target = std::max<std::int64_t>(1, n / 4);
-    const std::int64_t last = this->Grid.GetNumberOfNodes() - 1;
-    while ((last >> this->Shift) + 1 > target)
-    {
-      ++this->Shift;
-    }
-    this->NumberOfBuckets = (last >> this->Shift) + 1;
+    this->Shift = BucketShift(this->Grid, n);
+    this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
+    this->Mask = (std::int64_t(1) << this->Shift) - 1;
     const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 32768));
   }
@@ -496,13 +546,16 @@ private:
     last = n * (c + 1) / this->Chunks;
   }
 
-  /// Counts[c * NumberOfBuckets + b]: the pairs of chunk c in bucket b; then their
-  /// offsets, bucket after bucket, chunk after chunk within a bucket.
-  void CountPairs()
+  /**
+   * Counts[c * NumberOfBuckets + b]: the pairs of chunk c in bucket b; then their
+   * offsets, bucket after bucket, chunk after chunk within a bucket. False as soon as
+   * the box nodes (the pairs tested) exceed `limit`.
+   */
+  bool CountPairs(std::int64_t limit)
   {
     const std::int64_t nb = this->NumberOfBuckets;
     this->Counts.resize(this->Chunks * nb);
-    std::atomic<vtkTypeInt64> tested{ 0 };
+    std::atomic<std::int64_t> tested{ 0 };
     vtkSMPTools::For(0, this->Chunks, 1,
       [&](vtkIdType c0, vtkIdType c1)
       {
@@ -512,21 +565,30 @@ private:
           std::fill_n(row, nb, 0u);
           vtkIdType first, last;
           this->ChunkRange(c, first, last);
-          vtkTypeInt64 local = 0;
-          for (vtkIdType i = first; i < last; ++i)
+          std::int64_t local = 0;
+          for (vtkIdType i = first; i < last && local <= limit; ++i)
           {
             const double* p = this->Points.Point(i);
-            this->Grid.ForEachBoxNode(p,
-              [&](std::int64_t id, const double* x)
-              {
-                double d2;
-                row[id >> this->Shift] += this->Grid.Within(p, x, d2) ? 1 : 0;
-                ++local;
-              });
+            std::int64_t box[6];
+            this->Grid.Box(p, box);
+            local += DecimationGrid::Volume(box);
+            if (local <= limit)
+            {
+              this->Grid.ForEachNode(box,
+                [&](std::int64_t id, const double* x)
+                {
+                  double d2;
+                  row[id >> this->Shift] += this->Grid.Within(p, x, d2) ? 1 : 0;
+                });
+            }
           }
           tested += local;
         }
       });
+    if (tested.load() > limit)
+    {
+      return false;
+    }
     this->Examined += tested.load();
     this->BucketStart.resize(nb + 1);
     std::uint32_t running = 0;
@@ -541,6 +603,7 @@ private:
       }
     }
     this->BucketStart[nb] = running;
+    return true;
   }
 
   /// Each pair at its chunk's cursor in its bucket.
@@ -565,7 +628,8 @@ private:
                 double d2;
                 if (this->Grid.Within(p, x, d2))
                 {
-                  this->Pairs[cursor[id >> this->Shift]++] = Pair{ id, d2, i };
+                  this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2,
+                    static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id & this->Mask) };
                 }
               });
           }
@@ -698,6 +762,7 @@ private:
   int MinimumSupport;
   vtkTypeInt64 Examined = 0;
   int Shift = 0;
+  std::int64_t Mask = 0; ///< 2^Shift - 1
   std::int64_t NumberOfBuckets = 1;
   vtkIdType Chunks = 1;
   Buffer<std::uint32_t> Counts;      ///< per chunk and bucket: counts, then cursors
@@ -946,16 +1011,18 @@ bool DecimateNodes(vtkGridDecimatePoints* self, const rbfknn::detail::NodeStageS
   const StagePoints points(*set.XYZ, set.Data, set.InputIds, set.Owned);
   const int k = self->GetNumberOfNeighbors();
   const int minimumSupport = self->GetMinimumSupport();
+  if (self->GetSearchStrategy() == vtkGridDecimatePoints::BINNING)
+  {
+    BinningStrategy binning(self, grid, points, k, minimumSupport);
+    if (binning.Run(outPD, result))
+    {
+      examined += binning.GetExamined();
+      return true;
+    }
+  }
   const std::int64_t boxes = grid.TotalBoxVolume(points.GetXYZ());
   const bool dense =
     boxes > std::min(MaximumCandidatePairs, DenseBoxes * static_cast<std::int64_t>(points.Size()));
-  if (self->GetSearchStrategy() == vtkGridDecimatePoints::BINNING && !dense)
-  {
-    BinningStrategy binning(self, grid, points, k, minimumSupport);
-    result = binning.Run(outPD);
-    examined += binning.GetExamined();
-    return true;
-  }
   Buffer<std::int64_t> nodes;
   if (!grid.CandidateNodes(points.GetXYZ(), dense, nodes))
   {
@@ -981,24 +1048,35 @@ void AssembleOutput(vtkGridDecimatePoints* self, vtkPointSet* input, const doubl
   points->SetDataType(
     rbfknn::detail::OutputPointsType(self->GetOutputPointsPrecision(), input->GetPoints()));
   points->SetNumberOfPoints(kept);
-  vtkDataArray* pointData = points->GetData();
   vtkNew<vtkIntArray> supportArray;
   supportArray->SetName("SupportCount");
   supportArray->SetNumberOfValues(kept);
-  vtkSMPTools::For(0, kept,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType o = b; o < e; ++o)
+  int* support = supportArray->GetPointer(0);
+  // x = p_min + mean, rounded once to the output type.
+  auto write = [&](auto* xyz)
+  {
+    using Value = typename std::remove_pointer<decltype(xyz)>::type;
+    vtkSMPTools::For(0, kept,
+      [&](vtkIdType b, vtkIdType e)
       {
-        double x[3];
-        for (int a = 0; a < 3; ++a)
+        for (vtkIdType o = b; o < e; ++o)
         {
-          x[a] = origin[a] + result.Means[3 * o + a];
+          for (int a = 0; a < 3; ++a)
+          {
+            xyz[3 * o + a] = static_cast<Value>(origin[a] + result.Means[3 * o + a]);
+          }
+          support[o] = result.Support[o];
         }
-        pointData->SetTuple(o, x);
-        supportArray->SetValue(o, result.Support[o]);
-      }
-    });
+      });
+  };
+  if (auto* single = vtkFloatArray::FastDownCast(points->GetData()))
+  {
+    write(single->GetPointer(0));
+  }
+  else
+  {
+    write(vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0));
+  }
   output->SetPoints(points);
   output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
   output->GetPointData()->ShallowCopy(outPD);

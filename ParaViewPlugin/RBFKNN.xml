@@ -266,6 +266,15 @@ The labels are the paraview.simple names: keep them stable.
         <Documentation>The step of the density radius search, in units of the cloud's standard deviation.</Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="SearchStrategy" command="SetSearchStrategy"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Binning" />
+          <Entry value="1" text="Locator" />
+        </EnumerationDomain>
+        <Documentation>How each node's support set is found; both give the same output, bit for bit. Binning (the default): every point is binned to the nodes within the radius, no search structure. Locator: every candidate node queries a k-d tree (vtkKdTreePointLocator).</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
         number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">

@@ -26,7 +26,7 @@
  * point), half the points in a ball of radius 1e-4 off the surface, everything but
  * one far point in a ball of radius 1e-3, a line and a plane (uniform, no noise).
  * Each runs our smoothing in both mapping modes and our decimation (50^3) on both
- * neighbour-search paths (its own binning, and a vtkKdTreePointLocator set), on all
+ * search strategies (Binning, and Locator with the default vtkKdTreePointLocator), on all
  * cores, and prints the median time and peak memory with their ratios to the
  * surface's. A case that exceeds --timeout seconds is stopped and reported as such.
  */
@@ -35,7 +35,6 @@
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "vtkDoubleArray.h"
-#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
@@ -489,8 +488,7 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
       [d](vtkGridDecimatePoints* f)
       {
         f->SetGridResolution(d, d, d);
-        vtkNew<vtkKdTreePointLocator> locator;
-        f->SetLocator(locator);
+        f->SetSearchStrategyToLocator();
       });
   }
   else if (work == "vtk-smooth")

@@ -23,7 +23,8 @@ set(rbfknn_cxx_tests
   TestRBFKNNComposite
   TestRBFKNNLocators
   TestRBFKNNRobustness
-  TestRBFKNNAdversarial)
+  TestRBFKNNAdversarial
+  TestGridDecimateSearchStrategy)
 set(rbfknn_image_tests
   TestRBFKNNSmoothImage
   TestGridDecimateImage)

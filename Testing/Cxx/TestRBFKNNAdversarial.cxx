@@ -87,6 +87,7 @@ int TestRBFKNNAdversarial(int, char*[])
       {
         vtkNew<vtkKdTreePointLocator> kdTree;
         decimate->SetLocator(kdTree);
+        decimate->SetSearchStrategyToLocator();
       }
       auto out = rbfknn_test::Run(decimate, cloud);
       const double perPoint = PerPoint(decimate, pts->size());

@@ -3,7 +3,7 @@
 // The output does not depend on how neighbours are found: both filters give the same
 // bits with VTK's kd-tree, static, octree and bucket locators (the smoothing's normals,
 // curvature, displacement and outlier flags included), and the decimation's
-// own binning path (no locator set) equals its locator path, point data included.
+// Binning strategy equals its Locator strategy with each locator, point data included.
 #include "vtkGridDecimatePoints.h"
 #include "vtkRBFKNNSmoothFilter.h"
 
@@ -113,7 +113,8 @@ int TestRBFKNNLocators(int, char*[])
       decimate->SetGridResolution(resolution, resolution + 1, resolution);
       decimate->SetRadius(radius);
       decimate->SetMinimumSupport(radius > 0 ? 3 : 1);
-      const auto binning = Bits(rbfknn_test::Run(decimate, cloud)); // no locator set
+      const auto binning = Bits(rbfknn_test::Run(decimate, cloud)); // SearchStrategy Binning
+      decimate->SetSearchStrategyToLocator();
       for (auto& locator : locators)
       {
         decimate->SetLocator(locator);
