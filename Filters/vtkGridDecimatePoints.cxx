@@ -453,6 +453,28 @@ void Mean(const Neighbor* support, int count, const Coordinates& xyz, double* me
   }
 }
 
+/// One point within r of one node (BinningStrategy): the node as its offset in its
+/// bucket.
+struct BinningPair
+{
+  double Dist2;
+  std::uint32_t Id;
+  std::uint32_t Node;
+};
+
+/**
+ * The binning strategy's buffers, kept by the filter from one execution to the next
+ * (their capacity is reused: no allocation, no page faults when the cloud does not
+ * grow).
+ */
+struct BinningBuffers
+{
+  Buffer<std::uint32_t> Counts;      ///< per chunk and bucket: counts, then cursors
+  Buffer<std::uint32_t> BucketStart; ///< the first pair of each bucket, and the total
+  Buffer<std::uint32_t> KeptBefore;  ///< per bucket: the kept nodes before it
+  Buffer<BinningPair> Pairs;
+};
+
 /**
  * SearchStrategy BINNING: every point is binned to the nodes within r of it, with its
  * exact distance, by a counting sort on buckets of consecutive node ids (two passes
@@ -466,12 +488,16 @@ class BinningStrategy
 {
 public:
   BinningStrategy(vtkGridDecimatePoints* filter, const DecimationGrid& grid,
-    const StagePoints& points, int k, int minimumSupport)
+    const StagePoints& points, int k, int minimumSupport, BinningBuffers& buffers)
     : Filter(filter)
     , Grid(grid)
     , Points(points)
     , K(k)
     , MinimumSupport(minimumSupport)
+    , Counts(buffers.Counts)
+    , BucketStart(buffers.BucketStart)
+    , KeptBefore(buffers.KeptBefore)
+    , Pairs(buffers.Pairs)
   {
   }
 
@@ -492,8 +518,10 @@ public:
       return false;
     }
     this->WritePairs();
-    this->SelectSupports();
-    result = this->WriteNodes(outPD);
+    if (this->SelectSupports()) // else aborted: Execute() leaves an empty output
+    {
+      result = this->WriteNodes(outPD);
+    }
     return true;
   }
 
@@ -501,17 +529,11 @@ public:
   vtkTypeInt64 GetExamined() const { return this->Examined; }
 
 private:
-  /// One point within r of one node: the node as its offset in its bucket.
-  struct Pair
-  {
-    double Dist2;
-    std::uint32_t Id;
-    std::uint32_t Node;
-  };
-  /// Shift such that the buckets of 2^Shift node ids are about n / 4.
+  using Pair = BinningPair;
+  /// Shift such that the buckets of 2^Shift node ids are about n / 2.
   static int BucketShift(const DecimationGrid& grid, vtkIdType n)
   {
-    const std::int64_t target = std::max<std::int64_t>(1, n / 4);
+    const std::int64_t target = std::max<std::int64_t>(1, n / 2);
     const std::int64_t last = grid.GetNumberOfNodes() - 1;
     int shift = 0;
     while ((last >> shift) + 1 > target)
@@ -526,7 +548,7 @@ private:
     return a.Dist2 < b.Dist2 || (a.Dist2 == b.Dist2 && a.Id < b.Id);
   }
 
-  /// Buckets of 2^Shift consecutive node ids, about a quarter as many as points;
+  /// Buckets of 2^Shift consecutive node ids, about half as many as points;
   /// one chunk of points per thread (one for small clouds).
   void ChooseBuckets()
   {
@@ -635,7 +657,6 @@ private:
           }
         }
       });
-    Buffer<std::uint32_t>().swap(this->Counts);
   }
 
   /// Call visit(first, size) for each node's run of pairs in bucket b (ordered by node).
@@ -663,13 +684,14 @@ private:
   }
 
   /// Order each bucket by node and put each node's k nearest first, in NNSearch order;
-  /// KeptBefore[b]: the kept nodes of the buckets before b.
-  void SelectSupports()
+  /// KeptBefore[b]: the kept nodes of the buckets before b. Progress over [0, 0.5];
+  /// false on an abort.
+  bool SelectSupports()
   {
     const std::int64_t nb = this->NumberOfBuckets;
     this->KeptBefore.resize(nb + 1);
     this->KeptBefore[0] = 0;
-    vtkSMPTools::For(0, nb,
+    const bool done = rbfknn::detail::ForWithProgress(this->Filter, nb, 0.0, 0.5,
       [&](std::int64_t b0, std::int64_t b1)
       {
         for (std::int64_t b = b0; b < b1; ++b)
@@ -696,13 +718,15 @@ private:
           this->KeptBefore[b + 1] = kept;
         }
       });
-    for (std::int64_t b = 0; b < nb; ++b)
+    for (std::int64_t b = 0; done && b < nb; ++b)
     {
       this->KeptBefore[b + 1] += this->KeptBefore[b];
     }
+    return done;
   }
 
-  /// The support count, mean and point data of every kept node, in node order.
+  /// The support count, mean and point data of every kept node, in node order;
+  /// progress over [0.5, 1].
   Decimation WriteNodes(vtkPointData* outPD)
   {
     const std::int64_t nb = this->NumberOfBuckets;
@@ -717,7 +741,7 @@ private:
         this->Points.GetData(), outPD, kept, this->Points.GetInputIds()));
     }
     vtkSMPThreadLocal<std::vector<Neighbor>> scratch;
-    rbfknn::detail::ForWithProgress(this->Filter, nb, 0.0, 1.0,
+    rbfknn::detail::ForWithProgress(this->Filter, nb, 0.5, 0.5,
       [&](vtkIdType b0, vtkIdType b1)
       {
         std::vector<Neighbor>& support = scratch.Local();
@@ -765,10 +789,10 @@ private:
   std::int64_t Mask = 0; ///< 2^Shift - 1
   std::int64_t NumberOfBuckets = 1;
   vtkIdType Chunks = 1;
-  Buffer<std::uint32_t> Counts;      ///< per chunk and bucket: counts, then cursors
-  Buffer<std::uint32_t> BucketStart; ///< the first pair of each bucket, and the total
-  Buffer<std::uint32_t> KeptBefore;  ///< per bucket: the kept nodes before it
-  Buffer<Pair> Pairs;
+  Buffer<std::uint32_t>& Counts;
+  Buffer<std::uint32_t>& BucketStart;
+  Buffer<std::uint32_t>& KeptBefore;
+  Buffer<Pair>& Pairs;
 };
 
 /**
@@ -1006,14 +1030,15 @@ bool DefineGrid(vtkGridDecimatePoints* self, const rbfknn::detail::PointBuffer& 
  * candidates examined. False, with an error, when the candidate nodes are too many.
  */
 bool DecimateNodes(vtkGridDecimatePoints* self, const rbfknn::detail::NodeStageSet& set,
-  const DecimationGrid& grid, vtkPointData* outPD, Decimation& result, vtkTypeInt64& examined)
+  const DecimationGrid& grid, BinningBuffers& buffers, vtkPointData* outPD, Decimation& result,
+  vtkTypeInt64& examined)
 {
   const StagePoints points(*set.XYZ, set.Data, set.InputIds, set.Owned);
   const int k = self->GetNumberOfNeighbors();
   const int minimumSupport = self->GetMinimumSupport();
   if (self->GetSearchStrategy() == vtkGridDecimatePoints::BINNING)
   {
-    BinningStrategy binning(self, grid, points, k, minimumSupport);
+    BinningStrategy binning(self, grid, points, k, minimumSupport, buffers);
     if (binning.Run(outPD, result))
     {
       examined += binning.GetExamined();
@@ -1091,7 +1116,17 @@ void AssembleOutput(vtkGridDecimatePoints* self, vtkPointSet* input, const doubl
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkGridDecimatePoints::vtkGridDecimatePoints() = default;
+class vtkGridDecimatePoints::vtkInternals
+{
+public:
+  BinningBuffers Binning;
+};
+
+//------------------------------------------------------------------------------
+vtkGridDecimatePoints::vtkGridDecimatePoints()
+  : Internals(new vtkInternals)
+{
+}
 
 //------------------------------------------------------------------------------
 vtkGridDecimatePoints::~vtkGridDecimatePoints() = default;
@@ -1154,7 +1189,8 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
       distributed, cloud, globalIds, input->GetPointData(), 2.0 * grid.GetRadius(), set);
   }
   vtkTypeInt64 examined = 0;
-  if (set.XYZ && !set.XYZ->empty() && !DecimateNodes(this, set, grid, outPD, result, examined))
+  if (set.XYZ && !set.XYZ->empty() &&
+    !DecimateNodes(this, set, grid, this->Internals->Binning, outPD, result, examined))
   {
     output->Initialize();
     return 0;

@@ -91,6 +91,8 @@
 #include "RBFKNNFiltersModule.h" // for export macro
 #include "vtkRBFKNNPointCloudAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class RBFKNNFILTERS_EXPORT vtkGridDecimatePoints : public vtkRBFKNNPointCloudAlgorithm
 {
 public:
@@ -223,6 +225,9 @@ private:
 
   double ComputedRadius = 0.0;
   double ComputedSpacing[3] = { 0.0, 0.0, 0.0 };
+
+  class vtkInternals; // buffers reused from one execution to the next
+  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif
