@@ -23,6 +23,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
   TestGridDecimateAttributes.cxx
+  TestGridDecimateSearchStrategy.cxx
   TestRBFKNNComposite.cxx
   TestRBFKNNLocators.cxx
   TestRBFKNNRobustness.cxx
