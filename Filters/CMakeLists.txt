@@ -6,20 +6,33 @@ set(classes
   vtkRBFKNNSmoothFilter)
 
 set(sources
+  rbfknnDensityRadius.cxx
   rbfknnDistributed.cxx
+  rbfknnFrame.cxx
+  rbfknnInputPoints.cxx
   rbfknnNormals.cxx
-  rbfknnPointCloud.cxx
-  rbfknnPointDataReduction.cxx)
+  rbfknnOutput.cxx
+  rbfknnPointDataReduction.cxx
+  rbfknnSearchCloud.cxx
+  rbfknnSpatialOrder.cxx)
 
 set(private_headers
+  rbfknnBuffer.h
+  rbfknnDensityRadius.h
   rbfknnDistributed.h
+  rbfknnFrame.h
+  rbfknnInputPoints.h
   rbfknnNeighborhood.h
   rbfknnNormals.h
-  rbfknnPointCloud.h
+  rbfknnOutput.h
   rbfknnPointDataReduction.h
+  rbfknnProgress.h
   rbfknnSMPScope.h
+  rbfknnSearchCloud.h
+  rbfknnSpatialOrder.h
   rbfknnSpiralKernel.h
-  rbfknnTangentFrame.h)
+  rbfknnTangentFrame.h
+  rbfknnTangentMask.h)
 
 vtk_module_add_module(RBFKNN::Filters
   CLASSES         ${classes}

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnDistributed.h"
 
+#include "rbfknnDensityRadius.h"
+
 #include "vtkCharArray.h"
 #include "vtkCommunicator.h"
 #include "vtkDoubleArray.h"

@@ -18,7 +18,8 @@
 #ifndef rbfknnDistributed_h
 #define rbfknnDistributed_h
 
-#include "rbfknnPointCloud.h"
+#include "rbfknnBuffer.h"
+#include "rbfknnFrame.h"
 
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"

@@ -4,6 +4,8 @@
 
 #include "rbfknnTangentFrame.h"
 
+#include "vtkMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -56,14 +58,10 @@ bool PlaneNormal(const double cov[3][3], int count, double n[3], double& curvatu
   double axis[3] = { 0.0, 0.0, 0.0 };
   axis[least] = 1.0;
   double perpendicular[3];
-  Cross(d, axis, perpendicular);
-  const double length = std::sqrt(Dot(perpendicular, perpendicular));
-  if (length > 0.0)
+  vtkMath::Cross(d, axis, perpendicular);
+  if (vtkMath::Normalize(perpendicular) > 0.0)
   {
-    for (int a = 0; a < 3; ++a)
-    {
-      n[a] = perpendicular[a] / length;
-    }
+    std::copy_n(perpendicular, 3, n);
   }
   return false;
 }
@@ -174,7 +172,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
       }
       visited[v] = 1;
       members.push_back(v);
-      if (top.Parent != v && Dot(normals + 3 * top.Parent, normals + 3 * v) < 0.0)
+      if (top.Parent != v && vtkMath::Dot(normals + 3 * top.Parent, normals + 3 * v) < 0.0)
       {
         flip(v);
       }
@@ -186,7 +184,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
         {
           continue;
         }
-        const double w = 1.0 - std::abs(Dot(normals + 3 * v, normals + 3 * t));
+        const double w = 1.0 - std::abs(vtkMath::Dot(normals + 3 * v, normals + 3 * t));
         if (w < bestWeight[t] || (w == bestWeight[t] && vId < bestParent[t]))
         {
           bestWeight[t] = w;
@@ -220,7 +218,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
       {
         d[a] = xyz[3 * v + a] - centroid[a];
       }
-      const double d2 = Dot(d, d);
+      const double d2 = vtkMath::Dot(d, d);
       if (d2 > farthest2)
       {
         farthest2 = d2;
@@ -232,7 +230,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
     {
       away[a] = xyz[3 * farthest + a] - centroid[a];
     }
-    if (Dot(normals + 3 * farthest, away) < 0.0)
+    if (vtkMath::Dot(normals + 3 * farthest, away) < 0.0)
     {
       for (const vtkIdType v : members)
       {

@@ -13,14 +13,6 @@
  *
  * with w_j the normalized Gaussian weight of spiral cell j for sigma = SigmaScale k'/k.
  * P(k') is the weight of the cells padded with the mean (zero once k' >= g*g).
- *
- * The TANGENT_PLANE mapping convolves a matrix of heights instead, with one fixed
- * mask (TangentMask()): the g x g Gaussian G of sigma = SigmaScale cells, corrected to
- * a zero second moment, G'(a, b) = G(a, b) (mu2 - mu1 R) / (mu2 - mu1^2) with
- * R = a^2 + b^2, mu1 = sum G R and mu2 = sum G R^2. The centre of H (*) G' is the
- * constant term A of the least-squares fit of A + Q R to the heights H under the
- * weights G, so a paraboloid's apex is reproduced exactly and passes do not shrink
- * curved surfaces.
  */
 #ifndef rbfknnSpiralKernel_h
 #define rbfknnSpiralKernel_h
@@ -118,7 +110,6 @@ public:
       this->Radius2[j] = static_cast<double>(row * row + col * col);
     }
     this->Compute(k, this->Full);
-    this->ComputeTangentMask();
   }
 
   /// g*g, the number of cells the mask covers.
@@ -126,9 +117,6 @@ public:
 
   /// g, the side of the mask.
   int GetMaskSide() const { return this->Side; }
-
-  /// G'(a, b) at [(a + (g-1)/2) g + b + (g-1)/2]: the TANGENT_PLANE mask (sum 1).
-  const std::vector<double>& TangentMask() const { return this->Tangent; }
 
   /// The weights for k' neighbours; `cache` holds those of the last k' other than k.
   const RankWeights& Weights(int kPrime, RankWeights& cache) const
@@ -171,45 +159,12 @@ private:
     out.Padding = padding / total;
   }
 
-  void ComputeTangentMask()
-  {
-    const int half = (this->Side - 1) / 2;
-    const double inv2s2 = 1.0 / (2.0 * this->SigmaScale * this->SigmaScale);
-    std::vector<double> g(this->Cells), r(this->Cells);
-    double total = 0.0;
-    for (int a = -half; a <= half; ++a)
-    {
-      for (int b = -half; b <= half; ++b)
-      {
-        const int at = (a + half) * this->Side + (b + half);
-        r[at] = static_cast<double>(a * a + b * b);
-        g[at] = std::exp(-r[at] * inv2s2);
-        total += g[at];
-      }
-    }
-    double mu1 = 0.0, mu2 = 0.0;
-    for (int at = 0; at < this->Cells; ++at)
-    {
-      g[at] /= total;
-      mu1 += g[at] * r[at];
-      mu2 += g[at] * r[at] * r[at];
-    }
-    const double det = mu2 - mu1 * mu1;
-    this->Tangent.resize(this->Cells);
-    for (int at = 0; at < this->Cells; ++at)
-    {
-      // g = 1, or a mask too narrow to see past the centre: the Gaussian itself.
-      this->Tangent[at] = det > 1e-12 * mu2 ? g[at] * (mu2 - mu1 * r[at]) / det : g[at];
-    }
-  }
-
   int K;
   int Side;
   int Cells;
   double SigmaScale;
   std::vector<double> Radius2; ///< squared distance of spiral cell j to the centre
   RankWeights Full;            ///< the weights for k' = k
-  std::vector<double> Tangent; ///< G', the TANGENT_PLANE mask
 };
 
 } // namespace detail

@@ -22,6 +22,8 @@
 #ifndef rbfknnTangentFrame_h
 #define rbfknnTangentFrame_h
 
+#include "vtkMath.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -30,27 +32,15 @@ namespace rbfknn
 namespace detail
 {
 
-inline void Cross(const double a[3], const double b[3], double c[3])
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-inline double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /// The index of the longest of three vectors (the first of equal ones) and its
 /// squared length.
 inline int Longest(const double v[3][3], double& norm2)
 {
   int best = 0;
-  norm2 = Dot(v[0], v[0]);
+  norm2 = vtkMath::Dot(v[0], v[0]);
   for (int k = 1; k < 3; ++k)
   {
-    const double norm = Dot(v[k], v[k]);
+    const double norm = vtkMath::Dot(v[k], v[k]);
     if (norm > norm2)
     {
       best = k;
@@ -110,9 +100,9 @@ inline bool TangentFrame(
     }
   }
   double candidates[3][3];
-  Cross(rows[0], rows[1], candidates[0]);
-  Cross(rows[0], rows[2], candidates[1]);
-  Cross(rows[1], rows[2], candidates[2]);
+  vtkMath::Cross(rows[0], rows[1], candidates[0]);
+  vtkMath::Cross(rows[0], rows[2], candidates[1]);
+  vtkMath::Cross(rows[1], rows[2], candidates[2]);
   double bestNorm;
   const int best = Longest(candidates, bestNorm);
   if (!(bestNorm > 0.0))
@@ -131,27 +121,24 @@ inline bool TangentFrame(
   int least = std::abs(n[0]) <= std::abs(n[1]) ? 0 : 1;
   least = std::abs(n[2]) < std::abs(n[least]) ? 2 : least;
   axis[least] = 1.0; // the coordinate axis farthest from n
-  Cross(n, axis, e1);
-  const double e1Norm = std::sqrt(Dot(e1, e1));
-  for (double& e : e1)
-  {
-    e /= e1Norm;
-  }
-  Cross(n, e1, e2);
+  vtkMath::Cross(n, axis, e1);
+  vtkMath::Normalize(e1);
+  vtkMath::Cross(n, e1, e2);
   double ce1[3], ce2[3];
   for (int i = 0; i < 3; ++i)
   {
     ce1[i] = c[i][0] * e1[0] + c[i][1] * e1[1] + c[i][2] * e1[2];
     ce2[i] = c[i][0] * e2[0] + c[i][1] * e2[1] + c[i][2] * e2[2];
   }
-  const double a11 = Dot(e1, ce1), a12 = Dot(e1, ce2), a22 = Dot(e2, ce2);
+  const double a11 = vtkMath::Dot(e1, ce1), a12 = vtkMath::Dot(e1, ce2),
+               a22 = vtkMath::Dot(e2, ce2);
   const double angle = 0.5 * std::atan2(2.0 * a12, a11 - a22);
   const double cosine = std::cos(angle), sine = std::sin(angle);
   for (int a = 0; a < 3; ++a)
   {
     t1[a] = cosine * e1[a] + sine * e2[a];
   }
-  Cross(n, t1, t2);
+  vtkMath::Cross(n, t1, t2);
 
   // The cubic's roots lose half their digits where two eigenvalues nearly coincide
   // (a line: lambda_2 ~ lambda_3 ~ 0); the Rayleigh quotients of the axes do not.
@@ -163,7 +150,7 @@ inline bool TangentFrame(
     {
       ct[i] = c[i][0] * frame[k][0] + c[i][1] * frame[k][1] + c[i][2] * frame[k][2];
     }
-    lambda[k] = Dot(frame[k], ct);
+    lambda[k] = vtkMath::Dot(frame[k], ct);
   }
   return lambda[0] > 0.0 && lambda[1] > 1e-12 * lambda[0];
 }

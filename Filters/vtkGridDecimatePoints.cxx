@@ -3,10 +3,13 @@
 #include "vtkGridDecimatePoints.h"
 
 #include "rbfknnDistributed.h"
+#include "rbfknnFrame.h"
+#include "rbfknnInputPoints.h"
 #include "rbfknnNeighborhood.h"
-#include "rbfknnPointCloud.h"
+#include "rbfknnOutput.h"
 #include "rbfknnPointDataReduction.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnProgress.h"
+#include "rbfknnSearchCloud.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkFieldData.h"

@@ -2,13 +2,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNSmoothFilter.h"
 
+#include "rbfknnDensityRadius.h"
 #include "rbfknnDistributed.h"
+#include "rbfknnFrame.h"
+#include "rbfknnInputPoints.h"
 #include "rbfknnNeighborhood.h"
 #include "rbfknnNormals.h"
-#include "rbfknnPointCloud.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnOutput.h"
+#include "rbfknnProgress.h"
+#include "rbfknnSearchCloud.h"
 #include "rbfknnSpiralKernel.h"
 #include "rbfknnTangentFrame.h"
+#include "rbfknnTangentMask.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkDoubleArray.h"
@@ -16,6 +21,7 @@
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -115,6 +121,7 @@ public:
   double* MeanDistance = nullptr;    // d_i, STATISTICAL outlier mode only
   const NeighborSearch* Search = nullptr;
   const SpiralKernel* Kernel = nullptr;
+  const std::vector<double>* Mask = nullptr; // the TANGENT_PLANE mask
   int OutlierThreshold = 0;
   bool CountRule = true; // NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
   bool TangentPlane = false;
@@ -249,10 +256,10 @@ public:
     for (int j = 0; j < kPrime; ++j)
     {
       const double* dj = d + 3 * j;
-      const double h = rbfknn::detail::Dot(dj, n);
+      const double h = vtkMath::Dot(dj, n);
       meanHeight += h;
-      const int col = CellIndex(rbfknn::detail::Dot(dj, t1) / cell, halfM);
-      const int row = CellIndex(rbfknn::detail::Dot(dj, t2) / cell, halfM);
+      const int col = CellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
+      const int row = CellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
       if (std::abs(row) <= halfG && std::abs(col) <= halfG)
       {
         const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
@@ -261,7 +268,7 @@ public:
       }
     }
     meanHeight /= kPrime;
-    const std::vector<double>& mask = this->Kernel->TangentMask();
+    const std::vector<double>& mask = *this->Mask;
     double height = 0.0;
     for (size_t at = 0; at < cells; ++at)
     {
@@ -702,6 +709,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
     this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
 
     const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
+    const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(kernelSize, this->SigmaScale);
     const int passes = std::max(this->NumberOfIterations, 1);
     const int stages = passes + (this->ComputeNormals ? 1 : 0); // for the progress
     std::vector<unsigned char> outlier;
@@ -749,6 +757,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
       work.CountRule = !statistical;
       work.Search = input.Search.get();
       work.Kernel = &kernel;
+      work.Mask = &mask;
       work.OutlierThreshold = this->OutlierThreshold;
       work.TangentPlane = this->MappingMode == TANGENT_PLANE;
       work.Radius = radius;

@@ -1,0 +1,60 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnBuffer.h
+ * @brief Large buffers that threaded loops fill without first zeroing them.
+ */
+#ifndef rbfknnBuffer_h
+#define rbfknnBuffer_h
+
+#include "vtkType.h"
+
+#include <memory>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+/// An allocator whose value-less construct() leaves trivial types uninitialized, so
+/// that resize() of a large buffer neither zeroes it nor touches its pages: the
+/// threaded loop that fills it first touches them, on every thread at once.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <typename U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept
+  {
+  }
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// A large buffer that threaded loops fill (see DefaultInitAllocator).
+template <typename T>
+using Buffer = std::vector<T, DefaultInitAllocator<T>>;
+
+/// Coordinates, 3 doubles a point.
+using Coordinates = Buffer<double>;
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif

@@ -1,0 +1,60 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnProgress.h
+ * @brief A threaded loop that reports progress and checks for an abort between its
+ * slabs, on the calling thread only.
+ */
+#ifndef rbfknnProgress_h
+#define rbfknnProgress_h
+
+#include "vtkAlgorithm.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+/**
+ * Run `work(b, e)` over [0, n) with vtkSMPTools::For, in consecutive slabs, and
+ * between the slabs, on the thread that called the filter, report progress over
+ * [begin, begin + span] of the algorithm's range and check for an abort request
+ * (vtkAlgorithm::CheckAbort). Returns false when the work was aborted, with the slabs
+ * after the request not run.
+ *
+ * Observers (a Python one above all) are thus only ever called from the calling
+ * thread: VTK 9.3's Python wrapping takes the interpreter lock in an observer, which a
+ * worker would wait for while the calling thread holds it waiting for the workers.
+ * There are up to 32 slabs of at least 4096 items: a live progress bar for long runs,
+ * one parallel loop for small inputs. Each slab is split into chunks of at least 256
+ * items, about 8 per thread, for an even load.
+ */
+template <typename Work>
+bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double span, Work&& work)
+{
+  constexpr vtkIdType maxSlabs = 32;
+  constexpr vtkIdType minSlab = 4096;
+  const vtkIdType slabs = std::max<vtkIdType>(1, std::min(maxSlabs, n / minSlab));
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  for (vtkIdType s = 0; s < slabs; ++s)
+  {
+    const vtkIdType b = n * s / slabs;
+    const vtkIdType e = n * (s + 1) / slabs;
+    if (algorithm->CheckAbort())
+    {
+      return false;
+    }
+    algorithm->UpdateProgress(begin + span * static_cast<double>(b) / std::max<vtkIdType>(n, 1));
+    const vtkIdType grain = std::max<vtkIdType>(256, (e - b) / (8 * threads));
+    vtkSMPTools::For(b, e, grain, work);
+  }
+  return !algorithm->CheckAbort();
+}
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif

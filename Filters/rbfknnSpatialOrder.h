@@ -1,0 +1,71 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnSpatialOrder.h
+ * @brief Morton (Z-curve) order of a cloud, its sorted copy, and its distinct positions.
+ */
+#ifndef rbfknnSpatialOrder_h
+#define rbfknnSpatialOrder_h
+
+#include "rbfknnBuffer.h"
+
+#include "vtkType.h"
+
+#include <cstdint>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+/// Morton codes in a bounding box: 21 bits an axis, positions outside it clamped.
+struct MortonFrame
+{
+  double Lo[3] = { 0.0, 0.0, 0.0 };
+  double Scale[3] = { 0.0, 0.0, 0.0 }; ///< 2^21 - 1 over the box's side (0: flat axis)
+  std::uint64_t Code(const double x[3]) const;
+};
+
+/**
+ * The point indices of `xyz` in Morton (Z-curve) order of their position in the
+ * bounding box, 21 bits an axis: consecutive indices are close in space, so a pass
+ * that visits the points in this order finds its neighbours in the caches. Points of
+ * one Morton cell follow by coordinates, then index, so exact duplicates are
+ * consecutive and in index order. The order changes no result; it only makes the
+ * queries of a thread spatially coherent.
+ */
+Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz, MortonFrame* frame = nullptr,
+  Buffer<std::uint64_t>* sortedCodes = nullptr);
+
+/// A copy of a cloud's coordinates in SpatialOrder: slot j holds point Order[j].
+/// Searches built on it read their candidates from nearby memory.
+struct SortedCloud
+{
+  Coordinates XYZ;
+  Buffer<vtkIdType> Order;
+  Buffer<std::uint64_t> Codes; ///< the Morton code of each slot, ascending
+  MortonFrame Morton;
+  /// The first slot whose code is not below x's: the slots around it are near x.
+  vtkIdType Locate(const double x[3]) const;
+};
+/// With `withCodes`, Codes and Morton are filled (for Locate()); else left empty.
+SortedCloud SortedCopy(const Coordinates& xyz, bool withCodes = false);
+
+/**
+ * The distinct positions of a SortedCloud's coordinates (whose exact duplicates are
+ * consecutive): location u holds the slots Start[u] .. Start[u + 1] - 1, all with the
+ * coordinates XYZ[3u .. 3u + 2]. Both empty when there is no duplicate (each slot
+ * is its own location), so clouds without duplicates pay no memory for it.
+ */
+struct Locations
+{
+  Coordinates XYZ;
+  Buffer<vtkIdType> Start;
+  bool Empty() const { return this->Start.empty(); }
+};
+Locations CollapseDuplicates(const Coordinates& sortedXYZ);
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif
