@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnDensityRadius.h
- * @brief The density radius of a cloud (ALGORITHM.md step 2).
+ * @brief The density radius of a cloud (Documentation/Algorithm.md step 2).
  */
 #ifndef rbfknnDensityRadius_h
 #define rbfknnDensityRadius_h
@@ -15,7 +15,7 @@ namespace detail
 {
 
 /**
- * ALGORITHM.md step 2 in the units of `xyz`: seed = the point nearest to `center`
+ * Documentation/Algorithm.md step 2 in the units of `xyz`: seed = the point nearest to `center`
  * (ties to the smallest index); d_k = distance from the seed to its k-th nearest
  * point, the seed counted first (the farthest point when there are fewer than k);
  * returns r0 when d_k <= r0, else r0 + step * ceil((d_k - r0) / step).

@@ -248,251 +248,241 @@ bool GrownContains(const double* a, const double* p, double margin)
 }
 } // namespace
 
+namespace
+{
+constexpr int LengthTag = 8271;
+constexpr int DataTag = 8272;
+
+/// The bytes of the pieces one rank sends and receives in one exchange.
+struct Messages
+{
+  std::vector<vtkSmartPointer<vtkCharArray>> Sent, Received;
+  std::vector<vtkIdType> SentLengths, ReceivedLengths;
+
+  void Allocate(size_t j)
+  {
+    this->Received[j] = vtkSmartPointer<vtkCharArray>::New();
+    this->Received[j]->SetNumberOfValues(this->ReceivedLengths[j]);
+  }
+};
+
+#if VTK_MODULE_ENABLE_VTK_ParallelMPI
+/// Non-blocking: every length, then every payload, in flight at once.
+void ExchangeNonBlocking(vtkMPIController* mpi, const std::vector<int>& sendTo,
+  const std::vector<int>& receiveFrom, Messages& messages)
+{
+  // A message holds at most 1 GiB.
+  constexpr vtkIdType chunk = vtkIdType(1) << 30;
+  std::vector<vtkMPICommunicator::Request> requests;
+  auto waitAll = [&]()
+  {
+    mpi->WaitAll(static_cast<int>(requests.size()), requests.data());
+    requests.clear();
+  };
+  requests.reserve(2 * (sendTo.size() + receiveFrom.size()));
+  for (size_t j = 0; j < receiveFrom.size(); ++j)
+  {
+    requests.emplace_back();
+    mpi->NoBlockReceive(
+      &messages.ReceivedLengths[j], 1, receiveFrom[j], LengthTag, requests.back());
+  }
+  for (size_t i = 0; i < sendTo.size(); ++i)
+  {
+    requests.emplace_back();
+    mpi->NoBlockSend(&messages.SentLengths[i], 1, sendTo[i], LengthTag, requests.back());
+  }
+  waitAll();
+  for (size_t j = 0; j < receiveFrom.size(); ++j)
+  {
+    messages.Allocate(j);
+  }
+  auto post = [&](char* buffer, vtkIdType length, int rank, bool send)
+  {
+    for (vtkIdType at = 0; at < length; at += chunk)
+    {
+      const int size = static_cast<int>(std::min(chunk, length - at));
+      requests.emplace_back();
+      if (send)
+      {
+        mpi->NoBlockSend(buffer + at, size, rank, DataTag, requests.back());
+      }
+      else
+      {
+        mpi->NoBlockReceive(buffer + at, size, rank, DataTag, requests.back());
+      }
+    }
+  };
+  for (size_t j = 0; j < receiveFrom.size(); ++j)
+  {
+    post(messages.Received[j]->GetPointer(0), messages.ReceivedLengths[j], receiveFrom[j], false);
+  }
+  for (size_t i = 0; i < sendTo.size(); ++i)
+  {
+    post(messages.Sent[i]->GetPointer(0), messages.SentLengths[i], sendTo[i], true);
+  }
+  waitAll();
+}
+#endif
+
+/// Another controller: blocking, pair by pair in one order on every rank (the lower
+/// rank sends first), so that no two sends wait on each other.
+void ExchangeBlocking(vtkMultiProcessController* controller, const std::vector<int>& sendTo,
+  const std::vector<int>& receiveFrom, Messages& messages)
+{
+  const int rank = controller->GetLocalProcessId();
+  const int size = controller->GetNumberOfProcesses();
+  for (int a = 0; a < size; ++a)
+  {
+    for (int b = a + 1; b < size; ++b)
+    {
+      if (rank != a && rank != b)
+      {
+        continue;
+      }
+      const int other = rank == a ? b : a;
+      const auto to = std::find(sendTo.begin(), sendTo.end(), other);
+      const auto from = std::find(receiveFrom.begin(), receiveFrom.end(), other);
+      auto send = [&]()
+      {
+        if (to != sendTo.end())
+        {
+          const size_t i = to - sendTo.begin();
+          controller->Send(&messages.SentLengths[i], 1, other, LengthTag);
+          controller->Send(
+            messages.Sent[i]->GetPointer(0), messages.SentLengths[i], other, DataTag);
+        }
+      };
+      auto receive = [&]()
+      {
+        if (from != receiveFrom.end())
+        {
+          const size_t j = from - receiveFrom.begin();
+          controller->Receive(&messages.ReceivedLengths[j], 1, other, LengthTag);
+          messages.Allocate(j);
+          controller->Receive(
+            messages.Received[j]->GetPointer(0), messages.ReceivedLengths[j], other, DataTag);
+        }
+      };
+      if (rank == a)
+      {
+        send();
+        receive();
+      }
+      else
+      {
+        receive();
+        send();
+      }
+    }
+  }
+}
+} // namespace
+
 std::vector<vtkSmartPointer<vtkPolyData>> Distributed::Exchange(const std::vector<int>& sendTo,
   const std::vector<vtkSmartPointer<vtkPolyData>>& outgoing,
   const std::vector<int>& receiveFrom) const
 {
-  constexpr int lengthTag = 8271;
-  constexpr int dataTag = 8272;
-  // Each piece as bytes; a message holds at most 1 GiB of them.
-  constexpr vtkIdType chunk = vtkIdType(1) << 30;
-  std::vector<vtkSmartPointer<vtkCharArray>> sent(sendTo.size());
-  std::vector<vtkIdType> sentLengths(sendTo.size());
+  // Each piece as bytes.
+  Messages messages;
+  messages.Sent.resize(sendTo.size());
+  messages.SentLengths.resize(sendTo.size());
   for (size_t i = 0; i < sendTo.size(); ++i)
   {
-    sent[i] = vtkSmartPointer<vtkCharArray>::New();
-    vtkCommunicator::MarshalDataObject(outgoing[i], sent[i]);
-    sentLengths[i] = sent[i]->GetNumberOfValues();
+    messages.Sent[i] = vtkSmartPointer<vtkCharArray>::New();
+    vtkCommunicator::MarshalDataObject(outgoing[i], messages.Sent[i]);
+    messages.SentLengths[i] = messages.Sent[i]->GetNumberOfValues();
   }
   if (this->Traffic)
   {
     this->Traffic[1] += static_cast<vtkIdType>(sendTo.size());
-    this->Traffic[2] += std::accumulate(sentLengths.begin(), sentLengths.end(), vtkIdType(0));
+    this->Traffic[2] +=
+      std::accumulate(messages.SentLengths.begin(), messages.SentLengths.end(), vtkIdType(0));
   }
-  std::vector<vtkIdType> receivedLengths(receiveFrom.size());
-  std::vector<vtkSmartPointer<vtkCharArray>> bytes(receiveFrom.size());
-  auto allocate = [&](size_t j)
-  {
-    bytes[j] = vtkSmartPointer<vtkCharArray>::New();
-    bytes[j]->SetNumberOfValues(receivedLengths[j]);
-  };
+  messages.ReceivedLengths.resize(receiveFrom.size());
+  messages.Received.resize(receiveFrom.size());
 #if VTK_MODULE_ENABLE_VTK_ParallelMPI
   if (auto* mpi = vtkMPIController::SafeDownCast(this->Controller))
   {
-    // Non-blocking: every length, then every payload, in flight at once.
-    std::vector<vtkMPICommunicator::Request> requests;
-    auto waitAll = [&]()
-    {
-      mpi->WaitAll(static_cast<int>(requests.size()), requests.data());
-      requests.clear();
-    };
-    requests.reserve(2 * (sendTo.size() + receiveFrom.size()));
-    for (size_t j = 0; j < receiveFrom.size(); ++j)
-    {
-      requests.emplace_back();
-      mpi->NoBlockReceive(&receivedLengths[j], 1, receiveFrom[j], lengthTag, requests.back());
-    }
-    for (size_t i = 0; i < sendTo.size(); ++i)
-    {
-      requests.emplace_back();
-      mpi->NoBlockSend(&sentLengths[i], 1, sendTo[i], lengthTag, requests.back());
-    }
-    waitAll();
-    for (size_t j = 0; j < receiveFrom.size(); ++j)
-    {
-      allocate(j);
-    }
-    auto post = [&](char* buffer, vtkIdType length, int rank, bool send)
-    {
-      for (vtkIdType at = 0; at < length; at += chunk)
-      {
-        const int size = static_cast<int>(std::min(chunk, length - at));
-        requests.emplace_back();
-        if (send)
-        {
-          mpi->NoBlockSend(buffer + at, size, rank, dataTag, requests.back());
-        }
-        else
-        {
-          mpi->NoBlockReceive(buffer + at, size, rank, dataTag, requests.back());
-        }
-      }
-    };
-    for (size_t j = 0; j < receiveFrom.size(); ++j)
-    {
-      post(bytes[j]->GetPointer(0), receivedLengths[j], receiveFrom[j], false);
-    }
-    for (size_t i = 0; i < sendTo.size(); ++i)
-    {
-      post(sent[i]->GetPointer(0), sentLengths[i], sendTo[i], true);
-    }
-    waitAll();
+    ExchangeNonBlocking(mpi, sendTo, receiveFrom, messages);
   }
   else
 #endif
   {
-    // Another controller: blocking, pair by pair in one order on every rank (the
-    // lower rank sends first), so that no two sends wait on each other.
-    for (int a = 0; a < this->Size; ++a)
-    {
-      for (int b = a + 1; b < this->Size; ++b)
-      {
-        if (this->Rank != a && this->Rank != b)
-        {
-          continue;
-        }
-        const int other = this->Rank == a ? b : a;
-        const auto to = std::find(sendTo.begin(), sendTo.end(), other);
-        const auto from = std::find(receiveFrom.begin(), receiveFrom.end(), other);
-        auto send = [&]()
-        {
-          if (to != sendTo.end())
-          {
-            const size_t i = to - sendTo.begin();
-            this->Controller->Send(&sentLengths[i], 1, other, lengthTag);
-            this->Controller->Send(sent[i]->GetPointer(0), sentLengths[i], other, dataTag);
-          }
-        };
-        auto receive = [&]()
-        {
-          if (from != receiveFrom.end())
-          {
-            const size_t j = from - receiveFrom.begin();
-            this->Controller->Receive(&receivedLengths[j], 1, other, lengthTag);
-            allocate(j);
-            this->Controller->Receive(bytes[j]->GetPointer(0), receivedLengths[j], other, dataTag);
-          }
-        };
-        if (this->Rank == a)
-        {
-          send();
-          receive();
-        }
-        else
-        {
-          receive();
-          send();
-        }
-      }
-    }
+    ExchangeBlocking(this->Controller, sendTo, receiveFrom, messages);
   }
   std::vector<vtkSmartPointer<vtkPolyData>> received(receiveFrom.size());
   for (size_t j = 0; j < receiveFrom.size(); ++j)
   {
     received[j] = vtkSmartPointer<vtkPolyData>::New();
-    vtkCommunicator::UnMarshalDataObject(bytes[j], received[j]);
+    vtkCommunicator::UnMarshalDataObject(messages.Received[j], received[j]);
   }
   return received;
 }
 
-void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
-  Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData) const
+namespace
 {
-  // Every rank's cover boxes (CoverBoxesOf). Rank s needs this rank's points within
-  // margin of its own points, all of which lie within its boxes grown by the margin;
-  // so the two exchange exactly when one of s's grown boxes meets one of this rank's
-  // boxes. Every rank decides alike from the same boxes, and talks to its spatial
-  // neighbours only.
+/// What a rank whose cover boxes are `cover` needs of the points `xyz`, as a polydata
+/// (double points, global ids, and the point data when asked).
+vtkSmartPointer<vtkPolyData> HaloPiece(const Coordinates& xyz, const vtkIdType* globalIds,
+  const double* cover, double margin, vtkPointData* data)
+{
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  constexpr int B = CoverBoxes;
-  double mine[6 * B];
-  CoverBoxesOf(xyz, mine);
-  std::vector<double> boxes(6 * B * static_cast<size_t>(this->Size));
-  this->Controller->AllGather(mine, boxes.data(), 6 * B);
-  auto anyMeets = [&](const double* grown, const double* other)
+  double whole[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  for (int a = 0; a < CoverBoxes; ++a)
   {
-    for (int a = 0; a < B; ++a)
+    for (int c = 0; c < 3; ++c)
     {
-      for (int b = 0; b < B; ++b)
-      {
-        if (GrownMeets(grown + 6 * a, other + 6 * b, margin))
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  };
-  std::vector<int> sendTo, receiveFrom;
-  for (int s = 0; s < this->Size; ++s)
-  {
-    if (s != this->Rank && anyMeets(&boxes[6 * B * s], mine))
-    {
-      sendTo.push_back(s);
-    }
-    if (s != this->Rank && anyMeets(mine, &boxes[6 * B * s]))
-    {
-      receiveFrom.push_back(s);
+      whole[2 * c] = std::min(whole[2 * c], cover[6 * a + 2 * c]);
+      whole[2 * c + 1] = std::max(whole[2 * c + 1], cover[6 * a + 2 * c + 1]);
     }
   }
+  vtkNew<vtkIdList> selected;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!GrownContains(whole, &xyz[3 * i], margin))
+    {
+      continue; // far from all of rank's boxes, in one test
+    }
+    for (int a = 0; a < CoverBoxes; ++a)
+    {
+      if (GrownContains(cover + 6 * a, &xyz[3 * i], margin))
+      {
+        selected->InsertNextId(i);
+        break;
+      }
+    }
+  }
+  const vtkIdType m = selected->GetNumberOfIds();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(m);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("RBFKNNGlobalId");
+  ids->SetNumberOfValues(m);
+  for (vtkIdType j = 0; j < m; ++j)
+  {
+    points->SetPoint(j, &xyz[3 * selected->GetId(j)]);
+    ids->SetValue(j, globalIds[selected->GetId(j)]);
+  }
+  out->SetPoints(points);
+  if (data)
+  {
+    out->GetPointData()->CopyAllocate(data, m);
+    out->GetPointData()->CopyData(data, selected, static_cast<vtkIdType>(0));
+  }
+  out->GetPointData()->AddArray(ids);
+  return out;
+}
 
-  // What rank s needs of this one's points, as a polydata (double points, global
-  // ids, and the point data when asked).
-  auto piece = [&](int rank)
-  {
-    const double* cover = &boxes[6 * B * rank];
-    double whole[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-    for (int a = 0; a < B; ++a)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        whole[2 * c] = std::min(whole[2 * c], cover[6 * a + 2 * c]);
-        whole[2 * c + 1] = std::max(whole[2 * c + 1], cover[6 * a + 2 * c + 1]);
-      }
-    }
-    vtkNew<vtkIdList> selected;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      if (!GrownContains(whole, &xyz[3 * i], margin))
-      {
-        continue; // far from all of rank's boxes, in one test
-      }
-      for (int a = 0; a < B; ++a)
-      {
-        if (GrownContains(cover + 6 * a, &xyz[3 * i], margin))
-        {
-          selected->InsertNextId(i);
-          break;
-        }
-      }
-    }
-    const vtkIdType m = selected->GetNumberOfIds();
-    auto out = vtkSmartPointer<vtkPolyData>::New();
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(m);
-    vtkNew<vtkIdTypeArray> ids;
-    ids->SetName("RBFKNNGlobalId");
-    ids->SetNumberOfValues(m);
-    for (vtkIdType j = 0; j < m; ++j)
-    {
-      points->SetPoint(j, &xyz[3 * selected->GetId(j)]);
-      ids->SetValue(j, globalIds[selected->GetId(j)]);
-    }
-    out->SetPoints(points);
-    if (data)
-    {
-      out->GetPointData()->CopyAllocate(data, m);
-      out->GetPointData()->CopyData(data, selected, static_cast<vtkIdType>(0));
-    }
-    out->GetPointData()->AddArray(ids);
-    return out;
-  };
-  std::vector<vtkSmartPointer<vtkPolyData>> outgoing;
-  for (int s : sendTo)
-  {
-    outgoing.push_back(piece(s));
-  }
-  const std::vector<vtkSmartPointer<vtkPolyData>> received =
-    this->Exchange(sendTo, outgoing, receiveFrom);
-  if (this->Traffic)
-  {
-    for (const auto& r : received)
-    {
-      this->Traffic[0] += r->GetNumberOfPoints();
-    }
-  }
-
+/// `xyz` (this rank's points, with their global ids and point data) and the
+/// `received` pieces, sorted by global id, into all, allIds and (with data and
+/// allData) allData.
+void MergeByGlobalId(const Coordinates& xyz, const vtkIdType* globalIds,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& received, Coordinates& all,
+  std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   // This rank's points and the received ones, sorted by global id.
   vtkIdType m = n;
   for (const auto& r : received)
@@ -547,6 +537,100 @@ void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds,
         from.first < 0 ? data : received[from.first]->GetPointData(), from.second, j);
     }
   }
+}
+} // namespace
+
+void Distributed::GatherHalo(const Coordinates& xyz, const vtkIdType* globalIds, double margin,
+  Coordinates& all, std::vector<vtkIdType>& allIds, vtkPointData* data, vtkPointData* allData) const
+{
+  // Every rank's cover boxes (CoverBoxesOf). Rank s needs this rank's points within
+  // margin of its own points, all of which lie within its boxes grown by the margin;
+  // so the two exchange exactly when one of s's grown boxes meets one of this rank's
+  // boxes. Every rank decides alike from the same boxes, and talks to its spatial
+  // neighbours only.
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  constexpr int B = CoverBoxes;
+  double mine[6 * B];
+  CoverBoxesOf(xyz, mine);
+  std::vector<double> boxes(6 * B * static_cast<size_t>(this->Size));
+  this->Controller->AllGather(mine, boxes.data(), 6 * B);
+  auto anyMeets = [&](const double* grown, const double* other)
+  {
+    for (int a = 0; a < B; ++a)
+    {
+      for (int b = 0; b < B; ++b)
+      {
+        if (GrownMeets(grown + 6 * a, other + 6 * b, margin))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  std::vector<int> sendTo, receiveFrom;
+  for (int s = 0; s < this->Size; ++s)
+  {
+    if (s != this->Rank && anyMeets(&boxes[6 * B * s], mine))
+    {
+      sendTo.push_back(s);
+    }
+    if (s != this->Rank && anyMeets(mine, &boxes[6 * B * s]))
+    {
+      receiveFrom.push_back(s);
+    }
+  }
+
+  std::vector<vtkSmartPointer<vtkPolyData>> outgoing;
+  for (int s : sendTo)
+  {
+    outgoing.push_back(HaloPiece(xyz, globalIds, &boxes[6 * B * s], margin, data));
+  }
+  const std::vector<vtkSmartPointer<vtkPolyData>> received =
+    this->Exchange(sendTo, outgoing, receiveFrom);
+  if (this->Traffic)
+  {
+    for (const auto& r : received)
+    {
+      this->Traffic[0] += r->GetNumberOfPoints();
+    }
+  }
+
+  MergeByGlobalId(xyz, globalIds, received, all, allIds, data, allData);
+}
+
+const vtkIdType* Distributed::GlobalIds(const PointBuffer& cloud, std::vector<vtkIdType>& ids) const
+{
+  if (!this->Controller)
+  {
+    return nullptr;
+  }
+  ids.resize(cloud.Size());
+  for (vtkIdType i = 0; i < cloud.Size(); ++i)
+  {
+    ids[i] = this->GlobalId(cloud.InputId(i));
+  }
+  return ids.data();
+}
+
+WorkingSet::WorkingSet(
+  const Distributed& distributed, Coordinates& xyz, const vtkIdType* globalIds, double margin)
+  : Halo(distributed.Active())
+  , XYZ(&xyz)
+{
+  if (!this->Halo)
+  {
+    return;
+  }
+  distributed.GatherHalo(xyz, globalIds, margin, this->HaloXYZ, this->HaloIds);
+  const vtkIdType count = static_cast<vtkIdType>(xyz.size() / 3);
+  this->OwnSlot.resize(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    this->OwnSlot[i] = std::lower_bound(this->HaloIds.begin(), this->HaloIds.end(), globalIds[i]) -
+      this->HaloIds.begin();
+  }
+  this->XYZ = &this->HaloXYZ;
 }
 
 } // namespace detail

@@ -20,11 +20,13 @@
 
 #include "rbfknnBuffer.h"
 #include "rbfknnFrame.h"
+#include "rbfknnInputPoints.h"
 
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <algorithm>
 #include <vector>
 
 class vtkMultiProcessController;
@@ -50,6 +52,10 @@ public:
 
   /// The global id of this rank's input point i.
   vtkIdType GlobalId(vtkIdType i) const { return this->Offset + i; }
+
+  /// The global ids of the points of `cloud`, stored in `ids`; null in a serial run,
+  /// where no call reads them.
+  const vtkIdType* GlobalIds(const PointBuffer& cloud, std::vector<vtkIdType>& ids) const;
 
   /// In place, the sums (minima, maxima) over all ranks (serial: unchanged).
   void Sum(double* values, int count) const;
@@ -90,6 +96,61 @@ private:
   int Size = 1;
   vtkIdType Offset = 0;
   vtkIdType* Traffic = nullptr;
+};
+
+/**
+ * The points a pass reads and rewrites in place, one type for serial and MPI runs.
+ * Serial: the cloud itself, slot i holding point i (no halo, no copy). Under MPI: this
+ * rank's points and the other ranks' points within the margin of them (the halo,
+ * Distributed::GatherHalo), sorted by global id, slot Slot(i) holding this rank's
+ * point i. Collective to build.
+ */
+class WorkingSet
+{
+public:
+  /// `globalIds`: the global id of each point of `xyz` (read under MPI only).
+  WorkingSet(
+    const Distributed& distributed, Coordinates& xyz, const vtkIdType* globalIds, double margin);
+
+  /// The points, 3 doubles a slot: `xyz` itself in a serial run.
+  Coordinates& Points() { return *this->XYZ; }
+  const Coordinates& Points() const { return *this->XYZ; }
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->XYZ->size() / 3); }
+
+  /// The slots of this rank's points, or null when slot i is point i.
+  const std::vector<vtkIdType>* OwnSlots() const { return this->Halo ? &this->OwnSlot : nullptr; }
+
+  /**
+   * own <- this rank's tuples of `values` (Size() tuples of `components`): swapped in
+   * when slot i is point i, nothing at all when both are the same buffer (the points
+   * of a serial run), gathered from the slots otherwise.
+   */
+  template <typename Container>
+  void TakeOwn(Container& values, int components, Container& own) const
+  {
+    if (&values == &own)
+    {
+      return;
+    }
+    if (!this->Halo)
+    {
+      own.swap(values);
+      return;
+    }
+    const size_t c = static_cast<size_t>(components);
+    own.resize(c * this->OwnSlot.size());
+    for (size_t i = 0; i < this->OwnSlot.size(); ++i)
+    {
+      std::copy_n(&values[c * this->OwnSlot[i]], c, &own[c * i]);
+    }
+  }
+
+private:
+  bool Halo = false;
+  Coordinates HaloXYZ;
+  std::vector<vtkIdType> HaloIds;
+  std::vector<vtkIdType> OwnSlot;
+  Coordinates* XYZ = nullptr;
 };
 
 } // namespace detail

@@ -94,9 +94,12 @@ Frame ComputeFrame(const Coordinates& xyz, const std::function<void(double*, int
   return frame;
 }
 
-void ToFrame(const Frame& frame, Coordinates& xyz)
+namespace
 {
-  const double inv = 1.0 / frame.Scale;
+/// xyz[3 i + c] <- f(c, xyz[3 i + c]), threaded.
+template <typename F>
+void TransformCoordinates(Coordinates& xyz, F&& f)
+{
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   double* q = xyz.data();
   vtkSMPTools::For(0, n,
@@ -106,10 +109,22 @@ void ToFrame(const Frame& frame, Coordinates& xyz)
       {
         for (int c = 0; c < 3; ++c)
         {
-          q[3 * i + c] = (q[3 * i + c] - frame.Center[c]) * inv;
+          q[3 * i + c] = f(c, q[3 * i + c]);
         }
       }
     });
+}
+} // namespace
+
+void ToFrame(const Frame& frame, Coordinates& xyz)
+{
+  const double inv = 1.0 / frame.Scale;
+  TransformCoordinates(xyz, [&](int c, double v) { return (v - frame.Center[c]) * inv; });
+}
+
+void FromFrame(const Frame& frame, Coordinates& xyz)
+{
+  TransformCoordinates(xyz, [&](int c, double v) { return frame.Center[c] + frame.Scale * v; });
 }
 
 } // namespace detail

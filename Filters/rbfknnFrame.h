@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnFrame.h
- * @brief The normalization frame of a cloud (ALGORITHM.md step 1): mean and isotropic scale.
+ * @brief The normalization frame of a cloud (Documentation/Algorithm.md step 1): mean and isotropic
+ * scale.
  */
 #ifndef rbfknnFrame_h
 #define rbfknnFrame_h
@@ -17,8 +18,8 @@ namespace detail
 {
 
 /**
- * ALGORITHM.md step 1: mean and isotropic scale s = sqrt((sd_x^2 + sd_y^2 + sd_z^2)/3)
- * (population standard deviations), both accumulated in double in a fixed order.
+ * Documentation/Algorithm.md step 1: mean and isotropic scale s = sqrt((sd_x^2 + sd_y^2 +
+ * sd_z^2)/3) (population standard deviations), both accumulated in double in a fixed order.
  */
 struct Frame
 {
@@ -32,6 +33,9 @@ Frame ComputeFrame(
 
 /// xyz <- (xyz - Center) / Scale (Scale > 0).
 void ToFrame(const Frame& frame, Coordinates& xyz);
+
+/// xyz <- Center + Scale xyz, back to data units.
+void FromFrame(const Frame& frame, Coordinates& xyz);
 
 } // namespace detail
 } // namespace rbfknn

@@ -110,6 +110,59 @@ struct Adjacency
       });
   }
 };
+
+/// The sign of one part of the graph: outward at its point farthest from its centroid
+/// (summed in point id order, ties to the smallest id). Sorts `members` by id.
+void OrientOutward(
+  const double* xyz, const vtkIdType* ids, std::vector<vtkIdType>& members, double* normals)
+{
+  auto id = [ids](vtkIdType v) { return ids ? ids[v] : v; };
+  std::sort(
+    members.begin(), members.end(), [&](vtkIdType a, vtkIdType b) { return id(a) < id(b); });
+  double centroid[3] = { 0.0, 0.0, 0.0 };
+  for (const vtkIdType v : members)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      centroid[a] += xyz[3 * v + a];
+    }
+  }
+  for (double& c : centroid)
+  {
+    c /= static_cast<double>(members.size());
+  }
+  vtkIdType farthest = members[0];
+  double farthest2 = -1.0;
+  for (const vtkIdType v : members)
+  {
+    double d[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = xyz[3 * v + a] - centroid[a];
+    }
+    const double d2 = vtkMath::Dot(d, d);
+    if (d2 > farthest2)
+    {
+      farthest2 = d2;
+      farthest = v;
+    }
+  }
+  double away[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    away[a] = xyz[3 * farthest + a] - centroid[a];
+  }
+  if (vtkMath::Dot(normals + 3 * farthest, away) < 0.0)
+  {
+    for (const vtkIdType v : members)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        normals[3 * v + a] = -normals[3 * v + a];
+      }
+    }
+  }
+}
 } // namespace
 
 void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
@@ -193,50 +246,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
         }
       }
     }
-    // The part's sign: outward at its point farthest from its centroid (summed in point
-    // id order, ties to the smallest id).
-    std::sort(
-      members.begin(), members.end(), [&](vtkIdType a, vtkIdType b) { return id(a) < id(b); });
-    double centroid[3] = { 0.0, 0.0, 0.0 };
-    for (const vtkIdType v : members)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        centroid[a] += xyz[3 * v + a];
-      }
-    }
-    for (double& c : centroid)
-    {
-      c /= static_cast<double>(members.size());
-    }
-    vtkIdType farthest = members[0];
-    double farthest2 = -1.0;
-    for (const vtkIdType v : members)
-    {
-      double d[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        d[a] = xyz[3 * v + a] - centroid[a];
-      }
-      const double d2 = vtkMath::Dot(d, d);
-      if (d2 > farthest2)
-      {
-        farthest2 = d2;
-        farthest = v;
-      }
-    }
-    double away[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      away[a] = xyz[3 * farthest + a] - centroid[a];
-    }
-    if (vtkMath::Dot(normals + 3 * farthest, away) < 0.0)
-    {
-      for (const vtkIdType v : members)
-      {
-        flip(v);
-      }
-    }
+    OrientOutward(xyz, ids, members, normals);
   }
 }
 

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnSpiralKernel.h
- * @brief The mapping matrix and Gaussian mask of ALGORITHM.md steps 4-5, folded into
+ * @brief The mapping matrix and Gaussian mask of Documentation/Algorithm.md steps 4-5, folded into
  * one weight per distance rank.
  *
  * Neighbour j (0 = the point itself) lands in spiral cell j of the m x m matrix, and

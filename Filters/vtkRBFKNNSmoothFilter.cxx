@@ -68,68 +68,96 @@ void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkI
   }
 }
 
-/// The points one pass reads, sorted for locality, with a locator and NNSearch on
-/// them. Serial: the cloud itself. Under MPI: this rank's points and the other ranks'
-/// points within the radius of them (the halo), by global id; OwnSlot gives the slot
-/// of each of this rank's points.
-struct PassInput
+/// A pass's search structure on the working set's points: a copy sorted for locality,
+/// a locator of the prototype's class on it, and NNSearch(p, k, r).
+struct PassSearch
 {
-  rbfknn::detail::Coordinates HaloXYZ;
-  std::vector<vtkIdType> HaloIds, OwnSlot;
-  const rbfknn::detail::Coordinates* Points = nullptr;
-  vtkIdType Size = 0;
-  rbfknn::detail::SearchCloud Cloud;
-  std::unique_ptr<NeighborSearch> Search;
-
-  /// Collective. `globalIds`: the global id of each point of q (MPI only).
-  PassInput(const rbfknn::detail::Distributed& distributed, const rbfknn::detail::Coordinates& q,
-    const vtkIdType* globalIds, double radius, int k, vtkAbstractPointLocator* prototype)
-    : Points(&q)
+  PassSearch(const rbfknn::detail::Coordinates& xyz, double radius, int k,
+    vtkAbstractPointLocator* prototype)
+    : Cloud(rbfknn::detail::MakeSearchCloud(xyz, prototype))
+    , Search(Cloud.Locator, Cloud.LocationXYZ(), Cloud.LocationStart(), Cloud.Sorted.Order.data(),
+        radius, k)
   {
-    if (distributed.Active())
-    {
-      distributed.GatherHalo(q, globalIds, radius, this->HaloXYZ, this->HaloIds);
-      const vtkIdType count = static_cast<vtkIdType>(q.size() / 3);
-      this->OwnSlot.resize(count);
-      for (vtkIdType i = 0; i < count; ++i)
-      {
-        this->OwnSlot[i] =
-          std::lower_bound(this->HaloIds.begin(), this->HaloIds.end(), globalIds[i]) -
-          this->HaloIds.begin();
-      }
-      this->Points = &this->HaloXYZ;
-    }
-    this->Size = static_cast<vtkIdType>(this->Points->size() / 3);
-    this->Cloud = rbfknn::detail::MakeSearchCloud(*this->Points, prototype);
-    this->Search.reset(new NeighborSearch(this->Cloud.Locator, this->Cloud.LocationXYZ(),
-      this->Cloud.LocationStart(), this->Cloud.Sorted.Order.data(), radius, k));
   }
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Cloud.Sorted.Order.size()); }
+  const double* Sorted() const { return this->Cloud.Sorted.XYZ.data(); }
+  const vtkIdType* Order() const { return this->Cloud.Sorted.Order.data(); }
+
+  rbfknn::detail::SearchCloud Cloud;
+  NeighborSearch Search;
 };
 
-/// One smoothing pass (ALGORITHM.md steps 3-5, and the class header's options) over
-/// n points, threaded.
+/// What SmoothPass reads besides the points: the settings of one pass.
+struct PassSettings
+{
+  const SpiralKernel* Kernel = nullptr;
+  const std::vector<double>* Mask = nullptr; ///< the TANGENT_PLANE mask
+  int OutlierThreshold = 0;
+  bool CountRule = true; ///< NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
+  bool TangentPlane = false;
+  double Radius = 0.0; ///< r, normalized
+  int MatrixSide = 1;  ///< m
+  int KEffective = 1;  ///< min(k, n), STATISTICAL only
+  bool Move = true;
+};
+
+/// What one pass writes, by working-set slot.
+struct PassResult
+{
+  /// `statistical`: also d_i, for the STATISTICAL outlier mode.
+  PassResult(vtkIdType size, bool statistical)
+    : Counts(size)
+    , Outlier(size, 0)
+    , MovedNow(size, 0)
+    , MeanDistance(statistical ? size : 0, 0.0)
+  {
+  }
+  std::vector<int> Counts;             ///< k'_i
+  std::vector<unsigned char> Outlier;  ///< an outlier in this pass
+  std::vector<unsigned char> MovedNow; ///< moved by this pass
+  std::vector<double> MeanDistance;    ///< d_i, STATISTICAL only (empty otherwise)
+};
+
+/// One smoothing pass (Documentation/Algorithm.md steps 3-5, and the class header's options) over
+/// the slots of a working set, threaded: reads the sorted copy, writes the new
+/// positions into `out` (3 doubles a slot) and the rest into `result`.
 class SmoothPass
 {
 public:
-  const double* Sorted = nullptr;   // the current normalized points in SortedCloud slots
-  vtkIdType Size = 0;               // the number of slots
-  const vtkIdType* Order = nullptr; // the point of each slot
-  double* Out = nullptr;            // the smoothed positions, by point
-  int* Counts = nullptr;            // k'_i
-  unsigned char* Outlier = nullptr;
-  unsigned char* MovedNow = nullptr; // set for each point this pass moves
-  double* MeanDistance = nullptr;    // d_i, STATISTICAL outlier mode only
-  const NeighborSearch* Search = nullptr;
-  const SpiralKernel* Kernel = nullptr;
-  const std::vector<double>* Mask = nullptr; // the TANGENT_PLANE mask
-  int OutlierThreshold = 0;
-  bool CountRule = true; // NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
-  bool TangentPlane = false;
-  double Radius = 0.0; // r, normalized
-  int MatrixSide = 1;  // m
-  int KEffective = 1;  // min(k, n), STATISTICAL only
-  bool Move = true;
+  SmoothPass(
+    const PassSearch& search, const PassSettings& settings, double* out, PassResult& result)
+    : Input(&search)
+    , Sorted(search.Sorted())
+    , Settings(settings)
+    , Out(out)
+    , Counts(result.Counts.data())
+    , Outlier(result.Outlier.data())
+    , MovedNow(result.MovedNow.data())
+    , MeanDistance(result.MeanDistance.empty() ? nullptr : result.MeanDistance.data())
+  {
+  }
 
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    Scratch& scratch = this->Local.Local();
+    VisitNeighborhoods(this->Input->Search, this->Sorted, this->Input->Size(), begin, end,
+      scratch.Neighbors,
+      [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
+      { this->Smooth(o, neighbors, scratch); });
+  }
+
+  /// The candidates the pass's searches examined (NeighborScratch::Examined).
+  vtkTypeInt64 CandidatesExamined()
+  {
+    vtkTypeInt64 total = 0;
+    for (const Scratch& scratch : this->Local)
+    {
+      total += scratch.Neighbors.Examined;
+    }
+    return total;
+  }
+
+private:
   struct Scratch
   {
     NeighborScratch Neighbors;
@@ -139,18 +167,10 @@ public:
     std::vector<int> CellCount;
   };
 
-  void Run(vtkIdType begin, vtkIdType end)
-  {
-    Scratch& scratch = this->Local.Local();
-    VisitNeighborhoods(*this->Search, this->Sorted, this->Size, begin, end, scratch.Neighbors,
-      [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
-      { this->Smooth(o, neighbors, scratch); });
-  }
-
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
   void Smooth(vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors, Scratch& scratch)
   {
-    const vtkIdType i = this->Order[o];
+    const vtkIdType i = this->Input->Order()[o];
     const double* x = this->Sorted + 3 * o;
     double* y = this->Out + 3 * i;
     const int kPrime = static_cast<int>(neighbors.size());
@@ -159,23 +179,23 @@ public:
     {
       this->MeanDistance[i] = this->CensoredMeanDistance(neighbors);
     }
-    const bool outlier = this->CountRule && kPrime < this->OutlierThreshold;
+    const bool outlier = this->Settings.CountRule && kPrime < this->Settings.OutlierThreshold;
     this->Outlier[i] = outlier ? 1 : 0;
     y[0] = x[0];
     y[1] = x[1];
     y[2] = x[2];
-    if (outlier || !this->Move)
+    if (outlier || !this->Settings.Move)
     {
       return;
     }
-    if (this->TangentPlane)
+    if (this->Settings.TangentPlane)
     {
       this->MovedNow[i] = this->AlongNormal(x, neighbors, scratch, y) ? 1 : 0;
       return;
     }
-    const rbfknn::detail::RankWeights& w = this->Kernel->Weights(kPrime, scratch.Weights);
+    const rbfknn::detail::RankWeights& w = this->Settings.Kernel->Weights(kPrime, scratch.Weights);
     this->MovedNow[i] = 1;
-    const int ranked = std::min(kPrime, this->Kernel->GetNumberOfCells());
+    const int ranked = std::min(kPrime, this->Settings.Kernel->GetNumberOfCells());
     double acc[3] = { 0.0, 0.0, 0.0 };
     for (int j = 0; j < ranked; ++j)
     {
@@ -209,7 +229,7 @@ public:
   /// other points, those beyond the radius counted at the radius.
   double CensoredMeanDistance(const std::vector<rbfknn::detail::Neighbor>& neighbors) const
   {
-    if (this->KEffective <= 1)
+    if (this->Settings.KEffective <= 1)
     {
       return 0.0;
     }
@@ -218,8 +238,8 @@ public:
     {
       sum += std::sqrt(nb.Dist2);
     }
-    const int missing = std::max(this->KEffective - static_cast<int>(neighbors.size()), 0);
-    return (sum + missing * this->Radius) / (this->KEffective - 1);
+    const int missing = std::max(this->Settings.KEffective - static_cast<int>(neighbors.size()), 0);
+    return (sum + missing * this->Settings.Radius) / (this->Settings.KEffective - 1);
   }
 
   /// The TANGENT_PLANE mapping: y = x + h' n. False (y left at x) where the plane is
@@ -245,10 +265,10 @@ public:
     }
 
     // The mean height in each cell of the g x g mask around the centre.
-    const int g = this->Kernel->GetMaskSide();
+    const int g = this->Settings.Kernel->GetMaskSide();
     const int halfG = (g - 1) / 2;
-    const int halfM = (this->MatrixSide - 1) / 2;
-    const double cell = 2.0 * std::sqrt(neighbors.back().Dist2) / this->MatrixSide;
+    const int halfM = (this->Settings.MatrixSide - 1) / 2;
+    const double cell = 2.0 * std::sqrt(neighbors.back().Dist2) / this->Settings.MatrixSide;
     const size_t cells = static_cast<size_t>(g) * g;
     scratch.CellSum.assign(cells, 0.0);
     scratch.CellCount.assign(cells, 0);
@@ -268,7 +288,7 @@ public:
       }
     }
     meanHeight /= kPrime;
-    const std::vector<double>& mask = *this->Mask;
+    const std::vector<double>& mask = *this->Settings.Mask;
     double height = 0.0;
     for (size_t at = 0; at < cells; ++at)
     {
@@ -281,17 +301,6 @@ public:
     return true;
   }
 
-  /// The candidates the pass's searches examined (NeighborScratch::Examined).
-  vtkTypeInt64 CandidatesExamined()
-  {
-    vtkTypeInt64 total = 0;
-    for (const Scratch& scratch : this->Local)
-    {
-      total += scratch.Neighbors.Examined;
-    }
-    return total;
-  }
-
   /// The matrix row or column, from the centre, of a tangent coordinate in cells.
   static int CellIndex(double t, int half)
   {
@@ -299,39 +308,45 @@ public:
     return static_cast<int>(std::max(-static_cast<double>(half), std::min(index, double(half))));
   }
 
-private:
+  const PassSearch* Input;
+  const double* Sorted; // the current normalized points in SortedCloud slots
+  PassSettings Settings;
+  double* Out; // the smoothed positions, by slot
+  int* Counts;
+  unsigned char* Outlier;
+  unsigned char* MovedNow;
+  double* MeanDistance; // null unless STATISTICAL
   vtkSMPThreadLocal<Scratch> Local;
 };
 
 /// ComputeNormals, threaded: the plane of each point's NNSearch(p_i, k, r) in the
-/// cloud the search was built on (rbfknnNormals.h); with Graph, also each
-/// neighbourhood's point indices for the CONSISTENT orientation.
+/// working set the search was built on (rbfknnNormals.h), by slot of the working set;
+/// with a graph, also each neighbourhood's slots for the CONSISTENT orientation.
 class NormalPass
 {
 public:
-  const double* Sorted = nullptr;   // the points in SortedCloud slots
-  vtkIdType Size = 0;               // the number of slots
-  const vtkIdType* Order = nullptr; // the point of each slot
-  const NeighborSearch* Search = nullptr;
-  double* Normals = nullptr;   // 3 a point
-  double* Curvature = nullptr; // 1 a point
-  vtkIdType* Graph = nullptr;  // Stride a slot (neighbour slots), or null
-  int* Degree = nullptr;
-  int Stride = 0;
-
-  struct Scratch
+  /// `graph` and `degree`: `stride` neighbour slots and their count a sorted slot, or
+  /// null for no graph.
+  NormalPass(const PassSearch& search, double* normals, double* curvature, vtkIdType* graph,
+    int* degree, int stride)
+    : Input(&search)
+    , Sorted(search.Sorted())
+    , Normals(normals)
+    , Curvature(curvature)
+    , Graph(graph)
+    , Degree(degree)
+    , Stride(stride)
   {
-    NeighborScratch Neighbors;
-    std::vector<double> Offsets;
-  };
+  }
 
-  void Run(vtkIdType begin, vtkIdType end)
+  void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    VisitNeighborhoods(*this->Search, this->Sorted, this->Size, begin, end, scratch.Neighbors,
+    VisitNeighborhoods(this->Input->Search, this->Sorted, this->Input->Size(), begin, end,
+      scratch.Neighbors,
       [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       {
-        const vtkIdType i = this->Order[o];
+        const vtkIdType i = this->Input->Order()[o];
         const int count = static_cast<int>(neighbors.size());
         scratch.Offsets.resize(3 * static_cast<size_t>(count));
         double cov[3][3];
@@ -351,6 +366,19 @@ public:
   }
 
 private:
+  struct Scratch
+  {
+    NeighborScratch Neighbors;
+    std::vector<double> Offsets;
+  };
+
+  const PassSearch* Input;
+  const double* Sorted; // the current normalized points in SortedCloud slots
+  double* Normals;      // 3 a point
+  double* Curvature;    // 1 a point
+  vtkIdType* Graph;     // Stride a slot (neighbour slots), or null
+  int* Degree;
+  int Stride;
   vtkSMPThreadLocal<Scratch> Local;
 };
 
@@ -417,81 +445,32 @@ void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer
   flagged.resize(kept);
   q.resize(3 * kept);
 }
-/**
- * ComputeNormals on the final normalized cloud q: NNSearch(p_i, k, r) on q (with the
- * halo under MPI), the plane of each neighbourhood into normals (3 a point) and
- * curvature, then the CONSISTENT orientation when asked (serial runs only). False
- * when aborted (on any rank).
- */
-bool EstimateNormals(vtkRBFKNNSmoothFilter* self, const rbfknn::detail::Distributed& distributed,
-  const rbfknn::detail::Coordinates& q, const vtkIdType* globalIds, double radius, double begin,
-  double span, std::vector<double>& normals, std::vector<double>& curvature)
+/// The CONSISTENT orientation of `normals` (by working-set slot, 3 a slot) over the
+/// neighbour graph, in slot (spatial) order with the point ids breaking the ties.
+void OrientNormals(const PassSearch& search, const std::vector<vtkIdType>& graph, int stride,
+  const std::vector<int>& degree, std::vector<double>& normals)
 {
-  const int k = self->GetNumberOfNeighbors();
-  const PassInput input(distributed, q, globalIds, radius, k, self->GetLocator());
-  const bool consistent = self->GetNormalOrientationMode() == vtkRBFKNNSmoothFilter::CONSISTENT;
-  std::vector<double> all(3 * input.Size), allCurvature(input.Size);
-  // The orientation graph: the first OrientationGraphDegree members of each
-  // neighbourhood (the point itself first); a k-graph costs about k / 10 times more.
-  const int stride = std::min(k, rbfknn::detail::OrientationGraphDegree);
-  std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(stride) * input.Size : 0);
-  std::vector<int> degree(consistent ? input.Size : 0);
-  NormalPass work;
-  work.Sorted = input.Cloud.Sorted.XYZ.data();
-  work.Size = input.Size;
-  work.Order = input.Cloud.Sorted.Order.data();
-  work.Search = input.Search.get();
-  work.Normals = all.data();
-  work.Curvature = allCurvature.data();
-  work.Graph = consistent ? graph.data() : nullptr;
-  work.Degree = degree.data();
-  work.Stride = stride;
-  rbfknn::detail::ForWithProgress(
-    self, input.Size, begin, span, [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
-  if (distributed.Sum(self->GetAbortOutput() ? 1 : 0) > 0)
-  {
-    return false;
-  }
-  if (consistent) // serial: the working set is q itself
-  {
-    // In slot (spatial) order, with the point ids breaking the ties.
-    const vtkIdType* order = input.Cloud.Sorted.Order.data();
-    std::vector<double> bySlot(3 * input.Size);
-    vtkSMPTools::For(0, input.Size,
-      [&](vtkIdType b, vtkIdType e)
+  const vtkIdType size = search.Size();
+  const vtkIdType* order = search.Order();
+  std::vector<double> bySlot(3 * size);
+  vtkSMPTools::For(0, size,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType o = b; o < e; ++o)
       {
-        for (vtkIdType o = b; o < e; ++o)
-        {
-          std::copy_n(&all[3 * order[o]], 3, &bySlot[3 * o]);
-        }
-      });
-    rbfknn::detail::OrientConsistently(input.Cloud.Sorted.XYZ.data(), input.Size, graph.data(),
-      stride, degree.data(), order, bySlot.data());
-    vtkSMPTools::For(0, input.Size,
-      [&](vtkIdType b, vtkIdType e)
+        std::copy_n(&normals[3 * order[o]], 3, &bySlot[3 * o]);
+      }
+    });
+  rbfknn::detail::OrientConsistently(
+    search.Sorted(), size, graph.data(), stride, degree.data(), order, bySlot.data());
+  vtkSMPTools::For(0, size,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType o = b; o < e; ++o)
       {
-        for (vtkIdType o = b; o < e; ++o)
-        {
-          std::copy_n(&bySlot[3 * o], 3, &all[3 * order[o]]);
-        }
-      });
-  }
-  if (!distributed.Active())
-  {
-    normals.swap(all);
-    curvature.swap(allCurvature);
-    return true;
-  }
-  const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
-  normals.resize(3 * n);
-  curvature.resize(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const vtkIdType at = input.OwnSlot[i];
-    std::copy_n(&all[3 * at], 3, &normals[3 * i]);
-    curvature[i] = allCurvature[at];
-  }
-  return true;
+        std::copy_n(&bySlot[3 * o], 3, &normals[3 * order[o]]);
+      }
+    });
 }
 
 /// The output's "Normals" (T like the output points, signed as the orientation mode
@@ -592,6 +571,401 @@ void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints
     AddDisplacement<T, ArrayT>(points, inPoints, cloud, moved, outPD);
   }
 }
+/// Outliers stay where they were: their slots of `out` get back the positions the
+/// pass read.
+void KeepOutliers(const PassSearch& search, const std::vector<unsigned char>& outlier, double* out)
+{
+  const double* sorted = search.Sorted();
+  const vtkIdType* order = search.Order();
+  vtkSMPTools::For(0, search.Size(),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType o = b; o < e; ++o)
+      {
+        const vtkIdType i = order[o];
+        if (outlier[i])
+        {
+          std::copy_n(sorted + 3 * o, 3, out + 3 * i);
+        }
+      }
+    });
+}
+
+/**
+ * One execution of the filter, by stages (see Execute): the frame (step 1), the
+ * radius (step 2), the passes (steps 3-5), each ending with its outliers, the
+ * normals, and the output. Serial and MPI runs take the same path: every collective
+ * call goes through Distributed, and each pass reads a WorkingSet (the cloud itself
+ * in a serial run, with the halo under MPI).
+ */
+class SmoothRun
+{
+public:
+  SmoothRun(vtkRBFKNNSmoothFilter* filter, vtkPointSet* input, vtkIdType* traffic)
+    : Filter(filter)
+    , K(filter->GetNumberOfNeighbors())
+    , Side(SpiralKernel::MatrixSide(filter->GetNumberOfNeighbors()))
+    , Ranks(filter->GetController(), input->GetNumberOfPoints(), traffic)
+  {
+    rbfknn::detail::GatherInputPoints(filter, input, this->Cloud);
+  }
+
+  /// Frame stage: checks the settings and the coordinates, and normalizes the points
+  /// (step 1) where they are not all equal. False, with an error, for what the filter
+  /// refuses.
+  bool Frame();
+
+  /// True when the frame normalized the points; false for no point or all equal.
+  bool IsNormalized() const { return this->GlobalCount > 0 && this->Scale.Scale > 0.0; }
+  vtkIdType GetGlobalCount() const { return this->GlobalCount; }
+
+  /// Radius stage (step 2): the search radius in data units (normalized: this->R).
+  double Radius();
+
+  /// The smoothing passes (steps 3-5) with their outliers; false when aborted.
+  bool Passes();
+
+  /// ComputeNormals on the final points (when asked); false when aborted.
+  bool Normals();
+
+  /// The points back to data units.
+  void ToDataUnits() { rbfknn::detail::FromFrame(this->Scale, this->Cloud.XYZ); }
+
+  /// Output stage: the kept points in input order, their cells and arrays.
+  void WriteOutput(vtkPointSet* input, vtkPolyData* output);
+
+  vtkTypeInt64 GetCandidatesExamined() const { return this->CandidatesExamined; }
+
+private:
+  bool Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask);
+  void Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& search, PassResult& result,
+    bool statistical);
+  int CheckedKernelSize() const;
+  /// The progress range of stage s (the passes, then the normals).
+  double StageBegin(int s) const { return static_cast<double>(s) / this->Stages; }
+  double StageSpan() const { return 1.0 / this->Stages; }
+  bool Aborted() const { return this->Ranks.Sum(this->Filter->GetAbortOutput() ? 1 : 0) > 0; }
+  vtkSmartPointer<vtkPoints> OutputPoints(vtkPointSet* input) const;
+  void CopyCellsAndData(vtkPointSet* input, vtkPolyData* output) const;
+
+  vtkRBFKNNSmoothFilter* Filter;
+  const int K;
+  const int Side; // m, the mapping matrix side
+  int KernelSize = 1;
+  int NumberOfPasses = 1;
+  int Stages = 1;
+  // Under MPI: this rank's piece of one cloud (every call on Ranks is collective, so
+  // even an empty piece goes through all of them).
+  const rbfknn::detail::Distributed Ranks;
+  rbfknn::detail::PointBuffer Cloud; // normalized between Frame() and ToDataUnits()
+  vtkIdType GlobalCount = 0;
+  rbfknn::detail::Frame Scale;
+  double R = 0.0; // the radius, normalized
+  vtkTypeInt64 CandidatesExamined = 0;
+  // What follows each point of Cloud (compacted with it).
+  std::vector<int> Counts;
+  // Points that no pass moved (outliers kept, zero iterations, all points equal) are
+  // written back from the input, bit for bit.
+  std::vector<unsigned char> Moved;
+  std::vector<unsigned char> Flagged;          // an outlier in some pass
+  std::vector<double> NormalValues, Curvature; // ComputeNormals
+};
+
+int SmoothRun::CheckedKernelSize() const
+{
+  const int asked = this->Filter->GetKernelSize();
+  int kernelSize = std::min(asked, this->Side);
+  if (kernelSize % 2 == 0)
+  {
+    --kernelSize;
+  }
+  if (kernelSize != asked)
+  {
+    vtkWarningWithObjectMacro(this->Filter,
+      "KernelSize " << asked << " must be odd and at most the mapping "
+                    << "matrix side " << this->Side << " (k = " << this->K << "); using "
+                    << kernelSize << ".");
+  }
+  return kernelSize;
+}
+
+bool SmoothRun::Frame()
+{
+  vtkRBFKNNSmoothFilter* self = this->Filter;
+  if (this->Ranks.Active() && self->GetComputeNormals() &&
+    self->GetNormalOrientationMode() == vtkRBFKNNSmoothFilter::CONSISTENT)
+  {
+    // Every rank refuses, so no collective call is left waiting.
+    vtkErrorWithObjectMacro(self,
+      "The CONSISTENT normal orientation needs the whole neighbour graph and "
+      "runs on one process only; use VIEWPOINT or NONE under MPI.");
+    return false;
+  }
+  const vtkIdType n = this->Cloud.Size();
+  this->GlobalCount = this->Ranks.Sum(n);
+  this->Scale = this->Ranks.ComputeFrame(this->Cloud.XYZ);
+  const rbfknn::detail::Frame& frame = this->Scale;
+  if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
+    !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
+  {
+    vtkErrorWithObjectMacro(
+      self, "The coordinates are too large to normalize (their variance overflows).");
+    return false;
+  }
+  this->KernelSize = this->CheckedKernelSize();
+  this->NumberOfPasses = std::max(self->GetNumberOfIterations(), 1);
+  this->Stages = this->NumberOfPasses + (self->GetComputeNormals() ? 1 : 0);
+  this->Counts.assign(n, static_cast<int>(std::min<vtkIdType>(this->K, n)));
+  this->Moved.assign(n, 0);
+  this->Flagged.assign(n, 0);
+  if (this->IsNormalized())
+  {
+    rbfknn::detail::ToFrame(frame, this->Cloud.XYZ);
+  }
+  return true;
+}
+
+double SmoothRun::Radius()
+{
+  vtkRBFKNNSmoothFilter* self = this->Filter;
+  this->R = self->GetRadius() / this->Scale.Scale;
+  if (self->GetRadius() <= 0.0)
+  {
+    std::vector<vtkIdType> ids;
+    this->R =
+      this->Ranks.EstimateDensityRadius(this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids),
+        this->K, self->GetInitialRadius(), self->GetRadiusStep());
+  }
+  return self->GetRadius() > 0.0 ? self->GetRadius() : this->R * this->Scale.Scale;
+}
+
+bool SmoothRun::Passes()
+{
+  const double sigmaScale = this->Filter->GetSigmaScale();
+  const SpiralKernel kernel(this->K, this->KernelSize, sigmaScale);
+  const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(this->KernelSize, sigmaScale);
+  for (int pass = 0; pass < this->NumberOfPasses; ++pass)
+  {
+    if (this->Ranks.Sum(this->Cloud.Size()) == 0)
+    {
+      break;
+    }
+    if (!this->Pass(pass, kernel, mask))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask)
+{
+  vtkRBFKNNSmoothFilter* self = this->Filter;
+  const vtkIdType globalCount = this->Ranks.Sum(this->Cloud.Size());
+  std::vector<vtkIdType> ids;
+  rbfknn::detail::WorkingSet set(
+    this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), this->R);
+  const PassSearch search(set.Points(), this->R, this->K, self->GetLocator());
+  const bool statistical = self->GetOutlierMode() == vtkRBFKNNSmoothFilter::STATISTICAL;
+  // STATISTICAL decides once, on the input: the first pass.
+  const bool testStatistical = statistical && pass == 0;
+  PassSettings settings;
+  settings.Kernel = &kernel;
+  settings.Mask = &mask;
+  settings.OutlierThreshold = self->GetOutlierThreshold();
+  settings.CountRule = !statistical;
+  settings.TangentPlane = self->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE;
+  settings.Radius = this->R;
+  settings.MatrixSide = this->Side;
+  settings.KEffective = static_cast<int>(std::min<vtkIdType>(this->K, globalCount));
+  settings.Move = self->GetNumberOfIterations() > 0;
+  PassResult result(search.Size(), testStatistical);
+  // Reads the sorted copy, writes the new positions over the working set's points.
+  SmoothPass work(search, settings, set.Points().data(), result);
+  rbfknn::detail::ForWithProgress(
+    self, search.Size(), this->StageBegin(pass), this->StageSpan(), work);
+  this->CandidatesExamined += work.CandidatesExamined();
+  if (this->Aborted()) // every rank stops when one does
+  {
+    return false;
+  }
+  this->Outliers(set, search, result, testStatistical);
+  return true;
+}
+
+void SmoothRun::Outliers(
+  rbfknn::detail::WorkingSet& set, const PassSearch& search, PassResult& result, bool statistical)
+{
+  vtkRBFKNNSmoothFilter* self = this->Filter;
+  if (statistical)
+  {
+    FlagStatisticalOutliers(result.MeanDistance, self->GetOutlierDeviations(), set.OwnSlots(),
+      this->Ranks, result.Outlier);
+  }
+  KeepOutliers(search, result.Outlier, set.Points().data());
+  // This rank's share of the working set (in a serial run, the pass wrote it in place).
+  set.TakeOwn(set.Points(), 3, this->Cloud.XYZ);
+  set.TakeOwn(result.Counts, 1, this->Counts);
+  std::vector<unsigned char> outlier, movedNow;
+  set.TakeOwn(result.Outlier, 1, outlier);
+  set.TakeOwn(result.MovedNow, 1, movedNow);
+  for (size_t i = 0; i < outlier.size(); ++i)
+  {
+    // Outliers stay where they were; the others keep the mark of their move.
+    this->Flagged[i] = this->Flagged[i] || outlier[i] ? 1 : 0;
+    this->Moved[i] = this->Moved[i] || (movedNow[i] && !outlier[i]) ? 1 : 0;
+  }
+  if (self->GetNumberOfIterations() > 0 && self->GetRemoveOutliers())
+  {
+    Compact(outlier, this->Cloud, this->Counts, this->Moved, this->Flagged);
+  }
+}
+
+bool SmoothRun::Normals()
+{
+  vtkRBFKNNSmoothFilter* self = this->Filter;
+  if (!self->GetComputeNormals() || this->Ranks.Sum(this->Cloud.Size()) == 0)
+  {
+    return true;
+  }
+  std::vector<vtkIdType> ids;
+  rbfknn::detail::WorkingSet set(
+    this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), this->R);
+  const PassSearch search(set.Points(), this->R, this->K, self->GetLocator());
+  const vtkIdType size = search.Size();
+  // Frame() refuses CONSISTENT under MPI: here, the working set is the cloud itself.
+  const bool consistent = self->GetNormalOrientationMode() == vtkRBFKNNSmoothFilter::CONSISTENT;
+  std::vector<double> normals(3 * size), curvature(size);
+  // The orientation graph: the first OrientationGraphDegree members of each
+  // neighbourhood (the point itself first); a k-graph costs about k / 10 times more.
+  const int stride = std::min(this->K, rbfknn::detail::OrientationGraphDegree);
+  std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(stride) * size : 0);
+  std::vector<int> degree(consistent ? size : 0);
+  NormalPass work(search, normals.data(), curvature.data(), consistent ? graph.data() : nullptr,
+    degree.data(), stride);
+  rbfknn::detail::ForWithProgress(
+    self, size, this->StageBegin(this->NumberOfPasses), this->StageSpan(), work);
+  if (this->Aborted())
+  {
+    return false;
+  }
+  if (consistent)
+  {
+    OrientNormals(search, graph, stride, degree, normals);
+  }
+  set.TakeOwn(normals, 3, this->NormalValues);
+  set.TakeOwn(curvature, 1, this->Curvature);
+  return true;
+}
+
+vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input) const
+{
+  const vtkIdType kept = this->Cloud.Size();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataType(
+    rbfknn::detail::OutputPointsType(this->Filter->GetOutputPointsPrecision(), input->GetPoints()));
+  points->SetNumberOfPoints(kept);
+  vtkDataArray* pointData = points->GetData();
+  vtkPoints* inPoints = input->GetPoints();
+  vtkSMPTools::For(0, kept,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      double x[3];
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        if (this->Moved[i])
+        {
+          pointData->SetTuple(i, &this->Cloud.XYZ[3 * i]);
+        }
+        else
+        {
+          inPoints->GetPoint(this->Cloud.InputId(i), x);
+          pointData->SetTuple(i, x);
+        }
+      }
+    });
+  return points;
+}
+
+void SmoothRun::CopyCellsAndData(vtkPointSet* input, vtkPolyData* output) const
+{
+  const vtkIdType kept = this->Cloud.Size();
+  const vtkIdType numberOfInputPoints = input->GetNumberOfPoints();
+  const vtkIdType removed = numberOfInputPoints - kept;
+  if (vtkPolyData* polyInput = vtkPolyData::SafeDownCast(input))
+  {
+    std::vector<vtkIdType> inputToOutput(numberOfInputPoints, -1);
+    for (vtkIdType i = 0; i < kept; ++i)
+    {
+      inputToOutput[this->Cloud.InputId(i)] = i;
+    }
+    rbfknn::detail::CopyKeptCells(polyInput, inputToOutput, removed, output);
+  }
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  if (removed == 0)
+  {
+    outPD->PassData(inPD);
+  }
+  else
+  {
+    vtkNew<vtkIdList> sourceIds;
+    sourceIds->SetNumberOfIds(kept);
+    for (vtkIdType i = 0; i < kept; ++i)
+    {
+      sourceIds->SetId(i, this->Cloud.InputId(i));
+    }
+    outPD->CopyAllocate(inPD, kept);
+    outPD->CopyData(inPD, sourceIds, static_cast<vtkIdType>(0));
+  }
+}
+
+void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
+{
+  vtkRBFKNNSmoothFilter* self = this->Filter;
+  const vtkIdType kept = this->Cloud.Size();
+  if (self->GetComputeNormals() && this->NormalValues.empty())
+  {
+    // No pass ran (all points equal, or no point): the fallback normal.
+    this->NormalValues.resize(3 * kept);
+    this->Curvature.assign(kept, 0.0);
+    for (vtkIdType i = 0; i < kept; ++i)
+    {
+      this->NormalValues[3 * i] = this->NormalValues[3 * i + 1] = 0.0;
+      this->NormalValues[3 * i + 2] = 1.0;
+    }
+  }
+  vtkSmartPointer<vtkPoints> points = this->OutputPoints(input);
+  output->SetPoints(points);
+  output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
+  this->CopyCellsAndData(input, output);
+
+  vtkPointData* outPD = output->GetPointData();
+  vtkNew<vtkIntArray> countArray;
+  countArray->SetName("RBFKNNNeighborCount");
+  countArray->SetNumberOfValues(kept);
+  std::copy(this->Counts.begin(), this->Counts.begin() + kept, countArray->GetPointer(0));
+  outPD->AddArray(countArray);
+  if (points->GetDataType() == VTK_FLOAT)
+  {
+    AddPointArrays<float, vtkFloatArray>(self, points, input->GetPoints(), this->Cloud, this->Moved,
+      this->NormalValues, this->Curvature, outPD);
+  }
+  else
+  {
+    AddPointArrays<double, vtkDoubleArray>(self, points, input->GetPoints(), this->Cloud,
+      this->Moved, this->NormalValues, this->Curvature, outPD);
+  }
+  if (self->GetComputeOutlierFlags())
+  {
+    vtkNew<vtkUnsignedCharArray> flags;
+    flags->SetName("RBFKNNOutlier");
+    flags->SetNumberOfValues(kept);
+    std::copy(this->Flagged.begin(), this->Flagged.begin() + kept, flags->GetPointer(0));
+    outPD->AddArray(flags);
+  }
+  output->GetFieldData()->PassData(input->GetFieldData());
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -636,313 +1010,30 @@ const char* vtkRBFKNNSmoothFilter::GetNormalOrientationModeAsString()
 int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
-
-  rbfknn::detail::PointBuffer cloud;
-  rbfknn::detail::GatherInputPoints(this, input, cloud);
-  const vtkIdType n = cloud.Size();
-  const int k = this->NumberOfNeighbors;
-  // Under MPI: this rank's piece of one cloud (every call on `distributed` is
-  // collective, so even an empty piece goes through all of them).
-  const rbfknn::detail::Distributed distributed(
-    this->GetController(), input->GetNumberOfPoints(), this->HaloTraffic);
-  const bool parallel = distributed.Active();
-  if (parallel && this->ComputeNormals && this->NormalOrientationMode == CONSISTENT)
+  SmoothRun run(this, input, this->HaloTraffic);
+  if (!run.Frame())
   {
-    // Every rank refuses, so no collective call is left waiting.
-    vtkErrorMacro("The CONSISTENT normal orientation needs the whole neighbour graph and "
-                  "runs on one process only; use VIEWPOINT or NONE under MPI.");
     return 0;
   }
-  const vtkIdType globalN = distributed.Sum(n);
-  const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
-  if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
-    !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
+  bool completed = true;
+  if (run.IsNormalized())
   {
-    vtkErrorMacro("The coordinates are too large to normalize (their variance overflows).");
-    return 0;
+    this->ComputedRadius = run.Radius();
+    completed = run.Passes() && run.Normals();
+    this->AddCandidatesExamined(run.GetCandidatesExamined());
+    run.ToDataUnits();
   }
-
-  const int side = SpiralKernel::MatrixSide(k);
-  int kernelSize = std::min(this->KernelSize, side);
-  if (kernelSize % 2 == 0)
-  {
-    --kernelSize;
-  }
-  if (kernelSize != this->KernelSize)
-  {
-    vtkWarningMacro("KernelSize " << this->KernelSize << " must be odd and at most the mapping "
-                                  << "matrix side " << side << " (k = " << k << "); using "
-                                  << kernelSize << ".");
-  }
-
-  std::vector<int> counts(n, static_cast<int>(std::min<vtkIdType>(k, n)));
-  // Points that no pass moved (outliers kept, zero iterations, all points equal) are
-  // written back from the input, bit for bit.
-  std::vector<unsigned char> moved(n, 0);
-  std::vector<unsigned char> flagged(n, 0); // an outlier in some pass
-  std::vector<double> normals, curvature;   // ComputeNormals
-  bool aborted = false;
-  // Under MPI, the global ids of this rank's points, and the pass's output over its
-  // working set (all points within the radius of them, sorted by global id).
-  std::vector<vtkIdType> ownIds;
-  std::vector<double> haloOut;
-  std::vector<int> haloCounts;
-  auto globalIds = [&]()
-  {
-    ownIds.resize(cloud.Size());
-    for (vtkIdType i = 0; i < cloud.Size(); ++i)
-    {
-      ownIds[i] = distributed.GlobalId(cloud.InputId(i));
-    }
-    return ownIds.data();
-  };
-  if (globalN > 0 && frame.Scale > 0.0)
-  {
-    rbfknn::detail::Coordinates& q = cloud.XYZ;
-    rbfknn::detail::ToFrame(frame, q);
-    double radius = this->Radius / frame.Scale;
-    if (this->Radius <= 0.0)
-    {
-      radius = distributed.EstimateDensityRadius(
-        q, parallel ? globalIds() : nullptr, k, this->InitialRadius, this->RadiusStep);
-    }
-    this->ComputedRadius = this->Radius > 0.0 ? this->Radius : radius * frame.Scale;
-
-    const SpiralKernel kernel(k, kernelSize, this->SigmaScale);
-    const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(kernelSize, this->SigmaScale);
-    const int passes = std::max(this->NumberOfIterations, 1);
-    const int stages = passes + (this->ComputeNormals ? 1 : 0); // for the progress
-    std::vector<unsigned char> outlier;
-    std::vector<unsigned char> movedNow;
-    std::vector<double> meanDistance;
-    const bool statistical = this->OutlierMode == STATISTICAL;
-    for (int pass = 0; pass < passes && !aborted; ++pass)
-    {
-      const vtkIdType count = cloud.Size();
-      const vtkIdType globalCount = distributed.Sum(count);
-      if (globalCount == 0)
-      {
-        break;
-      }
-      // Serial: the pass reads the points from a copy sorted for locality and writes
-      // the new positions over q. Under MPI it reads the halo and writes haloOut.
-      const PassInput input(
-        distributed, q, parallel ? globalIds() : nullptr, radius, k, this->GetLocator());
-      const std::vector<vtkIdType>& ownSlot = input.OwnSlot;
-      if (parallel)
-      {
-        haloOut.assign(input.HaloXYZ.begin(), input.HaloXYZ.end());
-        haloCounts.assign(input.HaloIds.size(), 0);
-      }
-      const vtkIdType size = input.Size;
-      const rbfknn::detail::SortedCloud& sorted = input.Cloud.Sorted;
-      outlier.assign(size, 0);
-      movedNow.assign(size, 0);
-      // STATISTICAL decides once, on the input: the first pass.
-      const bool testStatistical = statistical && pass == 0;
-      if (testStatistical)
-      {
-        meanDistance.assign(size, 0.0);
-      }
-
-      SmoothPass work;
-      work.Sorted = sorted.XYZ.data();
-      work.Size = size;
-      work.Order = sorted.Order.data();
-      work.Out = parallel ? haloOut.data() : q.data();
-      work.Counts = parallel ? haloCounts.data() : counts.data();
-      work.Outlier = outlier.data();
-      work.MovedNow = movedNow.data();
-      work.MeanDistance = testStatistical ? meanDistance.data() : nullptr;
-      work.CountRule = !statistical;
-      work.Search = input.Search.get();
-      work.Kernel = &kernel;
-      work.Mask = &mask;
-      work.OutlierThreshold = this->OutlierThreshold;
-      work.TangentPlane = this->MappingMode == TANGENT_PLANE;
-      work.Radius = radius;
-      work.MatrixSide = side;
-      work.KEffective = static_cast<int>(std::min<vtkIdType>(k, globalCount));
-      work.Move = this->NumberOfIterations > 0;
-      rbfknn::detail::ForWithProgress(this, size, static_cast<double>(pass) / stages, 1.0 / stages,
-        [&](vtkIdType b, vtkIdType e) { work.Run(b, e); });
-      this->AddCandidatesExamined(work.CandidatesExamined());
-      // Every rank stops when one does.
-      if (distributed.Sum(this->GetAbortOutput() ? 1 : 0) > 0)
-      {
-        aborted = true;
-        break;
-      }
-      if (testStatistical)
-      {
-        FlagStatisticalOutliers(meanDistance, this->OutlierDeviations,
-          parallel ? &ownSlot : nullptr, distributed, outlier);
-      }
-      // Outliers stay where they were; the others keep the mark of their move.
-      double* out = work.Out;
-      vtkSMPTools::For(0, size,
-        [&](vtkIdType b, vtkIdType e)
-        {
-          for (vtkIdType o = b; o < e; ++o)
-          {
-            const vtkIdType i = sorted.Order[o];
-            if (outlier[i])
-            {
-              std::copy_n(&sorted.XYZ[3 * o], 3, out + 3 * i);
-              if (!parallel)
-              {
-                flagged[i] = 1;
-              }
-            }
-            else if (movedNow[i] && !parallel)
-            {
-              moved[i] = 1;
-            }
-          }
-        });
-      if (parallel)
-      {
-        // This rank's share of the working set.
-        std::vector<unsigned char> ownOutlier(count);
-        for (vtkIdType i = 0; i < count; ++i)
-        {
-          const vtkIdType at = ownSlot[i];
-          std::copy_n(&haloOut[3 * at], 3, &q[3 * i]);
-          counts[i] = haloCounts[at];
-          ownOutlier[i] = outlier[at];
-          flagged[i] = flagged[i] || outlier[at] ? 1 : 0;
-          moved[i] = moved[i] || (movedNow[at] && !outlier[at]) ? 1 : 0;
-        }
-        outlier.swap(ownOutlier);
-      }
-      if (work.Move && this->RemoveOutliers)
-      {
-        Compact(outlier, cloud, counts, moved, flagged);
-      }
-    }
-    if (this->ComputeNormals && !aborted && distributed.Sum(cloud.Size()) > 0)
-    {
-      aborted = !EstimateNormals(this, distributed, q, parallel ? globalIds() : nullptr, radius,
-        static_cast<double>(passes) / stages, 1.0 / stages, normals, curvature);
-    }
-    // Back to data units.
-    const vtkIdType kept = cloud.Size();
-    vtkSMPTools::For(0, kept,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            q[3 * i + c] = frame.Center[c] + frame.Scale * q[3 * i + c];
-          }
-        }
-      });
-  }
-  else if (globalN > 0)
+  else if (run.GetGlobalCount() > 0)
   {
     // All points equal: nothing to smooth, the points pass through.
     this->ComputedRadius = this->Radius;
   }
-  if (aborted)
+  if (!completed) // aborted
   {
     output->Initialize();
     return 1;
   }
-
-  // Assemble the output: kept points in input order, vertex cells, kept cells.
-  const vtkIdType kept = cloud.Size();
-  if (this->ComputeNormals && normals.empty())
-  {
-    // No pass ran (all points equal, or no point): the fallback normal.
-    normals.resize(3 * kept);
-    curvature.assign(kept, 0.0);
-    for (vtkIdType i = 0; i < kept; ++i)
-    {
-      normals[3 * i] = normals[3 * i + 1] = 0.0;
-      normals[3 * i + 2] = 1.0;
-    }
-  }
-  vtkNew<vtkPoints> points;
-  points->SetDataType(
-    rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()));
-  points->SetNumberOfPoints(kept);
-  vtkDataArray* pointData = points->GetData();
-  vtkPoints* inPoints = input->GetPoints();
-  vtkSMPTools::For(0, kept,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      double x[3];
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        if (moved[i])
-        {
-          pointData->SetTuple(i, &cloud.XYZ[3 * i]);
-        }
-        else
-        {
-          inPoints->GetPoint(cloud.InputId(i), x);
-          pointData->SetTuple(i, x);
-        }
-      }
-    });
-  output->SetPoints(points);
-  output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
-
-  const vtkIdType numberOfInputPoints = input->GetNumberOfPoints();
-  const vtkIdType removed = numberOfInputPoints - kept;
-  if (vtkPolyData* polyInput = vtkPolyData::SafeDownCast(input))
-  {
-    std::vector<vtkIdType> inputToOutput(numberOfInputPoints, -1);
-    for (vtkIdType i = 0; i < kept; ++i)
-    {
-      inputToOutput[cloud.InputId(i)] = i;
-    }
-    rbfknn::detail::CopyKeptCells(polyInput, inputToOutput, removed, output);
-  }
-
-  vtkPointData* inPD = input->GetPointData();
-  vtkPointData* outPD = output->GetPointData();
-  if (removed == 0)
-  {
-    outPD->PassData(inPD);
-  }
-  else
-  {
-    vtkNew<vtkIdList> sourceIds;
-    sourceIds->SetNumberOfIds(kept);
-    for (vtkIdType i = 0; i < kept; ++i)
-    {
-      sourceIds->SetId(i, cloud.InputId(i));
-    }
-    outPD->CopyAllocate(inPD, kept);
-    outPD->CopyData(inPD, sourceIds, static_cast<vtkIdType>(0));
-  }
-  vtkNew<vtkIntArray> countArray;
-  countArray->SetName("RBFKNNNeighborCount");
-  countArray->SetNumberOfValues(kept);
-  std::copy(counts.begin(), counts.begin() + kept, countArray->GetPointer(0));
-  outPD->AddArray(countArray);
-  if (points->GetDataType() == VTK_FLOAT)
-  {
-    AddPointArrays<float, vtkFloatArray>(
-      this, points, inPoints, cloud, moved, normals, curvature, outPD);
-  }
-  else
-  {
-    AddPointArrays<double, vtkDoubleArray>(
-      this, points, inPoints, cloud, moved, normals, curvature, outPD);
-  }
-  if (this->ComputeOutlierFlags)
-  {
-    vtkNew<vtkUnsignedCharArray> flags;
-    flags->SetName("RBFKNNOutlier");
-    flags->SetNumberOfValues(kept);
-    std::copy(flagged.begin(), flagged.begin() + kept, flags->GetPointer(0));
-    outPD->AddArray(flags);
-  }
-
-  output->GetFieldData()->PassData(input->GetFieldData());
+  run.WriteOutput(input, output);
   rbfknn::detail::AddFieldArray(output->GetFieldData(), "RBFKNNRadius", &this->ComputedRadius, 1);
   return 1;
 }
