@@ -18,7 +18,8 @@ In parallel, `mpirun -np N pvbatch --mpi --symmetric Examples/rbfknn_tool.py ...
 every rank reads the file and keeps its share of the points (contiguous, in file
 order), the filters exchange what they need between the ranks and give the serial
 result, and the first rank writes it (the pieces in rank order). Add
-`--bind-to none` to let each rank use several threads.
+`--bind-to none` to let each rank use several threads: with --threading all-cores
+(the default) the ranks on a node share its cores.
 
 Exit status: 0 on success, 1 when the input holds no points or a filter fails,
 2 for a usage error or an unreadable file.
@@ -282,6 +283,7 @@ def run(algorithm, data, label, args, stages=(), report=True):
 
 
 PRECISION = {"single": 0, "double": 1, "input": 2}
+THREADING = {"all-cores": 0, "as-configured": 1}
 ORIENTATION = {"none": 0, "viewpoint": 1, "consistent": 2}
 
 
@@ -299,6 +301,11 @@ def build_parser():
                         help="with --smooth --decimate: also write the smoothed cloud")
     parser.add_argument("--precision", choices=PRECISION, default="input",
                         help="output point precision (default: input)")
+    parser.add_argument("--threading", choices=THREADING, default="all-cores",
+                        help="ThreadingPolicy: all-cores (a parallel backend on this process's "
+                             "share of the cores, under MPI the node's cores divided among its "
+                             "ranks) or as-configured (vtkSMPTools as VTK_SMP_BACKEND_IN_USE and "
+                             "VTK_SMP_MAX_THREADS set it) (all-cores)")
     parser.add_argument("--progress", choices=PROGRESS_DELAY, default="auto",
                         help="progress of each stage on standard error, in place on a "
                              "terminal, a line every 10%% otherwise: for stages longer than "
@@ -408,6 +415,7 @@ def main(argv=None):
         f.SetOutlierDeviations(args.outlier_deviations)
         f.SetRemoveOutliers(not args.keep_outliers)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
+        f.SetThreadingPolicy(THREADING[args.threading])
         f.SetComputeNormals(args.normals)
         f.SetNormalOrientationMode(ORIENTATION[args.orientation])
         f.SetViewpoint(*args.viewpoint)
@@ -437,6 +445,7 @@ def main(argv=None):
         f.SetRadiusStep(args.radius_step)
         f.SetMinimumSupport(args.minimum_support)
         f.SetOutputPointsPrecision(PRECISION[args.precision])
+        f.SetThreadingPolicy(THREADING[args.threading])
         data, seconds = run(f, data, "decimating", args, (), rank0)
         grid = " x ".join(str(v) for v in f.GetGridResolution())
         say(f"decimated {total(data.GetNumberOfPoints())} points on a {grid} grid, radius "

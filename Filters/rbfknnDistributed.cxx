@@ -17,17 +17,41 @@
 #include "vtkSmartPointer.h"
 
 #if VTK_MODULE_ENABLE_VTK_ParallelMPI
+#include "vtkMPI.h"
+#include "vtkMPICommunicator.h"
 #include "vtkMPIController.h"
 #endif
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <thread>
 
 namespace rbfknn
 {
 namespace detail
 {
+
+int CoreShare(vtkMultiProcessController* controller)
+{
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return 0;
+  }
+  int ranksOnNode = controller->GetNumberOfProcesses();
+#if VTK_MODULE_ENABLE_VTK_ParallelMPI
+  if (auto* communicator = vtkMPICommunicator::SafeDownCast(controller->GetCommunicator()))
+  {
+    MPI_Comm node;
+    MPI_Comm_split_type(
+      *communicator->GetMPIComm()->GetHandle(), MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+    MPI_Comm_size(node, &ranksOnNode);
+    MPI_Comm_free(&node);
+  }
+#endif
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, ranksOnNode));
+}
 
 Distributed::Distributed(
   vtkMultiProcessController* controller, vtkIdType inputPoints, vtkIdType* traffic)

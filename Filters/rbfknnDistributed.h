@@ -37,6 +37,14 @@ namespace rbfknn
 namespace detail
 {
 
+/**
+ * The threads this process may use under the ALL_CORES threading policy: 0 (no
+ * limit) when `controller` has one process (or none); under MPI, the cores of this
+ * node divided among the ranks on it (MPI_Comm_split_type with MPI_COMM_TYPE_SHARED;
+ * all ranks count as on this node without VTK::ParallelMPI), at least 1. Collective.
+ */
+int CoreShare(vtkMultiProcessController* controller);
+
 class Distributed
 {
 public:

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnSMPScope.h
- * @brief Run a filter's threaded work on a parallel vtkSMPTools backend.
+ * @brief Run a filter's threaded work on a parallel vtkSMPTools backend (the ALL_CORES
+ * threading policy of vtkRBFKNNPointCloudAlgorithm).
  *
  * Debian's VTK 9.2 is built with Sequential as its default vtkSMPTools backend
  * (STDThread is compiled in). A filter that used vtkSMPTools as it comes would run
@@ -71,6 +72,38 @@ void RunOnParallelBackend(Work&& work)
   config.Backend = backend;
   config.MaxNumberOfThreads = 0; // all cores, or VTK_SMP_MAX_THREADS
   vtkSMPTools::LocalScope(config, std::forward<Work>(work));
+}
+
+/**
+ * Run `work()` as the ALL_CORES threading policy says: on a parallel backend where
+ * the active one is an unchosen Sequential (ParallelBackendToUse()), and on at most
+ * `share` threads (0: no limit; under MPI, this rank's share of its node's cores,
+ * CoreShare() in rbfknnDistributed.h).
+ */
+template <typename Work>
+void RunOnAllCores(int share, Work&& work)
+{
+  auto limited = [&]()
+  {
+    if (share > 0 && vtkSMPTools::GetEstimatedNumberOfThreads() > share)
+    {
+      const vtkSMPTools::Config config(
+        share, vtkSMPTools::GetBackend(), vtkSMPTools::GetNestedParallelism());
+      vtkSMPTools::LocalScope(config, work);
+    }
+    else
+    {
+      work();
+    }
+  };
+  if (ParallelBackendToUse())
+  {
+    RunOnParallelBackend(limited);
+  }
+  else
+  {
+    limited();
+  }
 }
 
 } // namespace detail

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPointCloudAlgorithm.h"
 
+#include "rbfknnDistributed.h"
 #include "rbfknnSMPScope.h"
 
 #include "vtkAbstractPointLocator.h"
@@ -14,6 +15,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -100,9 +102,21 @@ int vtkRBFKNNPointCloudAlgorithm::RequestDataObject(
 //------------------------------------------------------------------------------
 int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyData* output)
 {
-  // All the work, serial parts included, on a parallel vtkSMPTools backend.
+  // All the work, serial parts included, under the threading policy.
   int status = 0;
-  rbfknn::detail::RunOnParallelBackend([&]() { status = this->Execute(input, output); });
+  auto work = [&]()
+  {
+    this->NumberOfThreadsUsed = vtkSMPTools::GetEstimatedNumberOfThreads();
+    status = this->Execute(input, output);
+  };
+  if (this->ThreadingPolicy == AS_CONFIGURED)
+  {
+    work();
+  }
+  else
+  {
+    rbfknn::detail::RunOnAllCores(this->ThreadsPerProcess, work);
+  }
   return status;
 }
 
@@ -112,6 +126,8 @@ int vtkRBFKNNPointCloudAlgorithm::RequestData(
 {
   std::fill_n(this->HaloTraffic, 3, vtkIdType(0));
   this->NumberOfCandidatesExamined = 0;
+  // Collective under MPI: once a run, on every rank, whatever the policy.
+  this->ThreadsPerProcess = rbfknn::detail::CoreShare(this->Controller);
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
   auto* composite = vtkCompositeDataSet::SafeDownCast(inputObject);
   auto* compositeOutput = vtkCompositeDataSet::GetData(outputVector);
@@ -157,10 +173,18 @@ int vtkRBFKNNPointCloudAlgorithm::RequestData(
 }
 
 //------------------------------------------------------------------------------
+const char* vtkRBFKNNPointCloudAlgorithm::GetThreadingPolicyAsString()
+{
+  return this->ThreadingPolicy == AS_CONFIGURED ? "AsConfigured" : "AllCores";
+}
+
+//------------------------------------------------------------------------------
 void vtkRBFKNNPointCloudAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "ThreadingPolicy: " << this->GetThreadingPolicyAsString() << "\n";
+  os << indent << "NumberOfThreadsUsed: " << this->NumberOfThreadsUsed << "\n";
 }

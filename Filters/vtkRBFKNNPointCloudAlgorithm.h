@@ -71,6 +71,45 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  /// The values of ThreadingPolicy.
+  enum ThreadingPolicies
+  {
+    ALL_CORES = 0,    ///< a parallel backend on this process's share of the cores
+    AS_CONFIGURED = 1 ///< vtkSMPTools as the application configured it
+  };
+
+  ///@{
+  /**
+   * How the filter's threaded work uses vtkSMPTools. Default ALL_CORES.
+   *
+   * - ALL_CORES: a parallel backend on all the cores this process may use. Where
+   *   the active vtkSMPTools backend is Sequential (the default of Debian's VTK, or
+   *   an explicit vtkSMPTools::SetBackend("Sequential"), which vtkSMPTools cannot
+   *   tell apart) and VTK_SMP_BACKEND_IN_USE is unset, the filter runs on the first
+   *   of TBB, OpenMP and STDThread that VTK has, with VTK_SMP_MAX_THREADS threads or
+   *   one a core; an active parallel backend is kept with its thread count. Under MPI
+   *   the cores of a node are divided among the ranks on that node (at least one
+   *   thread a rank), so that ranks do not oversubscribe their node.
+   * - AS_CONFIGURED: vtkSMPTools is left as it is: the backend and thread count the
+   *   application set (vtkSMPTools::SetBackend(), vtkSMPTools::Initialize(), the
+   *   VTK_SMP_* environment variables) are used as they are, Sequential included.
+   *
+   * The output is the same, bit for bit, under either policy.
+   */
+  vtkSetClampMacro(ThreadingPolicy, int, ALL_CORES, AS_CONFIGURED);
+  vtkGetMacro(ThreadingPolicy, int);
+  void SetThreadingPolicyToAllCores() { this->SetThreadingPolicy(ALL_CORES); }
+  void SetThreadingPolicyToAsConfigured() { this->SetThreadingPolicy(AS_CONFIGURED); }
+  const char* GetThreadingPolicyAsString();
+  ///@}
+
+  /**
+   * The number of threads vtkSMPTools used for the last execution (its
+   * GetEstimatedNumberOfThreads() inside the filter's work; 1 on the Sequential
+   * backend). 0 before the first execution.
+   */
+  int GetNumberOfThreadsUsed() const { return this->NumberOfThreadsUsed; }
+
   ///@{
   /**
    * What the last run's halo exchanges moved on this rank, over all its passes and
@@ -105,8 +144,8 @@ protected:
   /// True while the locator is the filter's own default (or null).
   bool HasDefaultLocator() const { return !this->Locator || this->Locator == this->DefaultLocator; }
 
-  /// The work of RequestData, run on a parallel vtkSMPTools backend; input and
-  /// output are never null.
+  /// The work of RequestData, run as ThreadingPolicy says; input and output are
+  /// never null.
   virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
 
   /// For Execute(): add to GetNumberOfCandidatesExamined() (reset by RequestData).
@@ -135,6 +174,9 @@ private:
   vtkAbstractPointLocator* DefaultLocator = nullptr;
   vtkMultiProcessController* Controller = nullptr;
   vtkTypeInt64 NumberOfCandidatesExamined = 0;
+  int ThreadingPolicy = ALL_CORES;
+  int NumberOfThreadsUsed = 0;
+  int ThreadsPerProcess = 0; ///< ALL_CORES: this process's share of the cores
 };
 
 #endif

@@ -181,6 +181,15 @@ The labels are the paraview.simple names: keep them stable.
         <Documentation>The output points' precision. Same as input: float for float input, double otherwise.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ThreadingPolicy" command="SetThreadingPolicy"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="All cores" />
+          <Entry value="1" text="As configured" />
+        </EnumerationDomain>
+        <Documentation>How the filter uses threads. All cores: a parallel vtkSMPTools backend even where VTK's active one is Sequential, on all the cores, or under MPI on the node's cores divided among the ranks on that node. As configured: vtkSMPTools as the application or the VTK_SMP_BACKEND_IN_USE and VTK_SMP_MAX_THREADS variables set it. The output is the same either way.</Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="ComputedRadius" command="GetComputedRadius"
         information_only="1" panel_visibility="advanced">
         <SimpleDoubleInformationHelper />
@@ -274,6 +283,15 @@ The labels are the paraview.simple names: keep them stable.
           <Entry value="2" text="Same as input" />
         </EnumerationDomain>
         <Documentation>The output points' precision. Same as input: float for float input, double otherwise.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ThreadingPolicy" command="SetThreadingPolicy"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="All cores" />
+          <Entry value="1" text="As configured" />
+        </EnumerationDomain>
+        <Documentation>How the filter uses threads. All cores: a parallel vtkSMPTools backend even where VTK's active one is Sequential, on all the cores, or under MPI on the node's cores divided among the ranks on that node. As configured: vtkSMPTools as the application or the VTK_SMP_BACKEND_IN_USE and VTK_SMP_MAX_THREADS variables set it. The output is the same either way.</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ComputedRadius" command="GetComputedRadius"

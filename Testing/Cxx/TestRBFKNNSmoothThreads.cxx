@@ -4,12 +4,16 @@
 // TANGENT_PLANE + STATISTICAL, and with every new array: CONSISTENT normals,
 // curvature, displacement, outlier flags) and for the automatic backend switch;
 // the switch itself: a parallel backend only where Sequential was not chosen, all
-// cores or VTK_SMP_MAX_THREADS of them.
+// cores or VTK_SMP_MAX_THREADS of them; the ThreadingPolicy: ALL_CORES switches even
+// an explicit Sequential, AS_CONFIGURED keeps it, both keep an explicit parallel
+// backend and thread count (GetNumberOfThreadsUsed).
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnSMPScope.h"
 #include "rbfknnTestHelpers.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
@@ -109,6 +113,59 @@ int TestRBFKNNSmoothThreads(int, char*[])
   filter->Modified();
   const auto bits = Bits(rbfknn_test::Run(filter, cloud));
   RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
+
+  // The ThreadingPolicy. ALL_CORES (the default) runs on a parallel backend where the
+  // active one is Sequential, an explicit SetBackend("Sequential") included (vtkSMPTools
+  // cannot tell it from VTK's default): the run above. AS_CONFIGURED leaves vtkSMPTools
+  // as it is. Same bits either way.
+  RBFKNN_CHECK(filter->GetThreadingPolicy() == vtkRBFKNNSmoothFilter::ALL_CORES);
+  RBFKNN_CHECK(std::strcmp(filter->GetThreadingPolicyAsString(), "AllCores") == 0);
+  std::string seen; // the backend active while the filter reports progress
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&seen);
+  progress->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
+    {
+      // The executive reports 0 and 1 outside the filter's work; the filter reports
+      // the values between from inside it.
+      const double value = *static_cast<double*>(callData);
+      if (value > 0.0 && value < 1.0)
+      {
+        *static_cast<std::string*>(clientData) = vtkSMPTools::GetBackend();
+      }
+    });
+  filter->AddObserver(vtkCommand::ProgressEvent, progress);
+  auto runAs = [&](const char* label, const std::string& backend, int threads)
+  {
+    seen.clear();
+    filter->Modified();
+    const auto policyBits = Bits(rbfknn_test::Run(filter, cloud));
+    std::printf("%s, %s active: ran on %s with %d thread(s), expected %s with %d\n", label,
+      vtkSMPTools::GetBackend(), seen.c_str(), filter->GetNumberOfThreadsUsed(), backend.c_str(),
+      threads);
+    RBFKNN_CHECK(seen == backend);
+    RBFKNN_CHECK(filter->GetNumberOfThreadsUsed() == threads);
+    RBFKNN_CHECK(policyBits.size() == reference.size());
+    RBFKNN_CHECK(
+      std::memcmp(policyBits.data(), reference.data(), policyBits.size() * sizeof(double)) == 0);
+    return EXIT_SUCCESS;
+  };
+  RBFKNN_CHECK(runAs("AllCores", chosen, ExpectedThreads()) == EXIT_SUCCESS);
+  filter->SetThreadingPolicyToAsConfigured();
+  RBFKNN_CHECK(std::strcmp(filter->GetThreadingPolicyAsString(), "AsConfigured") == 0);
+  RBFKNN_CHECK(runAs("AsConfigured", "Sequential", 1) == EXIT_SUCCESS);
+  // An explicit parallel backend and thread count: kept by both policies.
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(2);
+  const int configured = vtkSMPTools::GetEstimatedNumberOfThreads();
+  RBFKNN_CHECK(runAs("AsConfigured", "STDThread", configured) == EXIT_SUCCESS);
+  filter->SetThreadingPolicyToAllCores();
+  RBFKNN_CHECK(runAs("AllCores", "STDThread", configured) == EXIT_SUCCESS);
+  filter->SetThreadingPolicy(7); // clamped
+  RBFKNN_CHECK(filter->GetThreadingPolicy() == vtkRBFKNNSmoothFilter::AS_CONFIGURED);
+  filter->RemoveObserver(progress);
+  vtkSMPTools::SetBackend("Sequential");
+  vtkSMPTools::Initialize(0);
 
   // A backend named in the environment is the user's choice, Sequential included.
   setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 1);

@@ -83,6 +83,19 @@ if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
       RESOURCE_LOCK x_display
       PROCESSORS ${ranks}
       TIMEOUT 300)
+    # The threads of each rank under the ThreadingPolicy.
+    if (ranks GREATER 1)
+      add_test(NAME "RBFKNN::MPIThreads-${ranks}ranks"
+        COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${mpi_flags}
+          ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi --symmetric "${here}/TestRBFKNNMPIThreads.py"
+          ${MPIEXEC_POSTFLAGS})
+      set_tests_properties("RBFKNN::MPIThreads-${ranks}ranks" PROPERTIES
+        LABELS "RBFKNN;python;mpi"
+        ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+        RESOURCE_LOCK x_display
+        PROCESSORS ${ranks}
+        TIMEOUT 300)
+    endif ()
     # 8 ranks after a spatial redistribution, with an empty and an all-NaN piece.
     if (ranks EQUAL 4)
       add_test(NAME "RBFKNN::MPI-8ranks-redistributed"
