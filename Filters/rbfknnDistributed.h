@@ -125,6 +125,9 @@ public:
   const Coordinates& Points() const { return *this->XYZ; }
   vtkIdType Size() const { return static_cast<vtkIdType>(this->XYZ->size() / 3); }
 
+  /// The slot of this rank's point i.
+  vtkIdType Slot(vtkIdType i) const { return this->Halo ? this->OwnSlot[i] : i; }
+
   /// The slots of this rank's points, or null when slot i is point i.
   const std::vector<vtkIdType>* OwnSlots() const { return this->Halo ? &this->OwnSlot : nullptr; }
 

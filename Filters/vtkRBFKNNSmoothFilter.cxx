@@ -639,7 +639,7 @@ public:
 private:
   bool Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask);
   void Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& search, PassResult& result,
-    bool statistical);
+    bool statistical, bool keepFlagged);
   int CheckedKernelSize() const;
   /// The progress range of stage s (the passes, then the normals).
   double StageBegin(int s) const { return static_cast<double>(s) / this->Stages; }
@@ -789,18 +789,29 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   {
     return false;
   }
-  this->Outliers(set, search, result, testStatistical);
+  // STATISTICAL: the points the first pass flagged stay outliers in the later passes.
+  this->Outliers(set, search, result, testStatistical, statistical && pass > 0);
   return true;
 }
 
-void SmoothRun::Outliers(
-  rbfknn::detail::WorkingSet& set, const PassSearch& search, PassResult& result, bool statistical)
+void SmoothRun::Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& search,
+  PassResult& result, bool statistical, bool keepFlagged)
 {
   vtkRBFKNNSmoothFilter* self = this->Filter;
   if (statistical)
   {
     FlagStatisticalOutliers(result.MeanDistance, self->GetOutlierDeviations(), set.OwnSlots(),
       this->Ranks, result.Outlier);
+  }
+  else if (keepFlagged)
+  {
+    for (size_t i = 0; i < this->Flagged.size(); ++i)
+    {
+      if (this->Flagged[i])
+      {
+        result.Outlier[set.Slot(static_cast<vtkIdType>(i))] = 1;
+      }
+    }
   }
   KeepOutliers(search, result.Outlier, set.Points().data());
   // This rank's share of the working set (in a serial run, the pass wrote it in place).

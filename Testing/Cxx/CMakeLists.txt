@@ -16,6 +16,7 @@ set(rbfknn_cxx_tests
   TestRBFKNNSmoothTangentPlane
   TestRBFKNNSmoothNormals
   TestRBFKNNSmoothDiagnostics
+  TestRBFKNNSmoothStatisticalKept
   TestGridDecimateReference
   TestGridDecimateDegenerate
   TestGridDecimateProperties

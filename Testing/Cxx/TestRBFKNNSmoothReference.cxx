@@ -299,6 +299,7 @@ Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
   std::vector<int> ids(n);
   std::iota(ids.begin(), ids.end(), 0);
   std::vector<int> counts(n, 0);
+  std::vector<bool> firstOutliers; // STATISTICAL: kept outliers stay outliers in every pass
   for (int it = 0; it < prm.Iterations; ++it)
   {
     std::vector<Point> next(q.size());
@@ -306,6 +307,11 @@ Result ReferenceSmooth(const std::vector<Point>& input, const Params& prm)
     if (prm.Statistical && it == 0)
     {
       outlier = StatisticalOutliers(q, prm.K, r, prm.Deviations);
+      firstOutliers = outlier;
+    }
+    else if (prm.Statistical && !prm.RemoveOutliers)
+    {
+      outlier = firstOutliers;
     }
     for (size_t i = 0; i < q.size(); ++i)
     {
