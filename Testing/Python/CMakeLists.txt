@@ -73,29 +73,23 @@ if (RBFKNN_PVBATCH AND MPIEXEC_EXECUTABLE)
   set(RBFKNN_MPIEXEC_FLAGS "--oversubscribe" CACHE STRING "Extra flags of the MPI tests' mpiexec")
   separate_arguments(mpi_flags UNIX_COMMAND "${RBFKNN_MPIEXEC_FLAGS}")
   foreach (ranks RANGE 1 4)
-    add_test(NAME "RBFKNN::MPI-${ranks}ranks"
-      COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${mpi_flags}
-        ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi --symmetric "${here}/TestRBFKNNMPI.py"
-        ${MPIEXEC_POSTFLAGS})
-    set_tests_properties("RBFKNN::MPI-${ranks}ranks" PROPERTIES
-      LABELS "RBFKNN;python;mpi"
-      ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-      RESOURCE_LOCK x_display
-      PROCESSORS ${ranks}
-      TIMEOUT 300)
-    # The threads of each rank under the ThreadingPolicy.
-    if (ranks GREATER 1)
-      add_test(NAME "RBFKNN::MPIThreads-${ranks}ranks"
+    # The serial answer (TestRBFKNNMPI.py), and the threads of each rank under the
+    # ThreadingPolicy (TestRBFKNNMPIThreads.py, on 2 ranks and more).
+    foreach (test IN ITEMS MPI MPIThreads)
+      if (test STREQUAL "MPIThreads" AND ranks EQUAL 1)
+        continue ()
+      endif ()
+      add_test(NAME "RBFKNN::${test}-${ranks}ranks"
         COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${mpi_flags}
-          ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi --symmetric "${here}/TestRBFKNNMPIThreads.py"
+          ${MPIEXEC_PREFLAGS} "${RBFKNN_PVBATCH}" --mpi --symmetric "${here}/TestRBFKNN${test}.py"
           ${MPIEXEC_POSTFLAGS})
-      set_tests_properties("RBFKNN::MPIThreads-${ranks}ranks" PROPERTIES
+      set_tests_properties("RBFKNN::${test}-${ranks}ranks" PROPERTIES
         LABELS "RBFKNN;python;mpi"
         ENVIRONMENT "PYTHONPATH=${rbfknn_python_path};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
         RESOURCE_LOCK x_display
         PROCESSORS ${ranks}
         TIMEOUT 300)
-    endif ()
+    endforeach ()
     # 8 ranks after a spatial redistribution, with an empty and an all-NaN piece.
     if (ranks EQUAL 4)
       add_test(NAME "RBFKNN::MPI-8ranks-redistributed"

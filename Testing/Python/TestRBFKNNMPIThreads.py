@@ -15,11 +15,12 @@ import random
 import sys
 
 from paraview.simple import *  # noqa: F401,F403 (without it pvbatch --mpi hangs at exit)
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints, vtkSMPTools
+from vtkmodules.vtkCommonCore import vtkPoints, vtkSMPTools
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
+from TestRBFKNNMPI import finish  # the failures summed over the ranks
 
 
 def cloud(seed):
@@ -69,12 +70,7 @@ def main():
                             % (name, used, configured))
     for failure in failures:
         print("rank %d: FAILED: %s" % (rank, failure), flush=True)
-    status = vtkDoubleArray()
-    status.InsertNextValue(len(failures))
-    total = vtkDoubleArray()
-    controller.AllReduce(status, total, 2)  # vtkCommunicator.SUM_OP
-    if total.GetValue(0) > 0:
-        sys.exit(1)  # on success, end normally: sys.exit skips pvbatch's MPI finalize
+    finish(controller, rank, data, len(failures))
 
 
 if __name__ == "__main__":
