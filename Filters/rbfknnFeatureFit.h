@@ -20,7 +20,7 @@
  *   weights of the round before, when s = 0 or when the new plane is undefined;
  * - the heights: the TANGENT_PLANE matrix with each cell holding the w-weighted mean
  *   height d_j . n of its members, a cell without weight the weighted mean height of
- *   N; h' = the centre of that matrix convolved with G' (SpiralKernel::TangentMask());
+ *   N; h' = the centre of that matrix convolved with G' (TangentPlaneMask(), rbfknnTangentMask.h);
  *   x moves to x + h' n.
  * Everything depends only on N, so the result is the same for any thread count and,
  * under MPI, with the halo the plain mode already uses.
@@ -29,6 +29,8 @@
 #define rbfknnFeatureFit_h
 
 #include "rbfknnTangentFrame.h"
+
+#include "vtkMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -59,7 +61,7 @@ public:
   /// Tukey's cutoff, in robust standard deviations (1.4826 times the median residual).
   static constexpr double Cutoff = 3.0;
 
-  /// mask: G' (g x g, SpiralKernel::TangentMask()), m: the matrix side.
+  /// mask: G' (g x g, TangentPlaneMask()), m: the matrix side.
   FeatureFit(const std::vector<double>& mask, int g, int m)
     : Mask(&mask)
     , MaskSide(g)
@@ -114,7 +116,7 @@ public:
         {
           e[a] = d[3 * j + a] - plane.C[a];
         }
-        s.Residual[j] = std::abs(Dot(e, plane.N));
+        s.Residual[j] = std::abs(vtkMath::Dot(e, plane.N));
       }
       std::copy(s.Residual.begin(), s.Residual.end(), s.Sorted.begin());
       const int middle = (count - 1) / 2;
@@ -214,11 +216,11 @@ private:
     {
       const double* dj = d + 3 * j;
       const double w = s.Weights[j];
-      const double h = Dot(dj, n);
+      const double h = vtkMath::Dot(dj, n);
       sum += w * h;
       wsum += w;
-      const int col = CellIndex(Dot(dj, t1) / cell, halfM);
-      const int row = CellIndex(Dot(dj, t2) / cell, halfM);
+      const int col = CellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
+      const int row = CellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
       if (std::abs(row) <= halfG && std::abs(col) <= halfG)
       {
         const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);

@@ -4,6 +4,8 @@
 
 #include "rbfknnTangentFrame.h"
 
+#include "vtkMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -56,14 +58,10 @@ bool PlaneNormal(const double cov[3][3], int count, double n[3], double& curvatu
   double axis[3] = { 0.0, 0.0, 0.0 };
   axis[least] = 1.0;
   double perpendicular[3];
-  Cross(d, axis, perpendicular);
-  const double length = std::sqrt(Dot(perpendicular, perpendicular));
-  if (length > 0.0)
+  vtkMath::Cross(d, axis, perpendicular);
+  if (vtkMath::Normalize(perpendicular) > 0.0)
   {
-    for (int a = 0; a < 3; ++a)
-    {
-      n[a] = perpendicular[a] / length;
-    }
+    std::copy_n(perpendicular, 3, n);
   }
   return false;
 }
@@ -112,6 +110,59 @@ struct Adjacency
       });
   }
 };
+
+/// The sign of one part of the graph: outward at its point farthest from its centroid
+/// (summed in point id order, ties to the smallest id). Sorts `members` by id.
+void OrientOutward(
+  const double* xyz, const vtkIdType* ids, std::vector<vtkIdType>& members, double* normals)
+{
+  auto id = [ids](vtkIdType v) { return ids ? ids[v] : v; };
+  std::sort(
+    members.begin(), members.end(), [&](vtkIdType a, vtkIdType b) { return id(a) < id(b); });
+  double centroid[3] = { 0.0, 0.0, 0.0 };
+  for (const vtkIdType v : members)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      centroid[a] += xyz[3 * v + a];
+    }
+  }
+  for (double& c : centroid)
+  {
+    c /= static_cast<double>(members.size());
+  }
+  vtkIdType farthest = members[0];
+  double farthest2 = -1.0;
+  for (const vtkIdType v : members)
+  {
+    double d[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = xyz[3 * v + a] - centroid[a];
+    }
+    const double d2 = vtkMath::Dot(d, d);
+    if (d2 > farthest2)
+    {
+      farthest2 = d2;
+      farthest = v;
+    }
+  }
+  double away[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    away[a] = xyz[3 * farthest + a] - centroid[a];
+  }
+  if (vtkMath::Dot(normals + 3 * farthest, away) < 0.0)
+  {
+    for (const vtkIdType v : members)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        normals[3 * v + a] = -normals[3 * v + a];
+      }
+    }
+  }
+}
 } // namespace
 
 void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
@@ -174,7 +225,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
       }
       visited[v] = 1;
       members.push_back(v);
-      if (top.Parent != v && Dot(normals + 3 * top.Parent, normals + 3 * v) < 0.0)
+      if (top.Parent != v && vtkMath::Dot(normals + 3 * top.Parent, normals + 3 * v) < 0.0)
       {
         flip(v);
       }
@@ -186,7 +237,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
         {
           continue;
         }
-        const double w = 1.0 - std::abs(Dot(normals + 3 * v, normals + 3 * t));
+        const double w = 1.0 - std::abs(vtkMath::Dot(normals + 3 * v, normals + 3 * t));
         if (w < bestWeight[t] || (w == bestWeight[t] && vId < bestParent[t]))
         {
           bestWeight[t] = w;
@@ -195,50 +246,7 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
         }
       }
     }
-    // The part's sign: outward at its point farthest from its centroid (summed in point
-    // id order, ties to the smallest id).
-    std::sort(
-      members.begin(), members.end(), [&](vtkIdType a, vtkIdType b) { return id(a) < id(b); });
-    double centroid[3] = { 0.0, 0.0, 0.0 };
-    for (const vtkIdType v : members)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        centroid[a] += xyz[3 * v + a];
-      }
-    }
-    for (double& c : centroid)
-    {
-      c /= static_cast<double>(members.size());
-    }
-    vtkIdType farthest = members[0];
-    double farthest2 = -1.0;
-    for (const vtkIdType v : members)
-    {
-      double d[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        d[a] = xyz[3 * v + a] - centroid[a];
-      }
-      const double d2 = Dot(d, d);
-      if (d2 > farthest2)
-      {
-        farthest2 = d2;
-        farthest = v;
-      }
-    }
-    double away[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      away[a] = xyz[3 * farthest + a] - centroid[a];
-    }
-    if (Dot(normals + 3 * farthest, away) < 0.0)
-    {
-      for (const vtkIdType v : members)
-      {
-        flip(v);
-      }
-    }
+    OrientOutward(xyz, ids, members, normals);
   }
 }
 

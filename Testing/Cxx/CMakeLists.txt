@@ -19,6 +19,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothNormals.cxx
   TestRBFKNNSmoothDiagnostics.cxx
   TestRBFKNNSmoothFeatures.cxx
+  TestRBFKNNSmoothStatisticalKept.cxx
   TestGridDecimateReference.cxx
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
