@@ -78,8 +78,10 @@ struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
   std::vector<Neighbor> Neighbors;
-  std::vector<double> Gathered;       ///< a group's candidates: x, y, z, location (FindGroup)
-  std::vector<double> Window;         ///< squared distances (BoundGuess)
+  std::vector<double> Gathered;       ///< a group's candidates: all x, all y, all z (FindGroup)
+  std::vector<vtkIdType> Locations;   ///< a group's candidates' locations (FindGroup)
+  std::vector<double> Window;         ///< squared distances (BoundGuess, FindGroup)
+  std::vector<double> Kth;            ///< squared distances (Select)
   double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
   double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
   vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
@@ -210,60 +212,50 @@ public:
   template <typename Visit>
   void FindGroup(const double* xs, int count, NeighborScratch& scratch, Visit&& visit) const
   {
-    if (count < 1)
+    this->FindRun(xs, 0, count, scratch, visit);
+  }
+
+private:
+  /**
+   * FindGroup() for the members begin .. end-1. A run spread over more than 2 g would
+   * gather far more candidates than its members need (measured: groups of 8 spread
+   * over up to 2 g are fastest): it is split where consecutive members lie farthest
+   * apart (a jump of the spatial order), down to single queries.
+   */
+  template <typename Visit>
+  void FindRun(const double* xs, int begin, int end, NeighborScratch& scratch, Visit& visit) const
+  {
+    if (end <= begin)
     {
       return;
     }
-    double center[3] = { 0.0, 0.0, 0.0 };
-    for (int j = 0; j < count; ++j)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        center[a] += xs[3 * j + a] / count;
-      }
-    }
-    double spread2 = 0.0;
-    for (int j = 0; j < count; ++j)
-    {
-      const double* x = xs + 3 * j;
-      const double dx = x[0] - center[0], dy = x[1] - center[1], dz = x[2] - center[2];
-      spread2 = std::max(spread2, dx * dx + dy * dy + dz * dz);
-    }
-    const double spread = std::sqrt(spread2) * (1.0 + 1e-9);
+    double center[3];
+    const double spread = Spread(xs, begin, end, center);
     const double g = this->FirstRadius(center, scratch);
-    // A wide group would gather far more candidates than its members need (measured:
-    // groups of 8 spread over up to 2 g are fastest).
-    if (count == 1 || spread > 2.0 * g)
+    if (end - begin == 1)
     {
-      for (int j = 0; j < count; ++j)
+      if (begin == 0 || !SamePosition(xs + 3 * begin, xs + 3 * (begin - 1)))
       {
-        if (j == 0 || !SamePosition(xs + 3 * j, xs + 3 * (j - 1)))
-        {
-          this->Find(xs + 3 * j, scratch);
-        }
-        visit(j, scratch.Neighbors);
+        this->Find(xs + 3 * begin, scratch);
       }
+      visit(begin, scratch.Neighbors);
+      return;
+    }
+    if (spread > 2.0 * g)
+    {
+      const int split = LargestGap(xs, begin, end);
+      this->FindRun(xs, begin, split, scratch, visit);
+      this->FindRun(xs, split, end, scratch, visit);
       return;
     }
     // One query for the group, its candidates gathered next to each other.
     vtkIdList* candidates = scratch.Candidates;
     this->Locator->FindPointsWithinRadius(LocatorRadius(center, spread + g), center, candidates);
     const vtkIdType n = candidates->GetNumberOfIds();
-    const vtkIdType* ids = candidates->GetPointer(0);
     scratch.Examined += n;
-    std::vector<double>& gathered = scratch.Gathered;
-    gathered.resize(4 * n);
-    for (vtkIdType c = 0; c < n; ++c)
-    {
-      const double* p = this->Points + 3 * ids[c];
-      gathered[4 * c] = p[0];
-      gathered[4 * c + 1] = p[1];
-      gathered[4 * c + 2] = p[2];
-      gathered[4 * c + 3] = static_cast<double>(ids[c]);
-    }
+    this->Gather(candidates->GetPointer(0), n, scratch);
     const double g2 = g * g;
-    std::vector<Neighbor>& neighbors = scratch.Neighbors;
-    for (int j = 0; j < count; ++j)
+    for (int j = begin; j < end; ++j)
     {
       const double* x = xs + 3 * j;
       if (j > 0 && SamePosition(x, x - 3))
@@ -271,22 +263,25 @@ public:
         visit(j, scratch.Neighbors); // a duplicate of the query before: the same answer
         continue;
       }
-      neighbors.clear();
-      for (vtkIdType c = 0; c < n; ++c)
+      this->Distances(x, n, scratch);
+      this->Keep(n, g2, scratch);
+      double reached = g;
+      if (scratch.Neighbors.size() < static_cast<size_t>(this->K) && g < this->Radius)
       {
-        const double* p = &gathered[4 * c];
-        const double dx = p[0] - x[0];
-        const double dy = p[1] - x[1];
-        const double dz = p[2] - x[2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 <= g2)
+        // Too few within g, but the candidates hold every point within
+        // spread + g - |x - center| of x: look that far before another query.
+        const double dx = x[0] - center[0], dy = x[1] - center[1], dz = x[2] - center[2];
+        const double reach =
+          std::min(spread + g - std::sqrt(dx * dx + dy * dy + dz * dz), this->Radius);
+        if (reach > g)
         {
-          this->Add(d2, static_cast<vtkIdType>(p[3]), scratch);
+          this->Keep(n, reach * reach, scratch);
+          reached = reach;
         }
       }
-      if (neighbors.size() >= static_cast<size_t>(this->K) || g >= this->Radius)
+      if (scratch.Neighbors.size() >= static_cast<size_t>(this->K) || reached >= this->Radius)
       {
-        this->Select(neighbors, x, scratch);
+        this->Select(scratch.Neighbors, x, scratch);
       }
       else
       {
@@ -296,7 +291,6 @@ public:
     }
   }
 
-private:
   /**
    * The radius of a query's first locator call. After a query at y with k
    * neighbours within d_k, those k points lie within d_k + |x - y| of x, a bound that
@@ -320,6 +314,101 @@ private:
       g = std::min(g, 1.25 * scratch.KthDistance);
     }
     return std::min(g, this->Radius);
+  }
+
+  /// The coordinates of the n candidate locations `ids` into scratch.Gathered (all x,
+  /// then all y, then all z) and their locations into scratch.Locations.
+  void Gather(const vtkIdType* ids, vtkIdType n, NeighborScratch& scratch) const
+  {
+    scratch.Gathered.resize(3 * static_cast<size_t>(n));
+    scratch.Locations.assign(ids, ids + n);
+    double* gx = scratch.Gathered.data();
+    double* gy = gx + n;
+    double* gz = gy + n;
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      const double* p = this->Points + 3 * ids[c];
+      gx[c] = p[0];
+      gy[c] = p[1];
+      gz[c] = p[2];
+    }
+  }
+
+  /// The squared distances from x to the n gathered candidates into scratch.Window
+  /// (a loop the compiler vectorizes).
+  void Distances(const double x[3], vtkIdType n, NeighborScratch& scratch) const
+  {
+    std::vector<double>& d2s = scratch.Window;
+    d2s.resize(n);
+    const double* gx = scratch.Gathered.data();
+    const double* gy = gx + n;
+    const double* gz = gy + n;
+    double* d2 = d2s.data();
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      const double dx = gx[c] - x[0];
+      const double dy = gy[c] - x[1];
+      const double dz = gz[c] - x[2];
+      d2[c] = dx * dx + dy * dy + dz * dz;
+    }
+  }
+
+  /// The gathered candidates with squared distance <= g2 (Distances()), unordered,
+  /// into scratch.Neighbors.
+  void Keep(vtkIdType n, double g2, NeighborScratch& scratch) const
+  {
+    scratch.Neighbors.clear();
+    const double* d2 = scratch.Window.data();
+    const vtkIdType* locations = scratch.Locations.data();
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      if (d2[c] <= g2)
+      {
+        this->Add(d2[c], locations[c], scratch);
+      }
+    }
+  }
+
+  /// The centroid of the points begin .. end-1 of xs into center; returns their
+  /// largest distance from it (a hair more).
+  static double Spread(const double* xs, int begin, int end, double center[3])
+  {
+    const int count = end - begin;
+    center[0] = center[1] = center[2] = 0.0;
+    for (int j = begin; j < end; ++j)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        center[a] += xs[3 * j + a] / count;
+      }
+    }
+    double spread2 = 0.0;
+    for (int j = begin; j < end; ++j)
+    {
+      const double* x = xs + 3 * j;
+      const double dx = x[0] - center[0], dy = x[1] - center[1], dz = x[2] - center[2];
+      spread2 = std::max(spread2, dx * dx + dy * dy + dz * dz);
+    }
+    return std::sqrt(spread2) * (1.0 + 1e-9);
+  }
+
+  /// The member j in begin+1 .. end-1 farthest from member j - 1 (the first such).
+  static int LargestGap(const double* xs, int begin, int end)
+  {
+    int split = begin + 1;
+    double largest = -1.0;
+    for (int j = begin + 1; j < end; ++j)
+    {
+      const double* x = xs + 3 * j;
+      const double dx = x[0] - x[-3], dy = x[1] - x[-2], dz = x[2] - x[-1];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 > largest)
+      {
+        split = j;
+        largest = d2;
+      }
+    }
+    return split;
   }
 
   static bool SamePosition(const double* a, const double* b)
@@ -355,10 +444,25 @@ private:
   /// Keep the K nearest of `neighbors` (of the query x), sorted, and update the guess.
   void Select(std::vector<Neighbor>& neighbors, const double x[3], NeighborScratch& scratch) const
   {
-    if (neighbors.size() > static_cast<size_t>(this->K))
+    const size_t k = static_cast<size_t>(this->K);
+    if (neighbors.size() > k)
     {
-      std::nth_element(neighbors.begin(), neighbors.begin() + this->K, neighbors.end());
-      neighbors.resize(this->K);
+      // The k-th smallest distance, selected among the distances alone; then the
+      // points nearer than it, and those at it by id (ties are rare).
+      std::vector<double>& d2s = scratch.Kth;
+      d2s.resize(neighbors.size());
+      for (size_t c = 0; c < neighbors.size(); ++c)
+      {
+        d2s[c] = neighbors[c].Dist2;
+      }
+      std::nth_element(d2s.begin(), d2s.begin() + (k - 1), d2s.end());
+      const double kth = d2s[k - 1];
+      auto nearer = std::partition(
+        neighbors.begin(), neighbors.end(), [kth](const Neighbor& nb) { return nb.Dist2 < kth; });
+      auto at = std::partition(
+        nearer, neighbors.end(), [kth](const Neighbor& nb) { return nb.Dist2 == kth; });
+      std::nth_element(nearer, neighbors.begin() + k, at);
+      neighbors.resize(k);
     }
     std::sort(neighbors.begin(), neighbors.end());
     if (neighbors.size() == static_cast<size_t>(this->K))
