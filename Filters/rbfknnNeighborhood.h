@@ -81,7 +81,6 @@ struct NeighborScratch
   std::vector<double> Gathered;       ///< a group's candidates: all x, all y, all z (FindGroup)
   std::vector<vtkIdType> Locations;   ///< a group's candidates' locations (FindGroup)
   std::vector<double> Window;         ///< squared distances (BoundGuess, FindGroup)
-  std::vector<double> Kth;            ///< squared distances (Select)
   double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
   double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
   vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
@@ -444,25 +443,10 @@ private:
   /// Keep the K nearest of `neighbors` (of the query x), sorted, and update the guess.
   void Select(std::vector<Neighbor>& neighbors, const double x[3], NeighborScratch& scratch) const
   {
-    const size_t k = static_cast<size_t>(this->K);
-    if (neighbors.size() > k)
+    if (neighbors.size() > static_cast<size_t>(this->K))
     {
-      // The k-th smallest distance, selected among the distances alone; then the
-      // points nearer than it, and those at it by id (ties are rare).
-      std::vector<double>& d2s = scratch.Kth;
-      d2s.resize(neighbors.size());
-      for (size_t c = 0; c < neighbors.size(); ++c)
-      {
-        d2s[c] = neighbors[c].Dist2;
-      }
-      std::nth_element(d2s.begin(), d2s.begin() + (k - 1), d2s.end());
-      const double kth = d2s[k - 1];
-      auto nearer = std::partition(
-        neighbors.begin(), neighbors.end(), [kth](const Neighbor& nb) { return nb.Dist2 < kth; });
-      auto at = std::partition(
-        nearer, neighbors.end(), [kth](const Neighbor& nb) { return nb.Dist2 == kth; });
-      std::nth_element(nearer, neighbors.begin() + k, at);
-      neighbors.resize(k);
+      std::nth_element(neighbors.begin(), neighbors.begin() + this->K, neighbors.end());
+      neighbors.resize(this->K);
     }
     std::sort(neighbors.begin(), neighbors.end());
     if (neighbors.size() == static_cast<size_t>(this->K))
