@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnNeighborhood.h
- * @brief NNSearch(x, k, r) of ALGORITHM.md on top of any vtkAbstractPointLocator.
+ * @brief NNSearch(x, k, r) of Documentation/Algorithm.md on top of any vtkAbstractPointLocator.
  *
  * NNSearch(x, k, r) is the up-to-k points nearest to x within distance r (inclusive),
  * sorted by distance, ties broken by point id. It is answered with radius queries

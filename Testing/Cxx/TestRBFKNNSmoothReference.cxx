@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The filter against a literal, test-only implementation of ALGORITHM.md: brute-force
+// The filter against a literal, test-only implementation of Documentation/Algorithm.md: brute-force
 // NNSearch, the m x m x 3 mapping matrix filled by walking the spiral, and the
 // normalized g x g Gaussian mask applied to it. Agreement to 1e-12 relative.
 // The class header's options too: TANGENT_PLANE with the frame from vtkMath::Jacobi,
@@ -78,7 +78,7 @@ std::vector<int> BruteNNSearch(const std::vector<Point>& pts, const Point& x, in
   return result;
 }
 
-/// The cells of an m x m matrix in the spiral order of ALGORITHM.md, found by walking:
+/// The cells of an m x m matrix in the spiral order of Documentation/Algorithm.md, found by walking:
 /// from the centre, each ring starts straight above it and goes clockwise.
 std::vector<std::pair<int, int>> WalkSpiral(int m)
 {
