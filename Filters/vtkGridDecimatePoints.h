@@ -22,7 +22,10 @@
  * support sets are found is SearchStrategy: BINNING (the default) bins each point to
  * the nodes within r of it, with no search structure; LOCATOR queries the locator
  * (SetLocator; a vtkKdTreePointLocator by default, used as a prototype and never
- * reconfigured). Both give the same output, bit for bit.
+ * reconfigured). Both give the same output, bit for bit. BINNING queries the locator
+ * only where the points' boxes overlap massively (a dense cluster, a large Radius),
+ * from the occupied grid cells; it keeps its buffers (about 16 bytes per point-node
+ * pair) for the next execution.
  *
  * Point data: every input array survives, reduced over L: floating-point arrays by
  * the mean, the normals by the re-normalized mean, single-component integer arrays

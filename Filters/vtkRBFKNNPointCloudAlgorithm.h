@@ -5,13 +5,21 @@
  * @brief   what vtkRBFKNNSmoothFilter and vtkGridDecimatePoints share
  *
  * An abstract vtkPolyDataAlgorithm (in the way of VTK's vtkPointCloudFilter) that
- * takes any vtkPointSet, holds the settable locator (a vtkKdTreePointLocator by
- * default, used by the subclasses as a prototype and never reconfigured) and the
- * OutputPointsPrecision, and runs the subclass's Execute() on a parallel vtkSMPTools
- * backend: when VTK's active backend is the default Sequential and
- * VTK_SMP_BACKEND_IN_USE is unset, the first of TBB, OpenMP and STDThread that VTK
- * has, on all cores or VTK_SMP_MAX_THREADS of them; a backend chosen through the
- * environment or vtkSMPTools::SetBackend() is used as is.
+ * takes any vtkPointSet and holds what both filters share: the settable locator (a
+ * vtkKdTreePointLocator by default, used by the subclasses as a prototype and never
+ * reconfigured), OutputPointsPrecision, the MPI controller and ThreadingPolicy.
+ *
+ * Threading: the subclasses are threaded with vtkSMPTools, and their output is the
+ * same bit for bit for any backend and thread count. ThreadingPolicy chooses how.
+ * ALL_CORES (the default) runs on a parallel backend even where VTK's active one is
+ * Sequential (Debian's VTK default; an explicit vtkSMPTools::SetBackend("Sequential")
+ * looks the same and is switched too): the first of TBB, OpenMP and STDThread, with
+ * VTK_SMP_MAX_THREADS threads or one a core. A parallel backend already active is kept
+ * with its thread count, as is a backend named in VTK_SMP_BACKEND_IN_USE. Under MPI
+ * the cores of a node are divided among the ranks on that node (at least one thread a
+ * rank). AS_CONFIGURED leaves vtkSMPTools exactly as the application set it.
+ * GetNumberOfThreadsUsed() reports the threads of the last run
+ * (Documentation/Performance.md).
  *
  * A composite input (vtkMultiBlockDataSet, vtkPartitionedDataSetCollection, ...) is
  * processed block by block into a composite output of the same structure; blocks

@@ -24,8 +24,12 @@
  * - MappingMode TANGENT_PLANE maps each neighbour by its position in the plane of
  *   N_i and moves p_i along that plane's normal only, so the points do not clump
  *   (Algorithm.md, "The Tangent Plane mapping");
+ * - FeaturePreserving (TANGENT_PLANE only, off by default) refits each plane with
+ *   robust weights of the members' distances to it, so that each point is fitted to
+ *   its own face near sharp edges (Documentation/FeaturePreserving.md);
  * - OutlierMode STATISTICAL flags points whose mean distance to their neighbours is
- *   more than OutlierDeviations deviations above the cloud's, once, on the input
+ *   more than OutlierDeviations deviations above the cloud's, once, on the input; the
+ *   points it flags stay where they were in every pass, removed or kept
  *   (Algorithm.md, "The Statistical outlier test");
  * - ComputeNormals adds "Normals" and "Curvature" of the output cloud, oriented as
  *   NormalOrientationMode says (Documentation/Normals.md); ComputeDisplacement and

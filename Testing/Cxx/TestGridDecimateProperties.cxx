@@ -27,20 +27,6 @@ std::vector<Point> Decimate(const std::vector<Point>& pts, int resolution)
   return rbfknn_test::GetPoints(rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts)));
 }
 
-std::vector<double> Bits(vtkPolyData* out)
-{
-  std::vector<double> v;
-  auto* xyz = vtkDoubleArray::SafeDownCast(out->GetPoints()->GetData());
-  v.insert(v.end(), xyz->GetPointer(0), xyz->GetPointer(0) + 3 * out->GetNumberOfPoints());
-  auto* support = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("SupportCount"));
-  auto* value = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Value"));
-  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
-  {
-    v.push_back(support->GetValue(i));
-    v.push_back(value->GetValue(i));
-  }
-  return v;
-}
 } // namespace
 
 int TestGridDecimateProperties(int, char*[])
@@ -93,7 +79,7 @@ int TestGridDecimateProperties(int, char*[])
   {
     vtkSMPTools::Initialize(threads);
     filter->Modified();
-    const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+    const auto bits = rbfknn_test::Bits(rbfknn_test::Run(filter, cloud));
     if (reference.empty())
     {
       reference = bits;
@@ -103,7 +89,7 @@ int TestGridDecimateProperties(int, char*[])
   }
   vtkSMPTools::SetBackend("Sequential");
   filter->Modified();
-  const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+  const auto bits = rbfknn_test::Bits(rbfknn_test::Run(filter, cloud));
   RBFKNN_CHECK(bits == reference);
   std::printf("1, 2, 4 threads and the automatic backend: identical (%zu values)\n", bits.size());
 

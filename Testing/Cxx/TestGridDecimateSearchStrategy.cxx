@@ -26,22 +26,6 @@
 
 namespace
 {
-/// The output's coordinates and point data, in one vector of raw doubles.
-std::vector<double> Values(vtkPolyData* out)
-{
-  std::vector<double> values(3 * out->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
-  {
-    out->GetPoint(i, &values[3 * i]);
-  }
-  rbfknn_test::AppendPointData(out, values);
-  return values;
-}
-
-bool Identical(const std::vector<double>& a, const std::vector<double>& b)
-{
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
 
 /// A noisy sphere with a float, an integer and an RGB array, some duplicates.
 vtkSmartPointer<vtkPolyData> Cloud()
@@ -52,22 +36,7 @@ vtkSmartPointer<vtkPolyData> Cloud()
     pts.push_back(pts[3 * d]);
   }
   auto cloud = rbfknn_test::MakeCloud(pts);
-  vtkNew<vtkFloatArray> value;
-  value->SetName("Value");
-  vtkNew<vtkIntArray> label;
-  label->SetName("Label");
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("RGB");
-  rgb->SetNumberOfComponents(3);
-  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
-  {
-    value->InsertNextValue(static_cast<float>(pts[i][0] * pts[i][1]));
-    label->InsertNextValue(static_cast<int>(i % 5));
-    rgb->InsertNextTuple3(i % 256, (7 * i) % 256, 3);
-  }
-  cloud->GetPointData()->AddArray(value);
-  cloud->GetPointData()->AddArray(label);
-  cloud->GetPointData()->AddArray(rgb);
+  rbfknn_test::AddAttributeArrays(cloud);
   return cloud;
 }
 
@@ -101,16 +70,19 @@ int CheckSame(vtkPolyData* cloud, int resolution, double radius, int minimumSupp
   decimate->SetGridResolution(resolution, resolution + 1, resolution);
   decimate->SetRadius(radius);
   decimate->SetMinimumSupport(minimumSupport);
-  const auto binning = Values(rbfknn_test::Run(decimate, cloud));
+  const auto binning = rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud));
   const vtkTypeInt64 binned = decimate->GetNumberOfCandidatesExamined();
   vtkNew<vtkStaticPointLocator> locator;
   decimate->SetLocator(locator); // still Binning
-  RBFKNN_CHECK(Identical(Values(rbfknn_test::Run(decimate, cloud)), binning));
+  RBFKNN_CHECK(
+    rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)), binning));
   decimate->SetSearchStrategyToLocator();
-  RBFKNN_CHECK(Identical(Values(rbfknn_test::Run(decimate, cloud)), binning));
+  RBFKNN_CHECK(
+    rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)), binning));
   const vtkTypeInt64 queried = decimate->GetNumberOfCandidatesExamined();
   decimate->SetLocator(nullptr); // Locator with none set: the default kd-tree's class
-  RBFKNN_CHECK(Identical(Values(rbfknn_test::Run(decimate, cloud)), binning));
+  RBFKNN_CHECK(
+    rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)), binning));
   std::printf("%4d^3, radius %-5g, minimum %d: %zu values identical; candidates binning %lld, "
               "locator %lld\n",
     resolution, radius, minimumSupport, binning.size(), static_cast<long long>(binned),
@@ -140,14 +112,15 @@ int TestGridDecimateSearchStrategy(int, char*[])
   // The same bits on 1 and 2 threads, on both strategies.
   vtkNew<vtkGridDecimatePoints> decimate;
   decimate->SetGridResolution(40, 40, 40);
-  const auto reference = Values(rbfknn_test::Run(decimate, cloud));
+  const auto reference = rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud));
   for (int threads : { 1, 2 })
   {
     vtkSMPTools::Initialize(threads);
     for (int strategy : { 0, 1 })
     {
       decimate->SetSearchStrategy(strategy);
-      RBFKNN_CHECK(Identical(Values(rbfknn_test::Run(decimate, cloud)), reference));
+      RBFKNN_CHECK(
+        rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)), reference));
     }
   }
   vtkSMPTools::Initialize(0);
@@ -159,9 +132,10 @@ int TestGridDecimateSearchStrategy(int, char*[])
   auto dense = rbfknn_test::MakeCloud(pts);
   decimate->SetGridResolution(300, 300, 1);
   decimate->SetSearchStrategyToBinning();
-  const auto binning = Values(rbfknn_test::Run(decimate, dense));
+  const auto binning = rbfknn_test::Bits(rbfknn_test::Run(decimate, dense));
   decimate->SetSearchStrategyToLocator();
-  RBFKNN_CHECK(Identical(Values(rbfknn_test::Run(decimate, dense)), binning));
+  RBFKNN_CHECK(
+    rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, dense)), binning));
   RBFKNN_CHECK(!binning.empty());
   std::printf("dense cluster, 300 x 300 x 1: %zu values identical\n", binning.size());
   return EXIT_SUCCESS;

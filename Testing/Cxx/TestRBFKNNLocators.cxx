@@ -23,29 +23,6 @@
 #include <cstdlib>
 #include <cstring>
 
-namespace
-{
-/// Points, then every point-data array, as raw doubles.
-std::vector<double> Bits(vtkPolyData* out)
-{
-  std::vector<double> v;
-  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    out->GetPoint(i, p);
-    v.insert(v.end(), p, p + 3);
-  }
-  rbfknn_test::AppendPointData(out, v);
-  return v;
-}
-
-bool Same(const std::vector<double>& a, const std::vector<double>& b)
-{
-  return a.size() == b.size() &&
-    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-} // namespace
-
 int TestRBFKNNLocators(int, char*[])
 {
   auto pts = rbfknn_test::NoisySphere(6000, 1.0, 0.02, 121);
@@ -56,22 +33,8 @@ int TestRBFKNNLocators(int, char*[])
     pts.push_back(pts[d]); // duplicates: ties broken by id
   }
   auto cloud = rbfknn_test::MakeCloud(pts);
-  vtkNew<vtkFloatArray> value;
-  value->SetName("Value");
-  vtkNew<vtkIntArray> label;
-  label->SetName("Label");
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("RGB");
-  rgb->SetNumberOfComponents(3);
-  for (size_t i = 0; i < pts.size(); ++i)
-  {
-    value->InsertNextValue(static_cast<float>(pts[i][2]));
-    label->InsertNextValue(pts[i][0] > 0 ? 1 : 2);
-    rgb->InsertNextTuple3(i % 256, (3 * i) % 256, 7);
-  }
-  cloud->GetPointData()->AddArray(value);
-  cloud->GetPointData()->AddArray(label);
-  cloud->GetPointData()->SetScalars(rgb);
+  rbfknn_test::AddAttributeArrays(cloud);
+  cloud->GetPointData()->SetActiveScalars("RGB");
 
   vtkSmartPointer<vtkAbstractPointLocator> locators[] = {
     vtkSmartPointer<vtkKdTreePointLocator>::New(), vtkSmartPointer<vtkStaticPointLocator>::New(),
@@ -93,11 +56,12 @@ int TestRBFKNNLocators(int, char*[])
       smooth->ComputeOutlierFlagsOn();
       smooth->RemoveOutliersOff();
     }
-    const auto smoothDefault = Bits(rbfknn_test::Run(smooth, cloud));
+    const auto smoothDefault = rbfknn_test::Bits(rbfknn_test::Run(smooth, cloud));
     for (auto& locator : locators)
     {
       smooth->SetLocator(locator);
-      const bool same = Same(Bits(rbfknn_test::Run(smooth, cloud)), smoothDefault);
+      const bool same =
+        rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(smooth, cloud)), smoothDefault);
       std::printf("smoothing with %-22s, normals %-10s: %s\n", locator->GetClassName(),
         orientation >= 0 ? smooth->GetNormalOrientationModeAsString() : "off",
         same ? "identical" : "DIFFERENT");
@@ -113,12 +77,14 @@ int TestRBFKNNLocators(int, char*[])
       decimate->SetGridResolution(resolution, resolution + 1, resolution);
       decimate->SetRadius(radius);
       decimate->SetMinimumSupport(radius > 0 ? 3 : 1);
-      const auto binning = Bits(rbfknn_test::Run(decimate, cloud)); // SearchStrategy Binning
+      const auto binning =
+        rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)); // SearchStrategy Binning
       decimate->SetSearchStrategyToLocator();
       for (auto& locator : locators)
       {
         decimate->SetLocator(locator);
-        const bool same = Same(Bits(rbfknn_test::Run(decimate, cloud)), binning);
+        const bool same =
+          rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)), binning);
         if (!same)
         {
           std::printf("decimation %d^3, r %g, %s: DIFFERENT from the binning path\n", resolution,
@@ -127,7 +93,8 @@ int TestRBFKNNLocators(int, char*[])
         RBFKNN_CHECK(same);
       }
       decimate->SetLocator(nullptr);
-      RBFKNN_CHECK(Same(Bits(rbfknn_test::Run(decimate, cloud)), binning));
+      RBFKNN_CHECK(
+        rbfknn_test::SameBits(rbfknn_test::Bits(rbfknn_test::Run(decimate, cloud)), binning));
       std::printf("decimation %d^3, radius %g: binning path = 4 locators (%zu values)\n",
         resolution, radius, binning.size());
     }

@@ -27,16 +27,6 @@
 
 namespace
 {
-/// The points, then every point-data array (the counts, and the normals, curvature,
-/// displacement and outlier flags when asked for).
-std::vector<double> Bits(vtkPolyData* out)
-{
-  auto* data = vtkDoubleArray::SafeDownCast(out->GetPoints()->GetData());
-  std::vector<double> v(data->GetPointer(0), data->GetPointer(0) + 3 * out->GetNumberOfPoints());
-  rbfknn_test::AppendPointData(out, v);
-  return v;
-}
-
 int ExpectedThreads()
 {
   const char* env = std::getenv("VTK_SMP_MAX_THREADS");
@@ -78,7 +68,7 @@ int TestRBFKNNSmoothThreads(int, char*[])
       vtkSMPTools::Initialize(threads);
       RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr); // chosen: kept
       filter->Modified();
-      const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+      const auto bits = rbfknn_test::Bits(rbfknn_test::Run(filter, cloud));
       std::printf("STDThread, %d thread(s), %s mapping, %s outliers, normals %d: %zu values\n",
         threads, filter->GetMappingModeAsString(), filter->GetOutlierModeAsString(),
         filter->GetComputeNormals() ? 1 : 0, bits.size());
@@ -111,7 +101,7 @@ int TestRBFKNNSmoothThreads(int, char*[])
   RBFKNN_CHECK(threadsInside == ExpectedThreads());
   RBFKNN_CHECK(std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0); // restored
   filter->Modified();
-  const auto bits = Bits(rbfknn_test::Run(filter, cloud));
+  const auto bits = rbfknn_test::Bits(rbfknn_test::Run(filter, cloud));
   RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
 
   // The ThreadingPolicy. ALL_CORES (the default) runs on a parallel backend where the
@@ -139,7 +129,7 @@ int TestRBFKNNSmoothThreads(int, char*[])
   {
     seen.clear();
     filter->Modified();
-    const auto policyBits = Bits(rbfknn_test::Run(filter, cloud));
+    const auto policyBits = rbfknn_test::Bits(rbfknn_test::Run(filter, cloud));
     std::printf("%s, %s active: ran on %s with %d thread(s), expected %s with %d\n", label,
       vtkSMPTools::GetBackend(), seen.c_str(), filter->GetNumberOfThreadsUsed(), backend.c_str(),
       threads);

@@ -12,16 +12,19 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <sstream>
@@ -175,6 +178,53 @@ inline void AppendPointData(vtkPolyData* data, std::vector<double>& v)
       }
     }
   }
+}
+
+/// Point data of the kinds a scan carries, one array for each reduction policy of the
+/// decimation: "Value" (float, x y), "Label" (int, id mod 5) and "RGB" (3 unsigned chars).
+inline void AddAttributeArrays(vtkPolyData* cloud)
+{
+  vtkNew<vtkFloatArray> value;
+  value->SetName("Value");
+  vtkNew<vtkIntArray> label;
+  label->SetName("Label");
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("RGB");
+  rgb->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    value->InsertNextValue(static_cast<float>(p[0] * p[1]));
+    label->InsertNextValue(static_cast<int>(i % 5));
+    rgb->InsertNextTuple3(i % 256, (7 * i) % 256, 3);
+  }
+  cloud->GetPointData()->AddArray(value);
+  cloud->GetPointData()->AddArray(label);
+  cloud->GetPointData()->AddArray(rgb);
+}
+
+/// The points of `out` (as doubles), then every component of every point-data array:
+/// what two runs that must agree bit for bit are compared on (SameBits).
+inline std::vector<double> Bits(vtkPolyData* out)
+{
+  std::vector<double> v;
+  v.reserve(3 * static_cast<size_t>(out->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    v.insert(v.end(), p, p + 3);
+  }
+  AppendPointData(out, v);
+  return v;
+}
+
+/// a and b hold the same doubles, bit for bit.
+inline bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() &&
+    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 /// Run `filter` on `input` and return its polydata output.
