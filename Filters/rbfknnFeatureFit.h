@@ -29,6 +29,7 @@
 #define rbfknnFeatureFit_h
 
 #include "rbfknnTangentFrame.h"
+#include "rbfknnTangentMask.h"
 
 #include "vtkMath.h"
 
@@ -219,8 +220,8 @@ private:
       const double h = vtkMath::Dot(dj, n);
       sum += w * h;
       wsum += w;
-      const int col = CellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
-      const int row = CellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
+      const int col = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
+      const int row = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
       if (std::abs(row) <= halfG && std::abs(col) <= halfG)
       {
         const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
@@ -236,12 +237,6 @@ private:
       height += mask[at] * (s.CellWeight[at] > 0.0 ? s.CellSum[at] / s.CellWeight[at] : mean);
     }
     return height;
-  }
-
-  static int CellIndex(double t, int half)
-  {
-    const double index = std::floor(t + 0.5);
-    return static_cast<int>(std::max(-static_cast<double>(half), std::min(index, double(half))));
   }
 
   const std::vector<double>* Mask;

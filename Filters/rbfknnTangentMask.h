@@ -14,6 +14,7 @@
 #ifndef rbfknnTangentMask_h
 #define rbfknnTangentMask_h
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -56,6 +57,14 @@ inline std::vector<double> TangentPlaneMask(int side, double sigmaScale)
     mask[at] = det > 1e-12 * mu2 ? g[at] * (mu2 - mu1 * r[at]) / det : g[at];
   }
   return mask;
+}
+
+/// The mapping-matrix row or column, from the centre, of a tangent coordinate t in
+/// cells: the nearest integer (halves up), clamped to [-half, half].
+inline int TangentCellIndex(double t, int half)
+{
+  const double index = std::floor(t + 0.5);
+  return static_cast<int>(std::max(-static_cast<double>(half), std::min(index, double(half))));
 }
 
 } // namespace detail

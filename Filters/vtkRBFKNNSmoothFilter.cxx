@@ -286,8 +286,8 @@ private:
       const double* dj = d + 3 * j;
       const double h = vtkMath::Dot(dj, n);
       meanHeight += h;
-      const int col = CellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
-      const int row = CellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
+      const int col = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
+      const int row = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
       if (std::abs(row) <= halfG && std::abs(col) <= halfG)
       {
         const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
@@ -307,13 +307,6 @@ private:
     y[1] = x[1] + height * n[1];
     y[2] = x[2] + height * n[2];
     return true;
-  }
-
-  /// The matrix row or column, from the centre, of a tangent coordinate in cells.
-  static int CellIndex(double t, int half)
-  {
-    const double index = std::floor(t + 0.5);
-    return static_cast<int>(std::max(-static_cast<double>(half), std::min(index, double(half))));
   }
 
   const PassSearch* Input;
