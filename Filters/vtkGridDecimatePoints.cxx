@@ -87,6 +87,7 @@ public:
       if (range[a] > 0.0)
       {
         this->Spacing[a] = range[a] / resolution[a];
+        this->InverseSpacing[a] = 1.0 / this->Spacing[a];
         this->Count[a] = static_cast<std::int64_t>(resolution[a]) + 1;
       }
       total = total < 0 ? -1 : CheckedProduct(total, this->Count[a]);
@@ -123,20 +124,40 @@ public:
   }
 
   /// Node indices along `axis` within Radius of coordinate x, widened by a rounding
-  /// margin; the exact Within() decides afterwards.
+  /// margin; the exact Within() decides afterwards. By a product with 1 / h and
+  /// truncation (no division, no std::ceil): the margin covers the product's rounding.
   void Range(int axis, double x, std::int64_t& lo, std::int64_t& hi) const
   {
-    const double h = this->Spacing[axis];
-    if (h <= 0.0)
+    if (this->Spacing[axis] <= 0.0)
     {
       lo = hi = 0;
       return;
     }
-    const double margin = 1e-9;
-    const double first = std::ceil((x - this->Radius) / h - margin);
-    const double last = std::floor((x + this->Radius) / h + margin);
-    lo = static_cast<std::int64_t>(std::max(first, 0.0));
-    hi = static_cast<std::int64_t>(std::min(last, static_cast<double>(this->Count[axis] - 1)));
+    const double inverse = this->InverseSpacing[axis];
+    const double top = static_cast<double>(this->Count[axis] - 1);
+    double first = (x - this->Radius) * inverse;
+    double last = (x + this->Radius) * inverse;
+    first -= 1e-9 + 1e-12 * std::abs(first);
+    last += 1e-9 + 1e-12 * std::abs(last);
+    lo = 0; // the ceiling of first, within [0, Count]
+    if (first > top)
+    {
+      lo = this->Count[axis];
+    }
+    else if (first > 0.0)
+    {
+      lo = static_cast<std::int64_t>(first);
+      lo += static_cast<double>(lo) < first ? 1 : 0;
+    }
+    hi = -1; // the floor of last, within [-1, Count - 1]
+    if (last >= top)
+    {
+      hi = this->Count[axis] - 1;
+    }
+    else if (last >= 0.0)
+    {
+      hi = static_cast<std::int64_t>(last);
+    }
   }
 
   /// The box of point p: per axis, the node indices {lo_x, hi_x, lo_y, ...} within r.
@@ -241,6 +262,7 @@ private:
   bool DilateAlong(int axis, std::vector<Cell>& cells, std::vector<Cell>& dilated) const;
 
   double Spacing[3] = { 0.0, 0.0, 0.0 };
+  double InverseSpacing[3] = { 0.0, 0.0, 0.0 };
   std::int64_t Count[3] = { 1, 1, 1 }; ///< nodes per axis
   std::int64_t NumberOfNodes = 1;
   double Radius = 0.0;
@@ -401,53 +423,160 @@ bool DecimationGrid::DilateAlong(
 }
 
 /**
- * The points the node stage reads (relative to p_min), their point data and the
- * input tuple of each (null: the identity), and under MPI which of them this rank
- * owns: a node is this rank's when the first point of its support set is (null:
- * every node is).
+ * The points the node stage reads, relative to p_min: a view of double or float
+ * coordinates from which p_min is subtracted on reading (the input's own array in a
+ * serial run, or the gathered copy, already relative, with a zero origin); their point
+ * data and the input tuple of each (null: the identity), and under MPI which of them
+ * this rank owns: a node is this rank's when the first point of its support set is
+ * (null: every node is).
  */
 class StagePoints
 {
 public:
-  StagePoints(const Coordinates& xyz, vtkPointData* data, const vtkIdType* inputIds,
-    const unsigned char* owned)
-    : XYZ(xyz)
+  StagePoints(const double* xyz, const float* single, vtkIdType n, const double origin[3],
+    vtkPointData* data, const vtkIdType* inputIds, const unsigned char* owned)
+    : Double(xyz)
+    , Single(single)
+    , N(n)
+    , Origin{ origin[0], origin[1], origin[2] }
     , Data(data)
     , InputIds(inputIds)
     , Owned(owned)
   {
   }
-  vtkIdType Size() const { return static_cast<vtkIdType>(this->XYZ.size() / 3); }
-  const Coordinates& GetXYZ() const { return this->XYZ; }
-  const double* Point(vtkIdType i) const { return &this->XYZ[3 * i]; }
-  vtkPointData* GetData() const { return this->Data; }
-  const vtkIdType* GetInputIds() const { return this->InputIds; }
-  bool Mine(vtkIdType first) const { return !this->Owned || this->Owned[first]; }
+  vtkIdType Size() const { return this->N; }
+  /// Point i relative to p_min: (double) p - p_min, the value the copy would hold.
+  void Get(vtkIdType i, double q[3]) const
+  {
+    if (this->Double)
+    {
+      const double* p = this->Double + 3 * i;
+      q[0] = p[0] - this->Origin[0];
+      q[1] = p[1] - this->Origin[1];
+      q[2] = p[2] - this->Origin[2];
+    }
+    else
+    {
+      const float* p = this->Single + 3 * i;
+      q[0] = static_cast<double>(p[0]) - this->Origin[0];
+      q[1] = static_cast<double>(p[1]) - this->Origin[1];
+      q[2] = static_cast<double>(p[2]) - this->Origin[2];
+    }
+  }
+  /// Ask the memory for point i ahead of its use (random reads of the node stage).
+  void Prefetch(vtkIdType i) const
+  {
+#if defined(__GNUC__)
+    __builtin_prefetch(this->Double ? static_cast<const void*>(this->Double + 3 * i)
+                                    : static_cast<const void*>(this->Single + 3 * i));
+#else
+    (void)i;
+#endif
+  }
+  /// The points as one relative copy (made on first use where the view is not one).
+  const Coordinates& GetXYZ() const;
+  vtkPointData* GetData() const
+  {
+    return this->Data;
+  }
+  const vtkIdType* GetInputIds() const
+  {
+    return this->InputIds;
+  }
+  bool Mine(vtkIdType first) const
+  {
+    return !this->Owned || this->Owned[first];
+  }
 
 private:
-  const Coordinates& XYZ;
+  const double* Double;
+  const float* Single;
+  vtkIdType N;
+  double Origin[3];
   vtkPointData* Data;
   const vtkIdType* InputIds;
   const unsigned char* Owned;
+  mutable Coordinates Copy;
 };
 
-/// What the node stage yields: per kept node, in node order, |L| and the mean of L
-/// (relative to p_min).
-struct Decimation
+const Coordinates& StagePoints::GetXYZ() const
 {
-  Buffer<int> Support;
-  Coordinates Means;
+  if (this->Copy.empty() && this->N > 0)
+  {
+    this->Copy.resize(3 * this->N);
+    vtkSMPTools::For(0, this->N,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          this->Get(i, &this->Copy[3 * i]);
+        }
+      });
+  }
+  return this->Copy;
+}
+
+/**
+ * What the node stage yields, written straight into the output's arrays: per kept node,
+ * in node order, p_min + the mean of L (rounded once to the output type) and |L|.
+ */
+class Decimation
+{
+public:
+  Decimation(int type, const double origin[3])
+    : Origin{ origin[0], origin[1], origin[2] }
+  {
+    this->Points->SetDataType(type);
+    this->Support->SetName("SupportCount");
+  }
+  /// Room for `kept` nodes.
+  void Allocate(vtkIdType kept)
+  {
+    this->Points->SetNumberOfPoints(kept);
+    this->Support->SetNumberOfValues(kept);
+    this->Single = vtkFloatArray::FastDownCast(this->Points->GetData());
+    this->Double = vtkDoubleArray::FastDownCast(this->Points->GetData());
+  }
+  /// Kept node o: its support count and mean (relative to p_min).
+  void Set(vtkIdType o, int count, const double mean[3])
+  {
+    this->Support->SetValue(o, count);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Single)
+      {
+        this->Single->SetValue(3 * o + a, static_cast<float>(this->Origin[a] + mean[a]));
+      }
+      else
+      {
+        this->Double->SetValue(3 * o + a, this->Origin[a] + mean[a]);
+      }
+    }
+  }
+  vtkPoints* GetPoints() const { return this->Points; }
+  vtkIntArray* GetSupport() const { return this->Support; }
+
+private:
+  double Origin[3];
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkIntArray> Support;
+  vtkFloatArray* Single = nullptr;
+  vtkDoubleArray* Double = nullptr;
 };
 
-/// The mean of a support set, summed in its order from `xyz` (by slot).
-void Mean(const Neighbor* support, int count, const Coordinates& xyz, double* mean)
+/// The mean of the `count` points a support set names (`point(s)`: its member s),
+/// summed in its order.
+template <typename Point>
+void Mean(int count, Point&& point, double* mean)
 {
   double sum[3] = { 0.0, 0.0, 0.0 };
   for (int s = 0; s < count; ++s)
   {
+    double q[3];
+    point(s, q);
     for (int a = 0; a < 3; ++a)
     {
-      sum[a] += xyz[3 * support[s].Slot + a];
+      sum[a] += q[a];
     }
   }
   for (int a = 0; a < 3; ++a)
@@ -523,7 +652,7 @@ public:
     this->WritePairs();
     if (this->SelectSupports()) // else aborted: Execute() leaves an empty output
     {
-      result = this->WriteNodes(outPD);
+      this->WriteNodes(outPD, result);
     }
     return true;
   }
@@ -533,10 +662,12 @@ public:
 
 private:
   using Pair = BinningPair;
-  /// Shift such that the buckets of 2^Shift node ids are about n / 2.
+  /// Shift such that the buckets of 2^Shift node ids are about n / 2048 (at most
+  /// 4096): few enough that writing the pairs into them streams through the cache,
+  /// small enough that each bucket's pairs are then ordered by node in cache.
   static int BucketShift(const DecimationGrid& grid, vtkIdType n)
   {
-    const std::int64_t target = std::max<std::int64_t>(1, n / 2);
+    const std::int64_t target = std::min<std::int64_t>(4096, std::max<std::int64_t>(1, n / 2048));
     const std::int64_t last = grid.GetNumberOfNodes() - 1;
     int shift = 0;
     while ((last >> shift) + 1 > target)
@@ -551,12 +682,14 @@ private:
     return a.Dist2 < b.Dist2 || (a.Dist2 == b.Dist2 && a.Id < b.Id);
   }
 
-  /// Buckets of 2^Shift consecutive node ids, about half as many as points;
-  /// one chunk of points per thread (one for small clouds).
+  /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by its
+  /// sub-buckets of 2^FineShift node ids, at most 4096 a bucket; one chunk of points
+  /// per thread (one for small clouds).
   void ChooseBuckets()
   {
     const vtkIdType n = this->Points.Size();
     this->Shift = BucketShift(this->Grid, n);
+    this->FineShift = std::max(0, this->Shift - 12);
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
     const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -593,7 +726,8 @@ private:
           std::int64_t local = 0;
           for (vtkIdType i = first; i < last && local <= limit; ++i)
           {
-            const double* p = this->Points.Point(i);
+            double p[3];
+            this->Points.Get(i, p);
             std::int64_t box[6];
             this->Grid.Box(p, box);
             local += DecimationGrid::Volume(box);
@@ -646,7 +780,8 @@ private:
           this->ChunkRange(c, first, last);
           for (vtkIdType i = first; i < last; ++i)
           {
-            const double* p = this->Points.Point(i);
+            double p[3];
+            this->Points.Get(i, p);
             this->Grid.ForEachBoxNode(p,
               [&](std::int64_t id, const double* x)
               {
@@ -686,6 +821,50 @@ private:
       this->Points.Mine(this->Pairs[first].Id);
   }
 
+  /// The scratch of OrderByNode(): a copy of the bucket and its sub-bucket counts.
+  struct OrderScratch
+  {
+    std::vector<Pair> Copy;
+    std::vector<std::uint32_t> Counts;
+  };
+
+  /// Order the pairs of bucket b by node: a counting sort by sub-bucket (from a copy
+  /// into place), then a sort of each sub-bucket that holds more than one pair.
+  void OrderByNode(std::int64_t b, OrderScratch& scratch)
+  {
+    Pair* first = this->Pairs.data() + this->BucketStart[b];
+    const std::uint32_t size = this->BucketStart[b + 1] - this->BucketStart[b];
+    if (this->Shift == 0 || size < 2)
+    {
+      return;
+    }
+    const int fine = this->FineShift;
+    const std::uint32_t subBuckets = std::uint32_t(1) << (this->Shift - fine);
+    scratch.Copy.assign(first, first + size);
+    scratch.Counts.assign(subBuckets + 1, 0);
+    for (const Pair& pair : scratch.Copy)
+    {
+      ++scratch.Counts[(pair.Node >> fine) + 1];
+    }
+    for (std::uint32_t s = 0; s < subBuckets; ++s)
+    {
+      scratch.Counts[s + 1] += scratch.Counts[s];
+    }
+    for (const Pair& pair : scratch.Copy)
+    {
+      first[scratch.Counts[pair.Node >> fine]++] = pair;
+    }
+    // Counts[s] is now the end of sub-bucket s.
+    for (std::uint32_t s = 0, begin = 0; fine > 0 && s < subBuckets; begin = scratch.Counts[s++])
+    {
+      if (scratch.Counts[s] - begin > 1)
+      {
+        std::sort(first + begin, first + scratch.Counts[s],
+          [](const Pair& x, const Pair& y) { return x.Node < y.Node; });
+      }
+    }
+  }
+
   /// Order each bucket by node and put each node's k nearest first, in NNSearch order;
   /// KeptBefore[b]: the kept nodes of the buckets before b. Progress over [0, 0.5];
   /// false on an abort.
@@ -694,17 +873,13 @@ private:
     const std::int64_t nb = this->NumberOfBuckets;
     this->KeptBefore.resize(nb + 1);
     this->KeptBefore[0] = 0;
+    vtkSMPThreadLocal<OrderScratch> order;
     const bool done = rbfknn::detail::ForWithProgress(this->Filter, nb, 0.0, 0.5,
       [&](std::int64_t b0, std::int64_t b1)
       {
         for (std::int64_t b = b0; b < b1; ++b)
         {
-          Pair* first = this->Pairs.data() + this->BucketStart[b];
-          Pair* last = this->Pairs.data() + this->BucketStart[b + 1];
-          if (this->Shift > 0 && last - first > 1)
-          {
-            std::sort(first, last, [](const Pair& x, const Pair& y) { return x.Node < y.Node; });
-          }
+          this->OrderByNode(b, order.Local());
           std::uint32_t kept = 0;
           this->ForEachRun(b,
             [&](std::int64_t p, std::int64_t size)
@@ -728,58 +903,97 @@ private:
     return done;
   }
 
-  /// The support count, mean and point data of every kept node, in node order;
-  /// progress over [0.5, 1].
-  Decimation WriteNodes(vtkPointData* outPD)
+  /// A kept node's support (its first pair and count) and output id.
+  struct KeptRun
   {
-    const std::int64_t nb = this->NumberOfBuckets;
-    const vtkIdType kept = this->KeptBefore[nb];
-    Decimation result;
-    result.Support.resize(kept);
-    result.Means.resize(3 * kept);
+    std::int64_t First;
+    int Count;
+    vtkIdType Output;
+  };
+
+  /// Call flush(runs) with the kept nodes of buckets [b0, b1), a block at a time.
+  template <typename Flush>
+  void ForEachKeptBlock(
+    std::int64_t b0, std::int64_t b1, std::vector<KeptRun>& runs, Flush&& flush) const
+  {
+    const size_t block = 256;
+    runs.clear();
+    for (std::int64_t b = b0; b < b1; ++b)
+    {
+      vtkIdType o = this->KeptBefore[b];
+      this->ForEachRun(b,
+        [&](std::int64_t p, std::int64_t size)
+        {
+          if (this->Kept(p, size))
+          {
+            runs.push_back(
+              KeptRun{ p, static_cast<int>(std::min<std::int64_t>(size, this->K)), o++ });
+          }
+        });
+      if (runs.size() >= block || b + 1 == b1)
+      {
+        flush(runs);
+        runs.clear();
+      }
+    }
+  }
+
+  /// The support count, mean and point data of every kept node, in node order, into
+  /// `result` and `outPD`; progress over [0.5, 1]. The points are read in the order of
+  /// the pairs (random in the cloud), so those of the nodes a few ahead are prefetched.
+  void WriteNodes(vtkPointData* outPD, Decimation& result)
+  {
+    const vtkIdType kept = this->KeptBefore[this->NumberOfBuckets];
+    result.Allocate(kept);
     std::unique_ptr<rbfknn::detail::PointDataReduction> reduction;
     if (this->Points.GetData()->GetNumberOfArrays() > 0 && kept > 0)
     {
       reduction.reset(new rbfknn::detail::PointDataReduction(
         this->Points.GetData(), outPD, kept, this->Points.GetInputIds()));
     }
-    vtkSMPThreadLocal<std::vector<Neighbor>> scratch;
-    rbfknn::detail::ForWithProgress(this->Filter, nb, 0.5, 0.5,
+    struct Scratch
+    {
+      std::vector<KeptRun> Runs;
+      std::vector<Neighbor> Support;
+    };
+    vtkSMPThreadLocal<Scratch> scratch;
+    const auto write = [&](const std::vector<KeptRun>& runs, std::vector<Neighbor>& support)
+    {
+      const size_t ahead = 4;
+      for (size_t r = 0; r < runs.size(); ++r)
+      {
+        for (int s = 0; r + ahead < runs.size() && s < runs[r + ahead].Count; ++s)
+        {
+          this->Points.Prefetch(this->Pairs[runs[r + ahead].First + s].Id);
+        }
+        const Pair* pairs = this->Pairs.data() + runs[r].First;
+        const int count = runs[r].Count;
+        double mean[3];
+        Mean(
+          count, [&](int s, double q[3]) { this->Points.Get(pairs[s].Id, q); }, mean);
+        result.Set(runs[r].Output, count, mean);
+        if (reduction)
+        {
+          support.resize(count);
+          for (int s = 0; s < count; ++s)
+          {
+            support[s] = Neighbor{ pairs[s].Dist2, pairs[s].Id, pairs[s].Id };
+          }
+          reduction->Reduce(support.data(), count, runs[r].Output);
+        }
+      }
+    };
+    rbfknn::detail::ForWithProgress(this->Filter, this->NumberOfBuckets, 0.5, 0.5,
       [&](vtkIdType b0, vtkIdType b1)
       {
-        std::vector<Neighbor>& support = scratch.Local();
-        for (vtkIdType b = b0; b < b1; ++b)
-        {
-          vtkIdType o = this->KeptBefore[b];
-          this->ForEachRun(b,
-            [&](std::int64_t p, std::int64_t size)
-            {
-              if (!this->Kept(p, size))
-              {
-                return;
-              }
-              const int count = static_cast<int>(std::min<std::int64_t>(size, this->K));
-              support.resize(count);
-              for (int s = 0; s < count; ++s)
-              {
-                const Pair& pair = this->Pairs[p + s];
-                support[s] = Neighbor{ pair.Dist2, pair.Id, pair.Id };
-              }
-              result.Support[o] = count;
-              Mean(support.data(), count, this->Points.GetXYZ(), &result.Means[3 * o]);
-              if (reduction)
-              {
-                reduction->Reduce(support.data(), count, o);
-              }
-              ++o;
-            });
-        }
+        Scratch& local = scratch.Local();
+        this->ForEachKeptBlock(b0, b1, local.Runs,
+          [&](const std::vector<KeptRun>& runs) { write(runs, local.Support); });
       });
     if (reduction && !this->Filter->GetAbortOutput())
     {
       reduction->Finish();
     }
-    return result;
   }
 
   vtkGridDecimatePoints* Filter;
@@ -789,6 +1003,7 @@ private:
   int MinimumSupport;
   vtkTypeInt64 Examined = 0;
   int Shift = 0;
+  int FineShift = 0;
   std::int64_t Mask = 0; ///< 2^Shift - 1
   std::int64_t NumberOfBuckets = 1;
   vtkIdType Chunks = 1;
@@ -821,14 +1036,13 @@ public:
   {
   }
 
-  /// Steps 3-5 of Documentation/Algorithm.md on `nodes`; point data to `outPD`.
-  Decimation Run(const Buffer<std::int64_t>& nodes, vtkPointData* outPD)
+  /// Steps 3-5 of Documentation/Algorithm.md on `nodes`, into `result`; point data to
+  /// `outPD`.
+  void Run(const Buffer<std::int64_t>& nodes, vtkPointData* outPD, Decimation& result)
   {
     const bool withArrays = this->Points.GetData()->GetNumberOfArrays() > 0;
-    Decimation result;
     std::vector<vtkIdType> outputIds;
-    this->Means(nodes, withArrays ? 0.6 : 1.0, result, outputIds);
-    const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
+    const vtkIdType kept = this->Means(nodes, withArrays ? 0.6 : 1.0, result, outputIds);
     if (withArrays && kept > 0 && !this->Filter->GetAbortOutput())
     {
       rbfknn::detail::PointDataReduction reduction(
@@ -842,7 +1056,6 @@ public:
         reduction.Finish();
       }
     }
-    return result;
   }
 
   /// The candidates the searches examined (GetNumberOfCandidatesExamined()).
@@ -858,11 +1071,13 @@ public:
 
 private:
   /// Pass 1: every candidate's support set, its size and mean; the kept ones into
-  /// `result` in node order, outputIds[c] their output id (-1: dropped).
-  void Means(const Buffer<std::int64_t>& nodes, double span, Decimation& result,
+  /// `result` in node order, outputIds[c] their output id (-1: dropped). Returns the
+  /// number kept.
+  vtkIdType Means(const Buffer<std::int64_t>& nodes, double span, Decimation& result,
     std::vector<vtkIdType>& outputIds)
   {
     const vtkIdType candidates = static_cast<vtkIdType>(nodes.size());
+    const Coordinates& sorted = this->Cloud.Sorted.XYZ;
     std::vector<int> support(candidates, 0);
     std::vector<double> means(3 * candidates, 0.0);
     this->ForEachSupport(
@@ -874,23 +1089,31 @@ private:
           : static_cast<int>(neighbors.size());
         if (support[c] >= this->MinimumSupport)
         {
-          Mean(neighbors.data(), support[c], this->Cloud.Sorted.XYZ, &means[3 * c]);
+          Mean(
+            support[c],
+            [&](int m, double q[3]) { std::copy_n(&sorted[3 * neighbors[m].Slot], 3, q); },
+            &means[3 * c]);
         }
       });
     if (this->Filter->GetAbortOutput())
     {
-      return;
+      return 0;
     }
     outputIds.assign(candidates, -1);
+    vtkIdType kept = 0;
     for (vtkIdType c = 0; c < candidates; ++c)
     {
-      if (support[c] >= this->MinimumSupport)
+      outputIds[c] = support[c] >= this->MinimumSupport ? kept++ : -1;
+    }
+    result.Allocate(kept);
+    for (vtkIdType c = 0; c < candidates; ++c)
+    {
+      if (outputIds[c] >= 0)
       {
-        outputIds[c] = static_cast<vtkIdType>(result.Support.size());
-        result.Support.push_back(support[c]);
-        result.Means.insert(result.Means.end(), &means[3 * c], &means[3 * c] + 3);
+        result.Set(outputIds[c], support[c], &means[3 * c]);
       }
     }
+    return kept;
   }
 
   /// The support set of every candidate that `wanted` accepts, handed to `visit`, on
@@ -937,14 +1160,18 @@ private:
   vtkSMPThreadLocal<NeighborScratch> Scratch;
 };
 
-/// The per-axis minimum and maximum of the points (threaded; exact, so the same for
-/// any thread count).
-void Bounds(const Coordinates& xyz, double lo[3], double hi[3])
+/// The per-axis minimum and maximum of the n points `xyz` (threaded; exact, so the
+/// same for any thread count). False when a coordinate is NaN or infinite.
+template <typename T>
+bool Bounds(const T* xyz, vtkIdType n, double lo[3], double hi[3])
 {
-  using Box = std::array<double, 6>;
-  const Box empty = { HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-  vtkSMPThreadLocal<Box> boxes(empty);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(xyz.size() / 3),
+  struct Box
+  {
+    double Value[6] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    bool Finite = true;
+  };
+  vtkSMPThreadLocal<Box> boxes;
+  vtkSMPTools::For(0, n,
     [&](vtkIdType b, vtkIdType e)
     {
       Box& box = boxes.Local();
@@ -952,34 +1179,84 @@ void Bounds(const Coordinates& xyz, double lo[3], double hi[3])
       {
         for (int a = 0; a < 3; ++a)
         {
-          box[a] = std::min(box[a], xyz[3 * i + a]);
-          box[3 + a] = std::max(box[3 + a], xyz[3 * i + a]);
+          const double v = static_cast<double>(xyz[3 * i + a]);
+          box.Value[a] = std::min(box.Value[a], v);
+          box.Value[3 + a] = std::max(box.Value[3 + a], v);
+          box.Finite = box.Finite && std::isfinite(v);
         }
       }
     });
-  std::copy_n(empty.data(), 3, lo);
-  std::copy_n(empty.data() + 3, 3, hi);
+  const Box empty;
+  std::copy_n(empty.Value, 3, lo);
+  std::copy_n(empty.Value + 3, 3, hi);
+  bool finite = true;
   for (const Box& box : boxes)
   {
     for (int a = 0; a < 3; ++a)
     {
-      lo[a] = std::min(lo[a], box[a]);
-      hi[a] = std::max(hi[a], box[3 + a]);
+      lo[a] = std::min(lo[a], box.Value[a]);
+      hi[a] = std::max(hi[a], box.Value[3 + a]);
+    }
+    finite = finite && box.Finite;
+  }
+  return finite;
+}
+
+/**
+ * The input points as the filter reads them: in place where it can (a serial run with
+ * the Binning strategy and a radius that needs no density estimate, on finite float or
+ * double coordinates: no copy of the cloud at all), else the double copy of the finite
+ * points GatherInputPoints() makes. Either way the bounds of the points.
+ */
+struct InputCloud
+{
+  rbfknn::detail::PointBuffer Copy;
+  const double* Double = nullptr; ///< in place: the input's coordinates
+  const float* Single = nullptr;
+  vtkIdType InPlaceSize = 0;
+  double Lo[3] = { 0.0, 0.0, 0.0 };
+  double Hi[3] = { 0.0, 0.0, 0.0 };
+
+  bool InPlace() const { return this->Double || this->Single; }
+  vtkIdType Size() const { return this->InPlace() ? this->InPlaceSize : this->Copy.Size(); }
+
+  void Read(vtkGridDecimatePoints* self, vtkPointSet* input, bool serial)
+  {
+    vtkDataArray* data = input->GetPoints() ? input->GetPoints()->GetData() : nullptr;
+    const bool eligible = serial && data &&
+      self->GetSearchStrategy() == vtkGridDecimatePoints::BINNING &&
+      !(self->GetRadius() <= 0.0 && self->GetRadiusMode() == vtkGridDecimatePoints::DENSITY_RADIUS);
+    const vtkIdType n = data ? data->GetNumberOfTuples() : 0;
+    if (auto* d = eligible ? vtkDoubleArray::FastDownCast(data) : nullptr)
+    {
+      this->Double = Bounds(d->GetPointer(0), n, this->Lo, this->Hi) ? d->GetPointer(0) : nullptr;
+    }
+    else if (auto* f = eligible ? vtkFloatArray::FastDownCast(data) : nullptr)
+    {
+      this->Single = Bounds(f->GetPointer(0), n, this->Lo, this->Hi) ? f->GetPointer(0) : nullptr;
+    }
+    this->InPlaceSize = this->InPlace() ? n : 0;
+    if (!this->InPlace())
+    {
+      rbfknn::detail::GatherInputPoints(self, input, this->Copy);
+      Bounds(this->Copy.XYZ.data(), this->Copy.Size(), this->Lo, this->Hi);
     }
   }
-}
+};
 
 /**
  * Steps 1-3 of Documentation/Algorithm.md, global under MPI: p_min into `origin`, the
  * spacing and node counts (64-bit, checked) and the radius into `grid`. False, with
  * an error, when the box's squared extent or the node count overflows.
  */
-bool DefineGrid(vtkGridDecimatePoints* self, const rbfknn::detail::PointBuffer& cloud,
+bool DefineGrid(vtkGridDecimatePoints* self, const InputCloud& input,
   const rbfknn::detail::Distributed& distributed, const std::vector<vtkIdType>& globalIds,
   DecimationGrid& grid, double origin[3])
 {
+  const rbfknn::detail::PointBuffer& cloud = input.Copy; // read in the density mode only
   double lo[3], hi[3], range[3];
-  Bounds(cloud.XYZ, lo, hi);
+  std::copy_n(input.Lo, 3, lo);
+  std::copy_n(input.Hi, 3, hi);
   distributed.Min(lo, 3);
   distributed.Max(hi, 3);
   for (int a = 0; a < 3; ++a)
@@ -1032,11 +1309,10 @@ bool DefineGrid(vtkGridDecimatePoints* self, const rbfknn::detail::PointBuffer& 
  * where the binning's point boxes overlap massively. Adds to `examined` the
  * candidates examined. False, with an error, when the candidate nodes are too many.
  */
-bool DecimateNodes(vtkGridDecimatePoints* self, const rbfknn::detail::NodeStageSet& set,
+bool DecimateNodes(vtkGridDecimatePoints* self, const StagePoints& points,
   const DecimationGrid& grid, BinningBuffers& buffers, vtkPointData* outPD, Decimation& result,
   vtkTypeInt64& examined)
 {
-  const StagePoints points(*set.XYZ, set.Data, set.InputIds, set.Owned);
   const int k = self->GetNumberOfNeighbors();
   const int minimumSupport = self->GetMinimumSupport();
   if (self->GetSearchStrategy() == vtkGridDecimatePoints::BINNING)
@@ -1061,54 +1337,20 @@ bool DecimateNodes(vtkGridDecimatePoints* self, const rbfknn::detail::NodeStageS
     return false;
   }
   LocatorStrategy search(self, grid, points, k, minimumSupport, self->GetLocator());
-  result = search.Run(nodes, outPD);
+  search.Run(nodes, outPD, result);
   examined += search.GetExamined();
   return true;
 }
 
 /// Output: the kept nodes in node order (means back in data units), one vertex each,
 /// the reduced point data, SupportCount and the field arrays.
-void AssembleOutput(vtkGridDecimatePoints* self, vtkPointSet* input, const double origin[3],
-  const Decimation& result, vtkPointData* outPD, vtkPolyData* output)
+void AssembleOutput(vtkGridDecimatePoints* self, vtkPointSet* input, const Decimation& result,
+  vtkPointData* outPD, vtkPolyData* output)
 {
-  const vtkIdType kept = static_cast<vtkIdType>(result.Support.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataType(
-    rbfknn::detail::OutputPointsType(self->GetOutputPointsPrecision(), input->GetPoints()));
-  points->SetNumberOfPoints(kept);
-  vtkNew<vtkIntArray> supportArray;
-  supportArray->SetName("SupportCount");
-  supportArray->SetNumberOfValues(kept);
-  int* support = supportArray->GetPointer(0);
-  // x = p_min + mean, rounded once to the output type.
-  auto write = [&](auto* xyz)
-  {
-    using Value = typename std::remove_pointer<decltype(xyz)>::type;
-    vtkSMPTools::For(0, kept,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        for (vtkIdType o = b; o < e; ++o)
-        {
-          for (int a = 0; a < 3; ++a)
-          {
-            xyz[3 * o + a] = static_cast<Value>(origin[a] + result.Means[3 * o + a]);
-          }
-          support[o] = result.Support[o];
-        }
-      });
-  };
-  if (auto* single = vtkFloatArray::FastDownCast(points->GetData()))
-  {
-    write(single->GetPointer(0));
-  }
-  else
-  {
-    write(vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0));
-  }
-  output->SetPoints(points);
-  output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
+  output->SetPoints(result.GetPoints());
+  output->SetVerts(rbfknn::detail::MakeVertexCells(result.GetPoints()->GetNumberOfPoints()));
   output->GetPointData()->ShallowCopy(outPD);
-  output->GetPointData()->AddArray(supportArray);
+  output->GetPointData()->AddArray(result.GetSupport());
 
   output->GetFieldData()->PassData(input->GetFieldData());
   const double radius = self->GetComputedRadius();
@@ -1158,14 +1400,14 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   this->ComputedRadius = 0.0;
   std::fill_n(this->ComputedSpacing, 3, 0.0);
 
-  rbfknn::detail::PointBuffer cloud;
-  rbfknn::detail::GatherInputPoints(this, input, cloud);
   // Under MPI: this rank's piece of one cloud (every call on `distributed` is
   // collective, so even an empty piece goes through all of them).
   const rbfknn::detail::Distributed distributed(
     this->GetController(), input->GetNumberOfPoints(), this->HaloTraffic);
+  InputCloud cloud;
+  cloud.Read(this, input, !distributed.Active());
   const bool any = distributed.Sum(cloud.Size()) > 0;
-  const std::vector<vtkIdType> globalIds = rbfknn::detail::GlobalIds(distributed, cloud);
+  const std::vector<vtkIdType> globalIds = rbfknn::detail::GlobalIds(distributed, cloud.Copy);
 
   // Steps 1-3: bounds, spacing, node counts, radius.
   DecimationGrid grid;
@@ -1181,19 +1423,29 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   // points relative to p_min; under MPI, on the points within 2r of this rank's (a
   // node whose nearest support point is this rank's lies within r of it, so its whole
   // support set is in there: the node is this rank's, and no other rank's).
-  Decimation result;
+  Decimation result(
+    rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()), origin);
   vtkNew<vtkPointData> outPD;
   rbfknn::detail::NodeStageSet set;
-  if (any)
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  std::unique_ptr<StagePoints> points;
+  if (any && cloud.InPlace())
+  {
+    points.reset(new StagePoints(
+      cloud.Double, cloud.Single, cloud.Size(), origin, input->GetPointData(), nullptr, nullptr));
+  }
+  else if (any)
   {
     const rbfknn::detail::Frame local{ { origin[0], origin[1], origin[2] }, 1.0 };
-    rbfknn::detail::ToFrame(local, cloud.XYZ);
+    rbfknn::detail::ToFrame(local, cloud.Copy.XYZ);
     rbfknn::detail::GatherNodeStageSet(
-      distributed, cloud, globalIds, input->GetPointData(), 2.0 * grid.GetRadius(), set);
+      distributed, cloud.Copy, globalIds, input->GetPointData(), 2.0 * grid.GetRadius(), set);
+    points.reset(new StagePoints(set.XYZ->data(), nullptr,
+      static_cast<vtkIdType>(set.XYZ->size() / 3), zero, set.Data, set.InputIds, set.Owned));
   }
   vtkTypeInt64 examined = 0;
-  if (set.XYZ && !set.XYZ->empty() &&
-    !DecimateNodes(this, set, grid, this->Internals->Binning, outPD, result, examined))
+  if (points && points->Size() > 0 &&
+    !DecimateNodes(this, *points, grid, this->Internals->Binning, outPD, result, examined))
   {
     output->Initialize();
     return 0;
@@ -1204,7 +1456,7 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     output->Initialize();
     return 1;
   }
-  AssembleOutput(this, input, origin, result, outPD, output);
+  AssembleOutput(this, input, result, outPD, output);
   return 1;
 }
 
