@@ -28,15 +28,16 @@ namespace detail
  * Observers (a Python one above all) are thus only ever called from the calling
  * thread: VTK 9.3's Python wrapping takes the interpreter lock in an observer, which a
  * worker would wait for while the calling thread holds it waiting for the workers.
- * There are up to 32 slabs of at least 4096 items: a live progress bar for long runs,
- * one parallel loop for small inputs. Each slab is split into chunks of at least 256
- * items, about 8 per thread, for an even load.
+ * There are up to 32 slabs of at least 4096 items (16 chunks of heavy ones): a live
+ * progress bar for long runs, one parallel loop for small inputs. Each slab is split into chunks of
+ * at least `minGrain` items (256 unless the items are heavy), about 8 per thread, for an even load.
  */
 template <typename Work>
-bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double span, Work&& work)
+bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double span, Work&& work,
+  vtkIdType minGrain = 256)
 {
   constexpr vtkIdType maxSlabs = 32;
-  constexpr vtkIdType minSlab = 4096;
+  const vtkIdType minSlab = std::min<vtkIdType>(4096, 16 * minGrain);
   const vtkIdType slabs = std::max<vtkIdType>(1, std::min(maxSlabs, n / minSlab));
   const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   for (vtkIdType s = 0; s < slabs; ++s)
@@ -48,7 +49,7 @@ bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double 
       return false;
     }
     algorithm->UpdateProgress(begin + span * static_cast<double>(b) / std::max<vtkIdType>(n, 1));
-    const vtkIdType grain = std::max<vtkIdType>(256, (e - b) / (8 * threads));
+    const vtkIdType grain = std::max<vtkIdType>(minGrain, (e - b) / (8 * threads));
     vtkSMPTools::For(b, e, grain, work);
   }
   return !algorithm->CheckAbort();

@@ -78,14 +78,24 @@ void RunOnParallelBackend(Work&& work)
  * Run `work()` as the ALL_CORES threading policy says: on a parallel backend where
  * the active one is an unchosen Sequential (ParallelBackendToUse()), and on at most
  * `share` threads (0: no limit; under MPI, this rank's share of its node's cores,
- * CoreShare() in rbfknnDistributed.h).
+ * CoreShare() in rbfknnDistributed.h). Where that leaves one thread, the work runs
+ * on the Sequential backend: VTK 9.2's STDThread backend starts a worker thread for
+ * every parallel loop even with one thread, which costs more than the loop on small
+ * clouds.
  */
 template <typename Work>
 void RunOnAllCores(int share, Work&& work)
 {
   auto limited = [&]()
   {
-    if (share > 0 && vtkSMPTools::GetEstimatedNumberOfThreads() > share)
+    const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
+    const bool parallel = std::strcmp(vtkSMPTools::GetBackend(), "Sequential") != 0;
+    if (parallel && (threads == 1 || share == 1))
+    {
+      const vtkSMPTools::Config config(1, "Sequential", false);
+      vtkSMPTools::LocalScope(config, work);
+    }
+    else if (share > 0 && threads > share)
     {
       const vtkSMPTools::Config config(
         share, vtkSMPTools::GetBackend(), vtkSMPTools::GetNestedParallelism());

@@ -216,6 +216,54 @@ public:
     }
   }
 
+  /**
+   * Call visit(node id, squared distance) for each node of `box` within r of point p,
+   * in ForEachNode()'s order, with the bits Within() gives ((dx^2 + dy^2) + dz^2): the
+   * squares of each axis once, and a row skipped when its y or z term alone exceeds r^2.
+   */
+  template <typename Visit>
+  void ForEachWithin(const double* p, const std::int64_t box[6], Visit&& visit) const
+  {
+    const std::int64_t nx = box[1] - box[0] + 1;
+    if (nx <= 0)
+    {
+      return;
+    }
+    const double r2 = this->Radius * this->Radius;
+    double few[8];
+    std::vector<double> many;
+    double* dx2 = few;
+    if (nx > 8)
+    {
+      many.resize(nx);
+      dx2 = many.data();
+    }
+    for (std::int64_t i = 0; i < nx; ++i)
+    {
+      const double dx = p[0] - this->Spacing[0] * static_cast<double>(box[0] + i);
+      dx2[i] = dx * dx;
+    }
+    for (std::int64_t l = box[4]; l <= box[5]; ++l)
+    {
+      const double dz = p[2] - this->Spacing[2] * static_cast<double>(l);
+      const double dz2 = dz * dz;
+      for (std::int64_t j = box[2]; dz2 <= r2 && j <= box[3]; ++j)
+      {
+        const double dy = p[1] - this->Spacing[1] * static_cast<double>(j);
+        const double dy2 = dy * dy;
+        std::int64_t id = this->Id(box[0], j, l);
+        for (std::int64_t i = 0; dy2 <= r2 && i < nx; ++i, ++id)
+        {
+          const double d2 = (dx2[i] + dy2) + dz2;
+          if (d2 <= r2)
+          {
+            visit(id, d2);
+          }
+        }
+      }
+    }
+  }
+
   /// Whether point p lies within r of node position x, with its squared distance:
   /// (point - node), the expression NeighborSearch uses, so both strategies agree to
   /// the bit.
@@ -733,12 +781,8 @@ private:
             local += DecimationGrid::Volume(box);
             if (local <= limit)
             {
-              this->Grid.ForEachNode(box,
-                [&](std::int64_t id, const double* x)
-                {
-                  double d2;
-                  row[id >> this->Shift] += this->Grid.Within(p, x, d2) ? 1 : 0;
-                });
+              this->Grid.ForEachWithin(
+                p, box, [&](std::int64_t id, double) { ++row[id >> this->Shift]; });
             }
           }
           tested += local;
@@ -782,15 +826,13 @@ private:
           {
             double p[3];
             this->Points.Get(i, p);
-            this->Grid.ForEachBoxNode(p,
-              [&](std::int64_t id, const double* x)
+            std::int64_t box[6];
+            this->Grid.Box(p, box);
+            this->Grid.ForEachWithin(p, box,
+              [&](std::int64_t id, double d2)
               {
-                double d2;
-                if (this->Grid.Within(p, x, d2))
-                {
-                  this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2,
-                    static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id & this->Mask) };
-                }
+                this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2, static_cast<std::uint32_t>(i),
+                  static_cast<std::uint32_t>(id & this->Mask) };
               });
           }
         }
@@ -874,7 +916,8 @@ private:
     this->KeptBefore.resize(nb + 1);
     this->KeptBefore[0] = 0;
     vtkSMPThreadLocal<OrderScratch> order;
-    const bool done = rbfknn::detail::ForWithProgress(this->Filter, nb, 0.0, 0.5,
+    const bool done = rbfknn::detail::ForWithProgress(
+      this->Filter, nb, 0.0, 0.5,
       [&](std::int64_t b0, std::int64_t b1)
       {
         for (std::int64_t b = b0; b < b1; ++b)
@@ -895,7 +938,8 @@ private:
             });
           this->KeptBefore[b + 1] = kept;
         }
-      });
+      },
+      1);
     for (std::int64_t b = 0; done && b < nb; ++b)
     {
       this->KeptBefore[b + 1] += this->KeptBefore[b];
@@ -983,13 +1027,15 @@ private:
         }
       }
     };
-    rbfknn::detail::ForWithProgress(this->Filter, this->NumberOfBuckets, 0.5, 0.5,
+    rbfknn::detail::ForWithProgress(
+      this->Filter, this->NumberOfBuckets, 0.5, 0.5,
       [&](vtkIdType b0, vtkIdType b1)
       {
         Scratch& local = scratch.Local();
         this->ForEachKeptBlock(b0, b1, local.Runs,
           [&](const std::vector<KeptRun>& runs) { write(runs, local.Support); });
-      });
+      },
+      1);
     if (reduction && !this->Filter->GetAbortOutput())
     {
       reduction->Finish();
