@@ -217,48 +217,53 @@ public:
   }
 
   /**
-   * Call visit(node id, squared distance) for each node of `box` within r of point p,
-   * in ForEachNode()'s order, with the bits Within() gives ((dx^2 + dy^2) + dz^2): the
-   * squares of each axis once, and a row skipped when its y or z term alone exceeds r^2.
+   * Call visit(node id, squared distance, within r) for each node of `box` around point
+   * p (`within` false for some that are not, all of them valid nodes), with the bits
+   * Within() gives ((dx^2 + dy^2) + dz^2). Boxes of at most 2 nodes an axis (the
+   * default radius |h| / 3 always gives those) take a path without data-dependent
+   * branches: the 8 corners, a missing second node on an axis counted at an infinite
+   * distance (ids and sums of the existing one).
    */
   template <typename Visit>
-  void ForEachWithin(const double* p, const std::int64_t box[6], Visit&& visit) const
+  void ForEachCandidate(const double* p, const std::int64_t box[6], Visit&& visit) const
   {
-    const std::int64_t nx = box[1] - box[0] + 1;
-    if (nx <= 0)
+    const double r2 = this->Radius * this->Radius;
+    if (box[1] - box[0] > 1 || box[3] - box[2] > 1 || box[5] - box[4] > 1)
+    {
+      this->ForEachNode(box,
+        [&](std::int64_t id, const double* x)
+        {
+          double d2;
+          const bool within = this->Within(p, x, d2);
+          visit(id, d2, within);
+        });
+      return;
+    }
+    if (box[1] < box[0] || box[3] < box[2] || box[5] < box[4])
     {
       return;
     }
-    const double r2 = this->Radius * this->Radius;
-    double few[8];
-    std::vector<double> many;
-    double* dx2 = few;
-    if (nx > 8)
+    double square[3][2];
+    std::int64_t step[3];
+    const std::int64_t stride[3] = { 1, this->Count[0], this->Count[0] * this->Count[1] };
+    for (int a = 0; a < 3; ++a)
     {
-      many.resize(nx);
-      dx2 = many.data();
+      const bool two = box[2 * a + 1] > box[2 * a];
+      const double d0 = p[a] - this->Spacing[a] * static_cast<double>(box[2 * a]);
+      const double d1 = p[a] - this->Spacing[a] * static_cast<double>(box[2 * a] + (two ? 1 : 0));
+      square[a][0] = d0 * d0;
+      square[a][1] = two ? d1 * d1 : HUGE_VAL;
+      step[a] = two ? stride[a] : 0;
     }
-    for (std::int64_t i = 0; i < nx; ++i)
+    const std::int64_t base = this->Id(box[0], box[2], box[4]);
+    for (int c = 0; c < 2; ++c)
     {
-      const double dx = p[0] - this->Spacing[0] * static_cast<double>(box[0] + i);
-      dx2[i] = dx * dx;
-    }
-    for (std::int64_t l = box[4]; l <= box[5]; ++l)
-    {
-      const double dz = p[2] - this->Spacing[2] * static_cast<double>(l);
-      const double dz2 = dz * dz;
-      for (std::int64_t j = box[2]; dz2 <= r2 && j <= box[3]; ++j)
+      for (int b = 0; b < 2; ++b)
       {
-        const double dy = p[1] - this->Spacing[1] * static_cast<double>(j);
-        const double dy2 = dy * dy;
-        std::int64_t id = this->Id(box[0], j, l);
-        for (std::int64_t i = 0; dy2 <= r2 && i < nx; ++i, ++id)
+        for (int a = 0; a < 2; ++a)
         {
-          const double d2 = (dx2[i] + dy2) + dz2;
-          if (d2 <= r2)
-          {
-            visit(id, d2);
-          }
+          const double d2 = (square[0][a] + square[1][b]) + square[2][c];
+          visit(base + a * step[0] + b * step[1] + c * step[2], d2, d2 <= r2);
         }
       }
     }
@@ -741,7 +746,7 @@ private:
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
     const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 32768));
+    this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 8192));
   }
 
   /// The points [first, last) of chunk c.
@@ -781,8 +786,9 @@ private:
             local += DecimationGrid::Volume(box);
             if (local <= limit)
             {
-              this->Grid.ForEachWithin(
-                p, box, [&](std::int64_t id, double) { ++row[id >> this->Shift]; });
+              this->Grid.ForEachCandidate(p, box,
+                [&](std::int64_t id, double, bool within)
+                { row[id >> this->Shift] += within ? 1 : 0; });
             }
           }
           tested += local;
@@ -828,11 +834,14 @@ private:
             this->Points.Get(i, p);
             std::int64_t box[6];
             this->Grid.Box(p, box);
-            this->Grid.ForEachWithin(p, box,
-              [&](std::int64_t id, double d2)
+            this->Grid.ForEachCandidate(p, box,
+              [&](std::int64_t id, double d2, bool within)
               {
-                this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2, static_cast<std::uint32_t>(i),
-                  static_cast<std::uint32_t>(id & this->Mask) };
+                if (within)
+                {
+                  this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2,
+                    static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id & this->Mask) };
+                }
               });
           }
         }

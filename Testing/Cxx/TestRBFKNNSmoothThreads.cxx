@@ -140,7 +140,10 @@ int TestRBFKNNSmoothThreads(int, char*[])
       std::memcmp(policyBits.data(), reference.data(), policyBits.size() * sizeof(double)) == 0);
     return EXIT_SUCCESS;
   };
-  RBFKNN_CHECK(runAs("AllCores", chosen, ExpectedThreads()) == EXIT_SUCCESS);
+  // One thread (VTK_SMP_MAX_THREADS=1 or a one-core machine) runs on Sequential: VTK
+  // 9.2's STDThread would start a worker thread for every loop.
+  RBFKNN_CHECK(runAs("AllCores", ExpectedThreads() == 1 ? "Sequential" : chosen,
+                 ExpectedThreads()) == EXIT_SUCCESS);
   filter->SetThreadingPolicyToAsConfigured();
   RBFKNN_CHECK(std::strcmp(filter->GetThreadingPolicyAsString(), "AsConfigured") == 0);
   RBFKNN_CHECK(runAs("AsConfigured", "Sequential", 1) == EXIT_SUCCESS);
