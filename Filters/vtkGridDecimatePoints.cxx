@@ -475,6 +475,16 @@ bool DecimationGrid::DilateAlong(
   return true;
 }
 
+/// A hint that `address` will be read soon.
+inline void PrefetchRead(const void* address)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
+
 /**
  * The points the node stage reads, relative to p_min: a view of double or float
  * coordinates from which p_min is subtracted on reading (the input's own array in a
@@ -519,27 +529,14 @@ public:
   /// Ask the memory for point i ahead of its use (random reads of the node stage).
   void Prefetch(vtkIdType i) const
   {
-#if defined(__GNUC__)
-    __builtin_prefetch(this->Double ? static_cast<const void*>(this->Double + 3 * i)
-                                    : static_cast<const void*>(this->Single + 3 * i));
-#else
-    (void)i;
-#endif
+    PrefetchRead(this->Double ? static_cast<const void*>(this->Double + 3 * i)
+                              : static_cast<const void*>(this->Single + 3 * i));
   }
   /// The points as one relative copy (made on first use where the view is not one).
   const Coordinates& GetXYZ() const;
-  vtkPointData* GetData() const
-  {
-    return this->Data;
-  }
-  const vtkIdType* GetInputIds() const
-  {
-    return this->InputIds;
-  }
-  bool Mine(vtkIdType first) const
-  {
-    return !this->Owned || this->Owned[first];
-  }
+  vtkPointData* GetData() const { return this->Data; }
+  const vtkIdType* GetInputIds() const { return this->InputIds; }
+  bool Mine(vtkIdType first) const { return !this->Owned || this->Owned[first]; }
 
 private:
   const double* Double;
@@ -715,12 +712,12 @@ public:
 
 private:
   using Pair = BinningPair;
-  /// Shift such that the buckets of 2^Shift node ids are about n / 2048 (at most
-  /// 4096): few enough that writing the pairs into them streams through the cache,
-  /// small enough that each bucket's pairs are then ordered by node in cache.
+  /// Shift such that the buckets of 2^Shift node ids are about n / 4096 (at most
+  /// 1024): few enough that writing the pairs into them streams through the cache and
+  /// the TLB, small enough that each bucket's pairs are then ordered by node in cache.
   static int BucketShift(const DecimationGrid& grid, vtkIdType n)
   {
-    const std::int64_t target = std::min<std::int64_t>(4096, std::max<std::int64_t>(1, n / 2048));
+    const std::int64_t target = std::min<std::int64_t>(1024, std::max<std::int64_t>(1, n / 4096));
     const std::int64_t last = grid.GetNumberOfNodes() - 1;
     int shift = 0;
     while ((last >> shift) + 1 > target)
