@@ -699,8 +699,15 @@ public:
     {
       return false;
     }
+    // Progress (and the abort check) between the stages too, on the calling thread.
+    this->Filter->UpdateProgress(0.15);
     this->WritePairs();
-    if (this->SelectSupports()) // else aborted: Execute() leaves an empty output
+    if (this->Filter->CheckAbort())
+    {
+      return true; // Execute() leaves an empty output
+    }
+    this->Filter->UpdateProgress(0.3);
+    if (this->SelectSupports()) // else aborted, as above
     {
       this->WriteNodes(outPD, result);
     }
@@ -914,7 +921,7 @@ private:
   }
 
   /// Order each bucket by node and put each node's k nearest first, in NNSearch order;
-  /// KeptBefore[b]: the kept nodes of the buckets before b. Progress over [0, 0.5];
+  /// KeptBefore[b]: the kept nodes of the buckets before b. Progress over [0.3, 0.6];
   /// false on an abort.
   bool SelectSupports()
   {
@@ -923,7 +930,7 @@ private:
     this->KeptBefore[0] = 0;
     vtkSMPThreadLocal<OrderScratch> order;
     const bool done = rbfknn::detail::ForWithProgress(
-      this->Filter, nb, 0.0, 0.5,
+      this->Filter, nb, 0.3, 0.3,
       [&](std::int64_t b0, std::int64_t b1)
       {
         for (std::int64_t b = b0; b < b1; ++b)
@@ -989,7 +996,7 @@ private:
   }
 
   /// The support count, mean and point data of every kept node, in node order, into
-  /// `result` and `outPD`; progress over [0.5, 1]. The points are read in the order of
+  /// `result` and `outPD`; progress over [0.6, 1]. The points are read in the order of
   /// the pairs (random in the cloud), so those of the nodes a few ahead are prefetched.
   void WriteNodes(vtkPointData* outPD, Decimation& result)
   {
@@ -1034,7 +1041,7 @@ private:
       }
     };
     rbfknn::detail::ForWithProgress(
-      this->Filter, this->NumberOfBuckets, 0.5, 0.5,
+      this->Filter, this->NumberOfBuckets, 0.6, 0.4,
       [&](vtkIdType b0, vtkIdType b1)
       {
         Scratch& local = scratch.Local();

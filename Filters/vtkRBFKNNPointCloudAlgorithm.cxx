@@ -102,6 +102,9 @@ int vtkRBFKNNPointCloudAlgorithm::RequestDataObject(
 //------------------------------------------------------------------------------
 int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyData* output)
 {
+  // The previous output's arrays go first, so that they are not held next to the
+  // new ones at the peak (every path writes the whole output).
+  output->Initialize();
   // All the work, serial parts included, under the threading policy.
   int status = 0;
   auto work = [&]()
