@@ -81,6 +81,7 @@ struct NeighborScratch
   std::vector<double> Gathered;       ///< a group's candidates: all x, all y, all z (FindGroup)
   std::vector<vtkIdType> Locations;   ///< a group's candidates' locations (FindGroup)
   std::vector<double> Window;         ///< squared distances (BoundGuess, FindGroup)
+  std::vector<double> Within;         ///< those within the guess (FindGroup)
   double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
   double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
   vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
@@ -217,8 +218,8 @@ public:
 private:
   /**
    * FindGroup() for the members begin .. end-1. A run spread over more than 2 g would
-   * gather far more candidates than its members need (measured: groups of 8 spread
-   * over up to 2 g are fastest): it is split where consecutive members lie farthest
+   * gather far more candidates than its members need (measured: groups spread over
+   * up to 2 g are fastest): it is split where consecutive members lie farthest
    * apart (a jump of the spatial order), down to single queries.
    */
   template <typename Visit>
@@ -352,16 +353,37 @@ private:
     }
   }
 
-  /// The gathered candidates with squared distance <= g2 (Distances()), unordered,
-  /// into scratch.Neighbors.
+  /**
+   * The gathered candidates with squared distance <= g2 (Distances()), unordered,
+   * into scratch.Neighbors; when more than K locations lie within g2, only those
+   * within the K-th smallest of their distances. That keeps every point of the K
+   * nearest (each location holds at least one point, so the K-th nearest point is no
+   * farther than the K-th nearest location) and all its ties, so Select() picks the
+   * same points from about K candidates instead of all within g: a selection on
+   * doubles instead of on Neighbors.
+   */
   void Keep(vtkIdType n, double g2, NeighborScratch& scratch) const
   {
     scratch.Neighbors.clear();
     const double* d2 = scratch.Window.data();
+    std::vector<double>& within = scratch.Within;
+    within.resize(n);
+    vtkIdType count = 0;
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      within[count] = d2[c];
+      count += d2[c] <= g2 ? 1 : 0;
+    }
+    double bound = g2;
+    if (count > this->K)
+    {
+      std::nth_element(within.begin(), within.begin() + (this->K - 1), within.begin() + count);
+      bound = within[this->K - 1];
+    }
     const vtkIdType* locations = scratch.Locations.data();
     for (vtkIdType c = 0; c < n; ++c)
     {
-      if (d2[c] <= g2)
+      if (d2[c] <= bound)
       {
         this->Add(d2[c], locations[c], scratch);
       }

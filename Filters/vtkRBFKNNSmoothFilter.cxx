@@ -54,8 +54,9 @@ void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkI
   vtkIdType begin, vtkIdType end, NeighborScratch& scratch, Visit&& visit)
 {
   // The slots around a group (of `size` in all) bound its k-th distance
-  // (NeighborSearch::BoundGuess).
-  constexpr vtkIdType group = 8;
+  // (NeighborSearch::BoundGuess). Groups of 32 take about 10% less time than groups
+  // of 8 (fewer locator queries; FindGroup splits a group spread too wide), 64 no less.
+  constexpr vtkIdType group = 32;
   const vtkIdType k = search.GetNumberOfNeighbors();
   for (vtkIdType o = begin; o < end; o += group)
   {
