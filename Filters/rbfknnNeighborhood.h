@@ -356,11 +356,10 @@ private:
   /**
    * The gathered candidates with squared distance <= g2 (Distances()), unordered,
    * into scratch.Neighbors; when more than K locations lie within g2, only those
-   * within the K-th smallest of their distances. That keeps every point of the K
-   * nearest (each location holds at least one point, so the K-th nearest point is no
-   * farther than the K-th nearest location) and all its ties, so Select() picks the
-   * same points from about K candidates instead of all within g: a selection on
-   * doubles instead of on Neighbors.
+   * within a smaller bound that still holds K locations. That keeps every point of
+   * the K nearest (each location holds at least one point, so the K-th nearest point
+   * is no farther than the bound) and all its ties, so Select() picks the same points
+   * from a few more than K candidates instead of all within g.
    */
   void Keep(vtkIdType n, double g2, NeighborScratch& scratch) const
   {
@@ -377,8 +376,20 @@ private:
     double bound = g2;
     if (count > this->K)
     {
-      std::nth_element(within.begin(), within.begin() + (this->K - 1), within.begin() + count);
-      bound = within[this->K - 1];
+      // Any bound within which K locations lie will do: a few bisection steps, each a
+      // branch-free count, bring it near the K-th distance (a selection's unpredictable
+      // branches cost more).
+      double below = 0.0;
+      for (int step = 0; step < 5; ++step)
+      {
+        const double middle = 0.5 * (below + bound);
+        vtkIdType inside = 0;
+        for (vtkIdType c = 0; c < count; ++c)
+        {
+          inside += within[c] <= middle ? 1 : 0;
+        }
+        (inside >= this->K ? bound : below) = middle;
+      }
     }
     const vtkIdType* locations = scratch.Locations.data();
     for (vtkIdType c = 0; c < n; ++c)
