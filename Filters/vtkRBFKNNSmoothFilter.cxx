@@ -531,10 +531,10 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const std::vector<double>& nor
 
 /// The output's "RBFKNNDisplacement": output minus input position (0 where unmoved).
 template <typename T, typename ArrayT>
-void AddDisplacement(const T* points, vtkPoints* inPoints, const rbfknn::detail::PointBuffer& cloud,
-  const std::vector<unsigned char>& moved, vtkPointData* outPD)
+void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints,
+  const rbfknn::detail::PointBuffer& cloud, const std::vector<unsigned char>& moved,
+  vtkPointData* outPD)
 {
-  const vtkIdType n = cloud.Size();
   vtkNew<ArrayT> displacement;
   displacement->SetName("RBFKNNDisplacement");
   displacement->SetNumberOfComponents(3);
@@ -557,20 +557,22 @@ void AddDisplacement(const T* points, vtkPoints* inPoints, const rbfknn::detail:
   outPD->AddArray(displacement);
 }
 
-/// The normal arrays and the displacement, for output points of type T.
+/// The normal arrays and the displacement, for output points of type T (the cloud's
+/// input ids, its coordinates already freed).
 template <typename T, typename ArrayT>
 void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints* inPoints,
   const rbfknn::detail::PointBuffer& cloud, const std::vector<unsigned char>& moved,
   const std::vector<double>& normals, const std::vector<double>& curvature, vtkPointData* outPD)
 {
   const T* points = ArrayT::SafeDownCast(outPoints->GetData())->GetPointer(0);
+  const vtkIdType n = outPoints->GetNumberOfPoints();
   if (self->GetComputeNormals())
   {
-    AddNormalArrays<T, ArrayT>(self, normals, curvature, points, cloud.Size(), outPD);
+    AddNormalArrays<T, ArrayT>(self, normals, curvature, points, n, outPD);
   }
   if (self->GetComputeDisplacement())
   {
-    AddDisplacement<T, ArrayT>(points, inPoints, cloud, moved, outPD);
+    AddDisplacement<T, ArrayT>(points, n, inPoints, cloud, moved, outPD);
   }
 }
 /// Outliers stay where they were: their slots of `out` get back the positions the
@@ -641,15 +643,17 @@ public:
 private:
   bool Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
     const rbfknn::detail::FeatureFit* features);
-  void Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& search, PassResult& result,
-    bool statistical, bool keepFlagged);
+  /// The pass's outliers; frees `search` (the sorted copy and the locator) as soon as
+  /// it has read it, before the points are compacted.
+  void Outliers(rbfknn::detail::WorkingSet& set, std::unique_ptr<const PassSearch> search,
+    PassResult& result, bool statistical, bool keepFlagged);
   int CheckedKernelSize() const;
   /// The progress range of stage s (the passes, then the normals).
   double StageBegin(int s) const { return static_cast<double>(s) / this->Stages; }
   double StageSpan() const { return 1.0 / this->Stages; }
   bool Aborted() const { return this->Ranks.Sum(this->Filter->GetAbortOutput() ? 1 : 0) > 0; }
   vtkSmartPointer<vtkPoints> OutputPoints(vtkPointSet* input) const;
-  void CopyCellsAndData(vtkPointSet* input, vtkPolyData* output) const;
+  void CopyCellsAndData(vtkPointSet* input, vtkIdType kept, vtkPolyData* output) const;
 
   vtkRBFKNNSmoothFilter* Filter;
   const int K;
@@ -772,7 +776,10 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   std::vector<vtkIdType> ids;
   rbfknn::detail::WorkingSet set(
     this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), this->R);
-  const PassSearch search(set.Points(), this->R, this->K, self->GetLocator());
+  // The pass writes every count anew (TakeOwn): the old ones are dead.
+  std::vector<int>().swap(this->Counts);
+  auto search =
+    std::make_unique<const PassSearch>(set.Points(), this->R, this->K, self->GetLocator());
   const bool statistical = self->GetOutlierMode() == vtkRBFKNNSmoothFilter::STATISTICAL;
   // STATISTICAL decides once, on the input: the first pass.
   const bool testStatistical = statistical && pass == 0;
@@ -787,22 +794,22 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   settings.MatrixSide = this->Side;
   settings.KEffective = static_cast<int>(std::min<vtkIdType>(this->K, globalCount));
   settings.Move = self->GetNumberOfIterations() > 0;
-  PassResult result(search.Size(), testStatistical);
+  PassResult result(search->Size(), testStatistical);
   // Reads the sorted copy, writes the new positions over the working set's points.
-  SmoothPass work(search, settings, set.Points().data(), result);
+  SmoothPass work(*search, settings, set.Points().data(), result);
   rbfknn::detail::ForWithProgress(
-    self, search.Size(), this->StageBegin(pass), this->StageSpan(), work);
+    self, search->Size(), this->StageBegin(pass), this->StageSpan(), work);
   this->CandidatesExamined += work.CandidatesExamined();
   if (this->Aborted()) // every rank stops when one does
   {
     return false;
   }
   // STATISTICAL: the points the first pass flagged stay outliers in the later passes.
-  this->Outliers(set, search, result, testStatistical, statistical && pass > 0);
+  this->Outliers(set, std::move(search), result, testStatistical, statistical && pass > 0);
   return true;
 }
 
-void SmoothRun::Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& search,
+void SmoothRun::Outliers(rbfknn::detail::WorkingSet& set, std::unique_ptr<const PassSearch> search,
   PassResult& result, bool statistical, bool keepFlagged)
 {
   vtkRBFKNNSmoothFilter* self = this->Filter;
@@ -821,7 +828,8 @@ void SmoothRun::Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& sear
       }
     }
   }
-  KeepOutliers(search, result.Outlier, set.Points().data());
+  KeepOutliers(*search, result.Outlier, set.Points().data());
+  search.reset();
   // This rank's share of the working set (in a serial run, the pass wrote it in place).
   set.TakeOwn(set.Points(), 3, this->Cloud.XYZ);
   set.TakeOwn(result.Counts, 1, this->Counts);
@@ -906,15 +914,19 @@ vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input) const
   return points;
 }
 
-void SmoothRun::CopyCellsAndData(vtkPointSet* input, vtkPolyData* output) const
+void SmoothRun::CopyCellsAndData(vtkPointSet* input, vtkIdType kept, vtkPolyData* output) const
 {
-  const vtkIdType kept = this->Cloud.Size();
   const vtkIdType numberOfInputPoints = input->GetNumberOfPoints();
   const vtkIdType removed = numberOfInputPoints - kept;
   if (vtkPolyData* polyInput = vtkPolyData::SafeDownCast(input))
   {
-    std::vector<vtkIdType> inputToOutput(numberOfInputPoints, -1);
-    for (vtkIdType i = 0; i < kept; ++i)
+    // The map only where cells are renumbered (8 bytes an input point).
+    const bool renumber = removed > 0 &&
+      polyInput->GetNumberOfLines() + polyInput->GetNumberOfPolys() +
+          polyInput->GetNumberOfStrips() >
+        0;
+    std::vector<vtkIdType> inputToOutput(renumber ? numberOfInputPoints : 0, -1);
+    for (vtkIdType i = 0; renumber && i < kept; ++i)
     {
       inputToOutput[this->Cloud.InputId(i)] = i;
     }
@@ -926,7 +938,7 @@ void SmoothRun::CopyCellsAndData(vtkPointSet* input, vtkPolyData* output) const
   {
     outPD->PassData(inPD);
   }
-  else
+  else if (inPD->GetNumberOfArrays() > 0)
   {
     vtkNew<vtkIdList> sourceIds;
     sourceIds->SetNumberOfIds(kept);
@@ -955,9 +967,11 @@ void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
     }
   }
   vtkSmartPointer<vtkPoints> points = this->OutputPoints(input);
+  // The points are in the output now: their 24 bytes a point are free for the arrays.
+  rbfknn::detail::Coordinates().swap(this->Cloud.XYZ);
   output->SetPoints(points);
   output->SetVerts(rbfknn::detail::MakeVertexCells(kept));
-  this->CopyCellsAndData(input, output);
+  this->CopyCellsAndData(input, kept, output);
 
   vtkPointData* outPD = output->GetPointData();
   vtkNew<vtkIntArray> countArray;
