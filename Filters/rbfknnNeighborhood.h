@@ -78,13 +78,14 @@ struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
   std::vector<Neighbor> Neighbors;
-  std::vector<double> Gathered;       ///< a group's candidates: all x, all y, all z (FindGroup)
-  std::vector<vtkIdType> Locations;   ///< a group's candidates' locations (FindGroup)
-  std::vector<double> Window;         ///< squared distances (BoundGuess, FindGroup)
-  std::vector<double> Within;         ///< those within the guess (FindGroup)
-  double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
-  double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
-  vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
+  std::vector<double> Gathered;          ///< a group's candidates: all x, all y, all z (FindGroup)
+  std::vector<vtkIdType> Locations;      ///< a group's candidates' locations (FindGroup)
+  std::vector<double> Window;            ///< squared distances (BoundGuess, FindGroup)
+  std::vector<double> Within;            ///< those within the guess (FindGroup)
+  std::vector<vtkIdType> WithinLocation; ///< their locations
+  double KthDistance = -1.0;             ///< of the last query with k neighbours; < 0: none yet
+  double Last[3] = { 0.0, 0.0, 0.0 };    ///< that query's position
+  vtkTypeInt64 Examined = 0; ///< candidates examined: locator results and duplicates taken
 
   NeighborScratch() = default;
   NeighborScratch(const NeighborScratch& other)
@@ -365,12 +366,17 @@ private:
   {
     scratch.Neighbors.clear();
     const double* d2 = scratch.Window.data();
+    // Those within g2, compacted without a branch: their distances and locations.
+    const vtkIdType* locations = scratch.Locations.data();
     std::vector<double>& within = scratch.Within;
+    std::vector<vtkIdType>& location = scratch.WithinLocation;
     within.resize(n);
+    location.resize(n);
     vtkIdType count = 0;
     for (vtkIdType c = 0; c < n; ++c)
     {
       within[count] = d2[c];
+      location[count] = locations[c];
       count += d2[c] <= g2 ? 1 : 0;
     }
     double bound = g2;
@@ -391,12 +397,11 @@ private:
         (inside >= this->K ? bound : below) = middle;
       }
     }
-    const vtkIdType* locations = scratch.Locations.data();
-    for (vtkIdType c = 0; c < n; ++c)
+    for (vtkIdType j = 0; j < count; ++j)
     {
-      if (d2[c] <= bound)
+      if (within[j] <= bound)
       {
-        this->Add(d2[c], locations[c], scratch);
+        this->Add(within[j], location[j], scratch);
       }
     }
   }
