@@ -78,12 +78,14 @@ struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
   std::vector<Neighbor> Neighbors;
-  std::vector<double> Gathered;       ///< a group's candidates: all x, all y, all z (FindGroup)
-  std::vector<vtkIdType> Locations;   ///< a group's candidates' locations (FindGroup)
-  std::vector<double> Window;         ///< squared distances (BoundGuess, FindGroup)
-  double KthDistance = -1.0;          ///< of the last query with k neighbours; < 0: none yet
-  double Last[3] = { 0.0, 0.0, 0.0 }; ///< that query's position
-  vtkTypeInt64 Examined = 0;          ///< candidates examined: locator results and duplicates taken
+  std::vector<double> Gathered;          ///< a group's candidates: all x, all y, all z (FindGroup)
+  std::vector<vtkIdType> Locations;      ///< a group's candidates' locations (FindGroup)
+  std::vector<double> Window;            ///< squared distances (BoundGuess, FindGroup)
+  std::vector<double> Within;            ///< those within the guess (FindGroup)
+  std::vector<vtkIdType> WithinLocation; ///< their locations
+  double KthDistance = -1.0;             ///< of the last query with k neighbours; < 0: none yet
+  double Last[3] = { 0.0, 0.0, 0.0 };    ///< that query's position
+  vtkTypeInt64 Examined = 0; ///< candidates examined: locator results and duplicates taken
 
   NeighborScratch() = default;
   NeighborScratch(const NeighborScratch& other)
@@ -217,8 +219,8 @@ public:
 private:
   /**
    * FindGroup() for the members begin .. end-1. A run spread over more than 2 g would
-   * gather far more candidates than its members need (measured: groups of 8 spread
-   * over up to 2 g are fastest): it is split where consecutive members lie farthest
+   * gather far more candidates than its members need (measured: groups spread over
+   * up to 2 g are fastest): it is split where consecutive members lie farthest
    * apart (a jump of the spatial order), down to single queries.
    */
   template <typename Visit>
@@ -352,18 +354,54 @@ private:
     }
   }
 
-  /// The gathered candidates with squared distance <= g2 (Distances()), unordered,
-  /// into scratch.Neighbors.
+  /**
+   * The gathered candidates with squared distance <= g2 (Distances()), unordered,
+   * into scratch.Neighbors; when more than K locations lie within g2, only those
+   * within a smaller bound that still holds K locations. That keeps every point of
+   * the K nearest (each location holds at least one point, so the K-th nearest point
+   * is no farther than the bound) and all its ties, so Select() picks the same points
+   * from a few more than K candidates instead of all within g.
+   */
   void Keep(vtkIdType n, double g2, NeighborScratch& scratch) const
   {
     scratch.Neighbors.clear();
     const double* d2 = scratch.Window.data();
+    // Those within g2, compacted without a branch: their distances and locations.
     const vtkIdType* locations = scratch.Locations.data();
+    std::vector<double>& within = scratch.Within;
+    std::vector<vtkIdType>& location = scratch.WithinLocation;
+    within.resize(n);
+    location.resize(n);
+    vtkIdType count = 0;
     for (vtkIdType c = 0; c < n; ++c)
     {
-      if (d2[c] <= g2)
+      within[count] = d2[c];
+      location[count] = locations[c];
+      count += d2[c] <= g2 ? 1 : 0;
+    }
+    double bound = g2;
+    if (count > this->K)
+    {
+      // Any bound within which K locations lie will do: a few bisection steps, each a
+      // branch-free count, bring it near the K-th distance (a selection's unpredictable
+      // branches cost more).
+      double below = 0.0;
+      for (int step = 0; step < 5; ++step)
       {
-        this->Add(d2[c], locations[c], scratch);
+        const double middle = 0.5 * (below + bound);
+        vtkIdType inside = 0;
+        for (vtkIdType c = 0; c < count; ++c)
+        {
+          inside += within[c] <= middle ? 1 : 0;
+        }
+        (inside >= this->K ? bound : below) = middle;
+      }
+    }
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      if (within[j] <= bound)
+      {
+        this->Add(within[j], location[j], scratch);
       }
     }
   }
