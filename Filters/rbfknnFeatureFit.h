@@ -2,36 +2,35 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnFeatureFit.h
- * @brief FeaturePreserving for the TANGENT_PLANE mapping: the plane and the heights of
- * one neighbourhood fitted with robust member weights, so that a point near a crease is
- * fitted to its own face (Documentation/FeaturePreserving.md).
+ * @brief FeaturePreserving for the TANGENT_PLANE mapping: bilaterally filtered normals,
+ * then each point moved onto the tangent planes of its neighbours on its own face
+ * (Documentation/FeaturePreserving.md).
  *
- * For the point x with neighbourhood N (k' members n_j, nearest first, x the first;
- * d_j = n_j - x), all in the filter's normalized frame:
- * - k' < 3: x is not moved;
- * - start: w_j = 1 for the ceil(k'/2) nearest members, 0 for the others; the plane is
- *   the weighted one, c = sum w_j d_j / sum w_j, C = sum w_j (d_j - c)(d_j - c)^T and
- *   its principal frame (t1, t2, n) by TangentFrame(); where that is undefined, all
- *   w_j = 1; where that is undefined too, x is not moved;
- * - Rounds (2) times: r_j = |(d_j - c) . n| for every member, s = 1.4826 times the
- *   median of the r_j (the ((k'-1)/2)-th smallest, from 0), and
- *   w_j = (1 - (r_j / (3 s))^2)^2 for r_j < 3 s, else 0 (Tukey's biweight); the plane
- *   refitted with these weights. A round stops the reweighting, keeping the plane and
- *   weights of the round before, when s = 0 or when the new plane is undefined;
- * - the heights: the TANGENT_PLANE matrix with each cell holding the w-weighted mean
- *   height d_j . n of its members, a cell without weight the weighted mean height of
- *   N; h' = the centre of that matrix convolved with G' (TangentPlaneMask(), rbfknnTangentMask.h);
- *   x moves to x + h' n.
- * Everything depends only on N, so the result is the same for any thread count and,
- * under MPI, with the halo the plain mode already uses.
+ * One pass, over the slots of a working set (all in the filter's normalized frame):
+ * 1. Fit(): for each point that the pass may move, its neighbourhood N (k' members,
+ *    nearest first, itself first) and the plain mode's plane normal n (the principal
+ *    frame of the covariance of N about its mean, TangentFrame()); none where k' < 3 or
+ *    the plane is undefined;
+ * 2. Rounds (3) times, from the normals of the round before: for every point with a
+ *    normal, m = sum over the members j with a normal of w(n . n_j) sign(n . n_j) n_j,
+ *    w(c) = exp(-((1 - |c|) / (1 - cos 20 deg))^2); n becomes m / |m| (unchanged when
+ *    m = 0);
+ * 3. Move(): each point with a normal moves to
+ *    x + sum_j ((n_j - x) . n_j) n_j / |S|, over S, the members j with a normal and
+ *    |n . n_j| >= cos 20 deg (x itself among them; x stays when S is empty).
+ * Each value depends on the neighbourhoods within Rounds + 2 radii of the point, in
+ * neighbour order: the same for any thread count, and under MPI with a halo of
+ * MarginRadii radii.
  */
 #ifndef rbfknnFeatureFit_h
 #define rbfknnFeatureFit_h
 
+#include "rbfknnNeighborhood.h"
+#include "rbfknnNormals.h"
 #include "rbfknnTangentFrame.h"
-#include "rbfknnTangentMask.h"
 
 #include "vtkMath.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,206 +41,166 @@ namespace rbfknn
 namespace detail
 {
 
-/// Per-thread buffers of FeatureFit.
-struct FeatureScratch
-{
-  std::vector<double> Offsets;  // n_j - x
-  std::vector<double> Weights;  // w_j
-  std::vector<double> Residual; // |r_j|
-  std::vector<double> Sorted;   // for the median
-  std::vector<double> Previous; // the weights of the round before
-  std::vector<double> CellSum;  // sum of w h in each mask cell
-  std::vector<double> CellWeight;
-};
-
 class FeatureFit
 {
 public:
-  /// The reweighting rounds after the start.
-  static constexpr int Rounds = 2;
-  /// Tukey's cutoff, in robust standard deviations (1.4826 times the median residual).
-  static constexpr double Cutoff = 3.0;
+  /// The rounds of normal filtering.
+  static constexpr int Rounds = 3;
+  /// The width of the normal weight and the cone of the move, in degrees.
+  static constexpr double SigmaDegrees = 20.0;
+  static constexpr double ConeDegrees = 20.0;
+  /// The halo a pass needs under MPI, in radii.
+  static constexpr int MarginRadii = Rounds + 2;
 
-  /// mask: G' (g x g, TangentPlaneMask()), m: the matrix side.
-  FeatureFit(const std::vector<double>& mask, int g, int m)
-    : Mask(&mask)
-    , MaskSide(g)
-    , MatrixSide(m)
+  /// Before a pass: `slots` points, neighbourhoods of at most k.
+  void Reset(vtkIdType slots, int k)
   {
+    this->K = k;
+    this->Count.assign(slots, 0);
+    this->Members.assign(static_cast<size_t>(slots) * k, 0);
+    this->Normals.assign(3 * static_cast<size_t>(slots), 0.0);
+    this->Valid.assign(slots, 0);
   }
 
-  /**
-   * y = x + h' n for the point x whose neighbourhood is the `count` points
-   * points + 3 slotOf(j), nearest first (x itself first), the farthest at distance
-   * `farthest`. False (y untouched) where the plane is undefined.
-   */
-  template <typename SlotOf>
-  bool Move(const double* points, int count, SlotOf&& slotOf, double farthest, const double x[3],
-    FeatureScratch& s, double y[3]) const
+  /// Step 1 for sorted slot o at x (safe for distinct slots at once).
+  void Fit(vtkIdType o, const double* sorted, const std::vector<Neighbor>& neighbors,
+    const double x[3], std::vector<double>& offsets)
   {
-    if (count < 3)
-    {
-      return false;
-    }
-    s.Offsets.resize(3 * static_cast<size_t>(count));
-    s.Residual.resize(count);
-    s.Sorted.resize(count);
-    double* d = s.Offsets.data();
+    const int count = std::min(static_cast<int>(neighbors.size()), this->K);
+    this->Count[o] = count;
+    vtkIdType* members = this->Members.data() + static_cast<size_t>(o) * this->K;
     for (int j = 0; j < count; ++j)
     {
-      const double* p = points + 3 * slotOf(j);
-      for (int a = 0; a < 3; ++a)
-      {
-        d[3 * j + a] = p[a] - x[a];
-      }
+      members[j] = neighbors[j].Slot;
     }
-    // The start: the plane of the nearest half, else of all the members.
-    std::vector<double>& w = s.Weights;
-    w.assign(count, 1.0);
-    std::fill(w.begin() + (count + 1) / 2, w.end(), 0.0);
-    Plane plane;
-    if (!Fit(d, w.data(), count, plane))
+    if (count < 3)
     {
-      std::fill(w.begin(), w.end(), 1.0);
-      if (!Fit(d, w.data(), count, plane))
-      {
-        return false;
-      }
+      return;
     }
+    offsets.resize(3 * static_cast<size_t>(count));
+    double cov[3][3];
+    CenteredCovariance(
+      sorted, count, [&](int j) { return neighbors[j].Slot; }, x, offsets.data(), cov);
+    double lambda[3], t1[3], t2[3];
+    if (TangentFrame(cov, lambda, t1, t2, this->Normals.data() + 3 * o))
+    {
+      this->Valid[o] = 1;
+    }
+  }
+
+  /// Steps 2 and 3: writes out + 3 order[o] and moved[order[o]] for every slot with a
+  /// normal whose `outlier[order[o]]` is 0.
+  void Move(const double* sorted, const vtkIdType* order, const unsigned char* outlier, double* out,
+    unsigned char* moved)
+  {
+    const vtkIdType slots = static_cast<vtkIdType>(this->Count.size());
+    std::vector<double> next(this->Normals.size());
     for (int round = 0; round < Rounds; ++round)
     {
-      for (int j = 0; j < count; ++j)
-      {
-        double e[3];
-        for (int a = 0; a < 3; ++a)
+      vtkSMPTools::For(0, slots,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          e[a] = d[3 * j + a] - plane.C[a];
-        }
-        s.Residual[j] = std::abs(vtkMath::Dot(e, plane.N));
-      }
-      std::copy(s.Residual.begin(), s.Residual.end(), s.Sorted.begin());
-      const int middle = (count - 1) / 2;
-      std::nth_element(s.Sorted.begin(), s.Sorted.begin() + middle, s.Sorted.end());
-      const double limit = Cutoff * 1.4826 * s.Sorted[middle];
-      if (!(limit > 0.0))
-      {
-        break;
-      }
-      s.Previous.assign(w.begin(), w.end());
-      for (int j = 0; j < count; ++j)
-      {
-        const double u = s.Residual[j] / limit;
-        w[j] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
-      }
-      Plane next;
-      if (!Fit(d, w.data(), count, next))
-      {
-        w.swap(s.Previous);
-        break;
-      }
-      plane = next;
+          for (vtkIdType o = begin; o < end; ++o)
+          {
+            this->Filter(o, next.data() + 3 * o);
+          }
+        });
+      this->Normals.swap(next);
     }
-    const double height = this->Heights(d, s, count, farthest, plane);
-    y[0] = x[0] + height * plane.N[0];
-    y[1] = x[1] + height * plane.N[1];
-    y[2] = x[2] + height * plane.N[2];
-    return true;
+    const double cone = std::cos(vtkMath::RadiansFromDegrees(ConeDegrees));
+    vtkSMPTools::For(0, slots,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType o = begin; o < end; ++o)
+        {
+          const vtkIdType i = order[o];
+          if (this->Valid[o] && !outlier[i])
+          {
+            this->Project(o, sorted, cone, out + 3 * i);
+            moved[i] = 1;
+          }
+        }
+      });
   }
 
 private:
-  struct Plane
+  /// One round of step 2 for slot o, into m.
+  void Filter(vtkIdType o, double m[3]) const
   {
-    double C[3], Lambda[3], T1[3], T2[3], N[3];
-  };
-
-  /// The weighted mean C and the principal frame of sum_j w_j (d_j - C)(d_j - C)^T.
-  static bool Fit(const double* d, const double* w, int count, Plane& plane)
-  {
-    double* c = plane.C;
-    double wsum = 0.0;
-    c[0] = c[1] = c[2] = 0.0;
-    for (int j = 0; j < count; ++j)
+    const double* n = this->Normals.data() + 3 * o;
+    m[0] = n[0];
+    m[1] = n[1];
+    m[2] = n[2];
+    if (!this->Valid[o])
     {
-      wsum += w[j];
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] += w[j] * d[3 * j + a];
-      }
+      return;
     }
-    if (!(wsum > 0.0))
+    const double width = 1.0 - std::cos(vtkMath::RadiansFromDegrees(SigmaDegrees));
+    const vtkIdType* members = this->Members.data() + static_cast<size_t>(o) * this->K;
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (int j = 0; j < this->Count[o]; ++j)
     {
-      return false;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      c[a] /= wsum;
-    }
-    double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
-    for (int j = 0; j < count; ++j)
-    {
-      if (w[j] == 0.0)
+      if (!this->Valid[members[j]])
       {
         continue;
       }
-      const double e[3] = { d[3 * j] - c[0], d[3 * j + 1] - c[1], d[3 * j + 2] - c[2] };
-      for (int a = 0; a < 3; ++a)
-      {
-        for (int b = a; b < 3; ++b)
-        {
-          cov[a][b] += w[j] * e[a] * e[b];
-        }
-      }
+      const double* nj = this->Normals.data() + 3 * members[j];
+      const double c = vtkMath::Dot(n, nj);
+      const double u = (1.0 - std::abs(c)) / width;
+      const double w = c < 0.0 ? -std::exp(-u * u) : std::exp(-u * u);
+      sum[0] += w * nj[0];
+      sum[1] += w * nj[1];
+      sum[2] += w * nj[2];
     }
-    cov[1][0] = cov[0][1];
-    cov[2][0] = cov[0][2];
-    cov[2][1] = cov[1][2];
-    return TangentFrame(cov, plane.Lambda, plane.T1, plane.T2, plane.N);
+    const double norm = vtkMath::Norm(sum);
+    if (norm > 0.0)
+    {
+      m[0] = sum[0] / norm;
+      m[1] = sum[1] / norm;
+      m[2] = sum[2] / norm;
+    }
   }
 
-  /// The centre of the weighted height matrix convolved with G'.
-  double Heights(
-    const double* d, FeatureScratch& s, int count, double farthest, const Plane& plane) const
+  /// Step 3 for slot o: y = x + the mean of its own face's plane offsets.
+  void Project(vtkIdType o, const double* sorted, double cone, double y[3]) const
   {
-    const double* t1 = plane.T1;
-    const double* t2 = plane.T2;
-    const double* n = plane.N;
-    const int g = this->MaskSide;
-    const int halfG = (g - 1) / 2;
-    const int halfM = (this->MatrixSide - 1) / 2;
-    const double cell = 2.0 * farthest / this->MatrixSide;
-    const size_t cells = static_cast<size_t>(g) * g;
-    s.CellSum.assign(cells, 0.0);
-    s.CellWeight.assign(cells, 0.0);
-    double sum = 0.0, wsum = 0.0;
-    for (int j = 0; j < count; ++j)
+    const double* x = sorted + 3 * o;
+    const double* n = this->Normals.data() + 3 * o;
+    const vtkIdType* members = this->Members.data() + static_cast<size_t>(o) * this->K;
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    int face = 0;
+    for (int j = 0; j < this->Count[o]; ++j)
     {
-      const double* dj = d + 3 * j;
-      const double w = s.Weights[j];
-      const double h = vtkMath::Dot(dj, n);
-      sum += w * h;
-      wsum += w;
-      const int col = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
-      const int row = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
-      if (std::abs(row) <= halfG && std::abs(col) <= halfG)
+      const vtkIdType s = members[j];
+      const double* nj = this->Normals.data() + 3 * s;
+      if (!this->Valid[s] || std::abs(vtkMath::Dot(n, nj)) < cone)
       {
-        const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
-        s.CellSum[at] += w * h;
-        s.CellWeight[at] += w;
+        continue;
       }
+      const double* p = sorted + 3 * s;
+      const double h = (p[0] - x[0]) * nj[0] + (p[1] - x[1]) * nj[1] + (p[2] - x[2]) * nj[2];
+      sum[0] += h * nj[0];
+      sum[1] += h * nj[1];
+      sum[2] += h * nj[2];
+      ++face;
     }
-    const double mean = sum / wsum;
-    const std::vector<double>& mask = *this->Mask;
-    double height = 0.0;
-    for (size_t at = 0; at < cells; ++at)
+    if (face == 0) // x is not among its own members (more than k copies of it)
     {
-      height += mask[at] * (s.CellWeight[at] > 0.0 ? s.CellSum[at] / s.CellWeight[at] : mean);
+      y[0] = x[0];
+      y[1] = x[1];
+      y[2] = x[2];
+      return;
     }
-    return height;
+    y[0] = x[0] + sum[0] / face;
+    y[1] = x[1] + sum[1] / face;
+    y[2] = x[2] + sum[2] / face;
   }
 
-  const std::vector<double>* Mask;
-  int MaskSide;
-  int MatrixSide;
+  int K = 0;
+  std::vector<int> Count;           // k', by sorted slot
+  std::vector<vtkIdType> Members;   // the neighbourhoods' sorted slots, K a slot
+  std::vector<double> Normals;      // n, by sorted slot
+  std::vector<unsigned char> Valid; // 1: n is defined
 };
 
 } // namespace detail

@@ -92,8 +92,8 @@ struct PassSearch
 struct PassSettings
 {
   const SpiralKernel* Kernel = nullptr;
-  const std::vector<double>* Mask = nullptr;            ///< the TANGENT_PLANE mask
-  const rbfknn::detail::FeatureFit* Features = nullptr; ///< FeaturePreserving, or null
+  const std::vector<double>* Mask = nullptr;      ///< the TANGENT_PLANE mask
+  rbfknn::detail::FeatureFit* Features = nullptr; ///< FeaturePreserving, or null
   int OutlierThreshold = 0;
   bool CountRule = true; ///< NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
   bool TangentPlane = false;
@@ -167,7 +167,6 @@ private:
     std::vector<double> Offsets; // n_j - p_i
     std::vector<double> CellSum; // the heights in each mask cell
     std::vector<int> CellCount;
-    rbfknn::detail::FeatureScratch Feature;
   };
 
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
@@ -193,12 +192,12 @@ private:
     }
     if (this->Settings.TangentPlane)
     {
-      const bool moved = this->Settings.Features
-        ? this->Settings.Features->Move(
-            this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; },
-            std::sqrt(neighbors.back().Dist2), x, scratch.Feature, y)
-        : this->AlongNormal(x, neighbors, scratch, y);
-      this->MovedNow[i] = moved ? 1 : 0;
+      if (this->Settings.Features) // FeaturePreserving: moved after the pass (Pass())
+      {
+        this->Settings.Features->Fit(o, this->Sorted, neighbors, x, scratch.Offsets);
+        return;
+      }
+      this->MovedNow[i] = this->AlongNormal(x, neighbors, scratch, y) ? 1 : 0;
       return;
     }
     const rbfknn::detail::RankWeights& w = this->Settings.Kernel->Weights(kPrime, scratch.Weights);
@@ -639,7 +638,7 @@ public:
 
 private:
   bool Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
-    const rbfknn::detail::FeatureFit* features);
+    rbfknn::detail::FeatureFit* features);
   void Outliers(rbfknn::detail::WorkingSet& set, const PassSearch& search, PassResult& result,
     bool statistical, bool keepFlagged);
   int CheckedKernelSize() const;
@@ -746,7 +745,7 @@ bool SmoothRun::Passes()
   const double sigmaScale = this->Filter->GetSigmaScale();
   const SpiralKernel kernel(this->K, this->KernelSize, sigmaScale);
   const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(this->KernelSize, sigmaScale);
-  const rbfknn::detail::FeatureFit features(mask, kernel.GetMaskSide(), this->Side);
+  rbfknn::detail::FeatureFit features;
   const bool robust = this->Filter->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE &&
     this->Filter->GetFeaturePreserving();
   for (int pass = 0; pass < this->NumberOfPasses; ++pass)
@@ -764,13 +763,15 @@ bool SmoothRun::Passes()
 }
 
 bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
-  const rbfknn::detail::FeatureFit* features)
+  rbfknn::detail::FeatureFit* features)
 {
   vtkRBFKNNSmoothFilter* self = this->Filter;
   const vtkIdType globalCount = this->Ranks.Sum(this->Cloud.Size());
   std::vector<vtkIdType> ids;
+  // FeaturePreserving reads the normals of neighbours' neighbours: a wider halo.
+  const double margin = features ? rbfknn::detail::FeatureFit::MarginRadii * this->R : this->R;
   rbfknn::detail::WorkingSet set(
-    this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), this->R);
+    this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), margin);
   const PassSearch search(set.Points(), this->R, this->K, self->GetLocator());
   const bool statistical = self->GetOutlierMode() == vtkRBFKNNSmoothFilter::STATISTICAL;
   // STATISTICAL decides once, on the input: the first pass.
@@ -787,6 +788,10 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   settings.KEffective = static_cast<int>(std::min<vtkIdType>(this->K, globalCount));
   settings.Move = self->GetNumberOfIterations() > 0;
   PassResult result(search.Size(), testStatistical);
+  if (features)
+  {
+    features->Reset(search.Size(), this->K);
+  }
   // Reads the sorted copy, writes the new positions over the working set's points.
   SmoothPass work(search, settings, set.Points().data(), result);
   rbfknn::detail::ForWithProgress(
@@ -795,6 +800,11 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   if (this->Aborted()) // every rank stops when one does
   {
     return false;
+  }
+  if (features) // FeaturePreserving: the normals filtered, then the moves
+  {
+    features->Move(search.Sorted(), search.Order(), result.Outlier.data(), set.Points().data(),
+      result.MovedNow.data());
   }
   // STATISTICAL: the points the first pass flagged stay outliers in the later passes.
   this->Outliers(set, search, result, testStatistical, statistical && pass > 0);

@@ -1,12 +1,12 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 // FeaturePreserving (TANGENT_PLANE): the filter against a literal version (brute-force
-// NNSearch, the frames from vtkMath::Jacobi, the median by a full sort, the m x m
-// matrix of weighted mean heights and the least-squares fit of A + Q (a^2 + b^2) over
-// the mask from its normal equations) to 1e-12 relative; then its properties: exact
-// planes stay put, translation, rotation and scaling commute with it, a noisy cube's
-// 90-degree edges come out sharper than without it (4 passes), 1 and 2 threads the same
-// bits, and the switch off (or in the DISTANCE mode) changes nothing.
+// NNSearch, the normals from vtkMath::Jacobi, the bilateral rounds and the moves onto
+// the neighbours' planes over plain arrays) to 1e-12 relative; then its properties:
+// exact planes stay put, translation, rotation and scaling commute with it, a noisy
+// cube's 90-degree edges come out sharper than without it (at most 0.6x as far from the
+// surface after 4 passes), 1 and 2 threads the same bits, and the switch off (or in the
+// DISTANCE mode) changes nothing.
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnTestHelpers.h"
@@ -29,36 +29,32 @@ namespace
 {
 using rbfknn_test::Point;
 
-/// A weighted plane: centre, normal, tangent axes; false where TANGENT_PLANE's frame is
-/// undefined.
-struct Plane
+double Dot(const Point& a, const Point& b)
 {
-  Point C, T1, T2, N;
-};
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
-bool JacobiPlane(const std::vector<Point>& d, const std::vector<double>& w, Plane& plane)
+/// The normal of the plain mode's plane of the points q[nb[j]]: the eigenvector of the
+/// smallest eigenvalue of their covariance about their mean (vtkMath::Jacobi); false
+/// where the plane is undefined.
+bool JacobiNormal(const std::vector<Point>& q, const std::vector<int>& nb, Point& normal)
 {
-  double total = std::accumulate(w.begin(), w.end(), 0.0);
-  if (!(total > 0))
-  {
-    return false;
-  }
-  plane.C = { 0, 0, 0 };
-  for (size_t j = 0; j < d.size(); ++j)
+  Point c{ 0, 0, 0 };
+  for (int id : nb)
   {
     for (int a = 0; a < 3; ++a)
     {
-      plane.C[a] += w[j] * d[j][a] / total;
+      c[a] += q[id][a] / nb.size();
     }
   }
   double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
-  for (size_t j = 0; j < d.size(); ++j)
+  for (int id : nb)
   {
     for (int a = 0; a < 3; ++a)
     {
       for (int b = 0; b < 3; ++b)
       {
-        cov[a][b] += w[j] * (d[j][a] - plane.C[a]) * (d[j][b] - plane.C[b]);
+        cov[a][b] += (q[id][a] - c[a]) * (q[id][b] - c[b]);
       }
     }
   }
@@ -70,126 +66,83 @@ bool JacobiPlane(const std::vector<Point>& d, const std::vector<double>& w, Plan
   {
     return false;
   }
-  for (int a = 0; a < 3; ++a)
-  {
-    plane.T1[a] = v[a][0];
-    plane.T2[a] = v[a][1];
-    plane.N[a] = v[a][2];
-  }
+  normal = { v[0][2], v[1][2], v[2][2] };
   return true;
 }
 
-double Dot(const Point& a, const Point& b)
+/// One FeaturePreserving pass over q with neighbourhoods nb (nearest first): the
+/// normals, three rounds of bilateral filtering (Gaussian in 1 - |cos| of width
+/// 1 - cos 20 degrees), then each point moved by the mean of its offsets to the planes
+/// of its members within 20 degrees (the points with fewer than 3 members stay).
+std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<std::vector<int>>& nb)
 {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/// The robust weights and plane: the nearest half, then two rounds of Tukey's biweight
-/// with the cutoff 3 * 1.4826 * median |residual|. False where no plane is defined.
-bool RobustPlane(const std::vector<Point>& d, std::vector<double>& w, Plane& plane)
-{
-  const size_t kp = d.size();
-  w.assign(kp, 0.0);
-  std::fill(w.begin(), w.begin() + (kp + 1) / 2, 1.0);
-  if (!JacobiPlane(d, w, plane))
+  const size_t n = q.size();
+  std::vector<Point> normal(n, Point{ 0, 0, 0 });
+  std::vector<bool> valid(n, false);
+  for (size_t i = 0; i < n; ++i)
   {
-    w.assign(kp, 1.0);
-    if (!JacobiPlane(d, w, plane))
+    valid[i] = nb[i].size() >= 3 && JacobiNormal(q, nb[i], normal[i]);
+  }
+  const double width = 1.0 - std::cos(20.0 * vtkMath::Pi() / 180.0);
+  for (int round = 0; round < 3; ++round)
+  {
+    std::vector<Point> next = normal;
+    for (size_t i = 0; i < n; ++i)
     {
-      return false;
+      if (!valid[i])
+      {
+        continue;
+      }
+      Point sum{ 0, 0, 0 };
+      for (int j : nb[i])
+      {
+        if (!valid[j])
+        {
+          continue;
+        }
+        const double c = Dot(normal[i], normal[j]);
+        const double w = std::exp(-std::pow((1.0 - std::abs(c)) / width, 2)) * (c < 0 ? -1 : 1);
+        for (int a = 0; a < 3; ++a)
+        {
+          sum[a] += w * normal[j][a];
+        }
+      }
+      const double norm = std::sqrt(Dot(sum, sum));
+      if (norm > 0)
+      {
+        next[i] = { sum[0] / norm, sum[1] / norm, sum[2] / norm };
+      }
+    }
+    normal = next;
+  }
+  const double cone = std::cos(20.0 * vtkMath::Pi() / 180.0);
+  std::vector<Point> out = q;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (!valid[i])
+    {
+      continue;
+    }
+    Point sum{ 0, 0, 0 };
+    int face = 0;
+    for (int j : nb[i])
+    {
+      if (valid[j] && std::abs(Dot(normal[i], normal[j])) >= cone)
+      {
+        const Point d{ q[j][0] - q[i][0], q[j][1] - q[i][1], q[j][2] - q[i][2] };
+        for (int a = 0; a < 3; ++a)
+        {
+          sum[a] += Dot(d, normal[j]) * normal[j][a];
+        }
+        ++face;
+      }
+    }
+    for (int a = 0; a < 3 && face > 0; ++a)
+    {
+      out[i][a] += sum[a] / face;
     }
   }
-  for (int round = 0; round < 2; ++round)
-  {
-    std::vector<double> r(kp);
-    for (size_t j = 0; j < kp; ++j)
-    {
-      const Point e{ d[j][0] - plane.C[0], d[j][1] - plane.C[1], d[j][2] - plane.C[2] };
-      r[j] = std::abs(Dot(e, plane.N));
-    }
-    std::vector<double> sorted(r);
-    std::sort(sorted.begin(), sorted.end());
-    const double s = 1.4826 * sorted[(kp - 1) / 2];
-    if (!(s > 0))
-    {
-      break;
-    }
-    std::vector<double> next(kp);
-    for (size_t j = 0; j < kp; ++j)
-    {
-      const double u = r[j] / (3.0 * s);
-      next[j] = u < 1 ? (1 - u * u) * (1 - u * u) : 0.0;
-    }
-    Plane refit;
-    if (!JacobiPlane(d, next, refit))
-    {
-      break;
-    }
-    w = next;
-    plane = refit;
-  }
-  return true;
-}
-
-/// FeaturePreserving for q[i] with neighbourhood nb (indices into q, nearest first).
-Point FeatureMove(const std::vector<Point>& q, size_t i, const std::vector<int>& nb, int m,
-  vtkRBFKNNSmoothFilter* opt)
-{
-  const size_t kp = nb.size();
-  if (kp < 3)
-  {
-    return q[i];
-  }
-  std::vector<Point> d(kp);
-  for (size_t j = 0; j < kp; ++j)
-  {
-    d[j] = { q[nb[j]][0] - q[i][0], q[nb[j]][1] - q[i][1], q[nb[j]][2] - q[i][2] };
-  }
-  std::vector<double> w;
-  Plane plane;
-  if (!RobustPlane(d, w, plane))
-  {
-    return q[i];
-  }
-  // The m x m matrix of weighted mean heights; cells without weight hold the weighted
-  // mean height of the neighbourhood.
-  const int half = m / 2;
-  const double cell = 2.0 * std::sqrt(Dot(d.back(), d.back())) / m;
-  std::vector<std::vector<double>> sum(m, std::vector<double>(m, 0.0)), weight = sum;
-  double meanSum = 0, meanWeight = 0;
-  for (size_t j = 0; j < kp; ++j)
-  {
-    const double h = Dot(d[j], plane.N);
-    const int row =
-      std::max(-half, std::min(half, int(std::floor(Dot(d[j], plane.T2) / cell + 0.5))));
-    const int col =
-      std::max(-half, std::min(half, int(std::floor(Dot(d[j], plane.T1) / cell + 0.5))));
-    sum[half + row][half + col] += w[j] * h;
-    weight[half + row][half + col] += w[j];
-    meanSum += w[j] * h;
-    meanWeight += w[j];
-  }
-  // Weighted least squares of H = A + Q R over the g x g window, weights G.
-  const int g = opt->GetKernelSize(), hg = g / 2;
-  double s0 = 0, s1 = 0, s2 = 0, b0 = 0, b1 = 0;
-  for (int a = -hg; a <= hg; ++a)
-  {
-    for (int b = -hg; b <= hg; ++b)
-    {
-      const double R = a * a + b * b;
-      const double G = std::exp(-R / (2 * opt->GetSigmaScale() * opt->GetSigmaScale()));
-      const double W = weight[half + a][half + b];
-      const double H = W > 0 ? sum[half + a][half + b] / W : meanSum / meanWeight;
-      s0 += G;
-      s1 += G * R;
-      s2 += G * R * R;
-      b0 += G * H;
-      b1 += G * R * H;
-    }
-  }
-  const double det = s0 * s2 - s1 * s1;
-  const double A = det > 1e-12 * s0 * s2 ? (s2 * b0 - s1 * b1) / det : b0 / s0;
-  return { q[i][0] + A * plane.N[0], q[i][1] + A * plane.N[1], q[i][2] + A * plane.N[2] };
+  return out;
 }
 
 /// The literal filter: normalization, brute-force NNSearch within the fixed radius,
@@ -216,10 +169,9 @@ std::vector<Point> Literal(const std::vector<Point>& input, vtkRBFKNNSmoothFilte
   {
     q.push_back({ (p[0] - mu[0]) / s, (p[1] - mu[1]) / s, (p[2] - mu[2]) / s });
   }
-  const int m = vtkRBFKNNSmoothFilter::GetMappingMatrixSide(opt->GetNumberOfNeighbors());
   for (int it = 0; it < opt->GetNumberOfIterations(); ++it)
   {
-    std::vector<Point> next;
+    std::vector<std::vector<int>> nb(q.size());
     for (size_t i = 0; i < q.size(); ++i)
     {
       std::vector<int> order(q.size());
@@ -230,19 +182,23 @@ std::vector<Point> Literal(const std::vector<Point>& input, vtkRBFKNNSmoothFilte
           const double da = rbfknn_test::Dist2(q[a], q[i]), db = rbfknn_test::Dist2(q[b], q[i]);
           return da < db || (da == db && a < b);
         });
-      std::vector<int> nb;
       for (int id : order)
       {
-        if (static_cast<int>(nb.size()) == opt->GetNumberOfNeighbors() ||
+        if (static_cast<int>(nb[i].size()) == opt->GetNumberOfNeighbors() ||
           rbfknn_test::Dist2(q[id], q[i]) > r * r)
         {
           break;
         }
-        nb.push_back(id);
+        nb[i].push_back(id);
       }
-      if (nb.size() >= 3) // fewer: an outlier, removed
+    }
+    const std::vector<Point> moved = FeaturePass(q, nb);
+    std::vector<Point> next;
+    for (size_t i = 0; i < q.size(); ++i)
+    {
+      if (nb[i].size() >= 3) // fewer: an outlier, removed
       {
-        next.push_back(FeatureMove(q, i, nb, m, opt));
+        next.push_back(moved[i]);
       }
     }
     q.swap(next);
@@ -446,8 +402,8 @@ int TestRBFKNNSmoothFeatures(int, char*[])
       RBFKNN_CHECK(diff <= 1e-10 * magnitude);
     }
   }
-  // A noisy cube (0.5% of the diagonal): after 4 passes its 90-degree edges come out
-  // sharper with the option than without (after 1 pass, about the same).
+  // A noisy cube (0.5% of the diagonal): its 90-degree edges come out sharper with the
+  // option than without, after 4 passes at most 0.6x as far from the surface.
   {
     const auto noisy = NoisyCube(30000, 0.005 * std::sqrt(3.0), 56);
     const double band = 0.01 * std::sqrt(3.0);
@@ -462,7 +418,7 @@ int TestRBFKNNSmoothFeatures(int, char*[])
       std::printf("noisy cube, %d iteration(s): RMS near the edges %.5f (input %.5f), %.5f with "
                   "FeaturePreserving (x%.3f)\n",
         it, p, input, f, f / p);
-      RBFKNN_CHECK(it == 1 || f < 0.97 * p); // one pass: about the same
+      RBFKNN_CHECK(f < (it == 1 ? 1.0 : 0.6) * p);
     }
   }
   // 1 and 2 threads: the same bits; off, or in the DISTANCE mode: nothing changes.
