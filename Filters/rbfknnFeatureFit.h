@@ -114,9 +114,8 @@ public:
         for (vtkIdType o = begin; o < end; ++o)
         {
           const vtkIdType i = order[o];
-          if (this->Valid[o] && !outlier[i])
+          if (this->Valid[o] && !outlier[i] && this->Project(o, sorted, cone, out + 3 * i))
           {
-            this->Project(o, sorted, cone, out + 3 * i);
             moved[i] = 1;
           }
         }
@@ -161,39 +160,48 @@ private:
     }
   }
 
-  /// Step 3 for slot o: y = x + the mean of its own face's plane offsets.
-  void Project(vtkIdType o, const double* sorted, double cone, double y[3]) const
+  /// Step 3 for slot o: y = x + the mean of its own face's plane offsets along n;
+  /// false (y untouched) where every member with a normal is on x's face.
+  bool Project(vtkIdType o, const double* sorted, double cone, double y[3]) const
   {
     const double* x = sorted + 3 * o;
     const double* n = this->Normals.data() + 3 * o;
     const vtkIdType* members = this->Members.data() + static_cast<size_t>(o) * this->K;
-    double sum[3] = { 0.0, 0.0, 0.0 };
-    int face = 0;
+    double offset = 0.0; // sum of ((n_j - x) . n_j)(n_j . n)
+    int face = 0, other = 0;
     for (int j = 0; j < this->Count[o]; ++j)
     {
       const vtkIdType s = members[j];
       const double* nj = this->Normals.data() + 3 * s;
-      if (!this->Valid[s] || std::abs(vtkMath::Dot(n, nj)) < cone)
+      if (!this->Valid[s])
       {
+        continue;
+      }
+      if (std::abs(vtkMath::Dot(n, nj)) < cone)
+      {
+        ++other;
         continue;
       }
       const double* p = sorted + 3 * s;
       const double h = (p[0] - x[0]) * nj[0] + (p[1] - x[1]) * nj[1] + (p[2] - x[2]) * nj[2];
-      sum[0] += h * nj[0];
-      sum[1] += h * nj[1];
-      sum[2] += h * nj[2];
+      offset += h * vtkMath::Dot(nj, n);
       ++face;
+    }
+    if (other == 0) // no crease here: the plain mode's move stays
+    {
+      return false;
     }
     if (face == 0) // x is not among its own members (more than k copies of it)
     {
       y[0] = x[0];
       y[1] = x[1];
       y[2] = x[2];
-      return;
+      return true;
     }
-    y[0] = x[0] + sum[0] / face;
-    y[1] = x[1] + sum[1] / face;
-    y[2] = x[2] + sum[2] / face;
+    y[0] = x[0] + offset / face * n[0];
+    y[1] = x[1] + offset / face * n[1];
+    y[2] = x[2] + offset / face * n[2];
+    return true;
   }
 
   int K = 0;

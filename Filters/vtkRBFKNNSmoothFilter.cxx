@@ -192,10 +192,9 @@ private:
     }
     if (this->Settings.TangentPlane)
     {
-      if (this->Settings.Features) // FeaturePreserving: moved after the pass (Pass())
+      if (this->Settings.Features) // FeaturePreserving: the normals (moves in Pass())
       {
         this->Settings.Features->Fit(o, this->Sorted, neighbors, x, scratch.Offsets);
-        return;
       }
       this->MovedNow[i] = this->AlongNormal(x, neighbors, scratch, y) ? 1 : 0;
       return;

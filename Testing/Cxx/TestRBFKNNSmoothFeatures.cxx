@@ -70,11 +70,89 @@ bool JacobiNormal(const std::vector<Point>& q, const std::vector<int>& nb, Point
   return true;
 }
 
+/// The plain TANGENT_PLANE move of q[i] with neighbourhood nb (nearest first): the
+/// plane of nb from vtkMath::Jacobi, the m x m matrix of mean heights (empty cells: the
+/// mean height), and the least-squares fit of A + Q (a^2 + b^2) over the g x g window
+/// from its normal equations; q[i] + A n. False where the plane is undefined.
+bool PlainMove(const std::vector<Point>& q, size_t i, const std::vector<int>& nb, int m,
+  vtkRBFKNNSmoothFilter* opt, Point& y)
+{
+  const size_t kp = nb.size();
+  std::vector<Point> d(kp);
+  Point c{ 0, 0, 0 };
+  for (size_t j = 0; j < kp; ++j)
+  {
+    d[j] = { q[nb[j]][0] - q[i][0], q[nb[j]][1] - q[i][1], q[nb[j]][2] - q[i][2] };
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] += d[j][a] / kp;
+    }
+  }
+  double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (size_t j = 0; j < kp; ++j)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        cov[a][b] += (d[j][a] - c[a]) * (d[j][b] - c[b]);
+      }
+    }
+  }
+  double lambda[3], v[3][3];
+  double* rows[3] = { cov[0], cov[1], cov[2] };
+  double* vectors[3] = { v[0], v[1], v[2] };
+  vtkMath::Jacobi(rows, lambda, vectors);
+  if (!(lambda[0] > 0) || lambda[1] <= 1e-12 * lambda[0] || lambda[0] == lambda[2])
+  {
+    return false;
+  }
+  const Point t1{ v[0][0], v[1][0], v[2][0] }, t2{ v[0][1], v[1][1], v[2][1] },
+    normal{ v[0][2], v[1][2], v[2][2] };
+  const int half = m / 2;
+  const double cell = 2.0 * std::sqrt(Dot(d.back(), d.back())) / m;
+  std::vector<std::vector<double>> sum(m, std::vector<double>(m, 0.0)), count = sum;
+  double meanHeight = 0;
+  for (size_t j = 0; j < kp; ++j)
+  {
+    const double h = Dot(d[j], normal);
+    const int row = std::max(-half, std::min(half, int(std::floor(Dot(d[j], t2) / cell + 0.5))));
+    const int col = std::max(-half, std::min(half, int(std::floor(Dot(d[j], t1) / cell + 0.5))));
+    sum[half + row][half + col] += h;
+    count[half + row][half + col] += 1;
+    meanHeight += h / kp;
+  }
+  const int g = opt->GetKernelSize(), hg = g / 2;
+  double s0 = 0, s1 = 0, s2 = 0, b0 = 0, b1 = 0;
+  for (int a = -hg; a <= hg; ++a)
+  {
+    for (int b = -hg; b <= hg; ++b)
+    {
+      const double R = a * a + b * b;
+      const double G = std::exp(-R / (2 * opt->GetSigmaScale() * opt->GetSigmaScale()));
+      const double W = count[half + a][half + b];
+      const double H = W > 0 ? sum[half + a][half + b] / W : meanHeight;
+      s0 += G;
+      s1 += G * R;
+      s2 += G * R * R;
+      b0 += G * H;
+      b1 += G * R * H;
+    }
+  }
+  const double det = s0 * s2 - s1 * s1;
+  const double A = det > 1e-12 * s0 * s2 ? (s2 * b0 - s1 * b1) / det : b0 / s0;
+  y = { q[i][0] + A * normal[0], q[i][1] + A * normal[1], q[i][2] + A * normal[2] };
+  return true;
+}
+
 /// One FeaturePreserving pass over q with neighbourhoods nb (nearest first): the
 /// normals, three rounds of bilateral filtering (Gaussian in 1 - |cos| of width
-/// 1 - cos 20 degrees), then each point moved by the mean of its offsets to the planes
-/// of its members within 20 degrees (the points with fewer than 3 members stay).
-std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<std::vector<int>>& nb)
+/// 1 - cos 20 degrees); then each point with a member whose normal is more than 20
+/// degrees from its own moves along its normal by the mean of its offsets to the
+/// planes of the other members, each times n_j . n_i; the others move as in the plain
+/// mode (the points with fewer than 3 members stay).
+std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<std::vector<int>>& nb,
+  int m, vtkRBFKNNSmoothFilter* opt)
 {
   const size_t n = q.size();
   std::vector<Point> normal(n, Point{ 0, 0, 0 });
@@ -123,23 +201,31 @@ std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<st
     {
       continue;
     }
-    Point sum{ 0, 0, 0 };
-    int face = 0;
+    double offset = 0;
+    int face = 0, other = 0;
     for (int j : nb[i])
     {
-      if (valid[j] && std::abs(Dot(normal[i], normal[j])) >= cone)
+      if (!valid[j])
       {
-        const Point d{ q[j][0] - q[i][0], q[j][1] - q[i][1], q[j][2] - q[i][2] };
-        for (int a = 0; a < 3; ++a)
-        {
-          sum[a] += Dot(d, normal[j]) * normal[j][a];
-        }
-        ++face;
+        continue;
       }
+      if (std::abs(Dot(normal[i], normal[j])) < cone)
+      {
+        ++other;
+        continue;
+      }
+      const Point d{ q[j][0] - q[i][0], q[j][1] - q[i][1], q[j][2] - q[i][2] };
+      offset += Dot(d, normal[j]) * Dot(normal[j], normal[i]);
+      ++face;
+    }
+    if (other == 0)
+    {
+      PlainMove(q, i, nb[i], m, opt, out[i]);
+      continue;
     }
     for (int a = 0; a < 3 && face > 0; ++a)
     {
-      out[i][a] += sum[a] / face;
+      out[i][a] += offset / face * normal[i][a];
     }
   }
   return out;
@@ -169,6 +255,7 @@ std::vector<Point> Literal(const std::vector<Point>& input, vtkRBFKNNSmoothFilte
   {
     q.push_back({ (p[0] - mu[0]) / s, (p[1] - mu[1]) / s, (p[2] - mu[2]) / s });
   }
+  const int m = vtkRBFKNNSmoothFilter::GetMappingMatrixSide(opt->GetNumberOfNeighbors());
   for (int it = 0; it < opt->GetNumberOfIterations(); ++it)
   {
     std::vector<std::vector<int>> nb(q.size());
@@ -192,7 +279,7 @@ std::vector<Point> Literal(const std::vector<Point>& input, vtkRBFKNNSmoothFilte
         nb[i].push_back(id);
       }
     }
-    const std::vector<Point> moved = FeaturePass(q, nb);
+    const std::vector<Point> moved = FeaturePass(q, nb, m, opt);
     std::vector<Point> next;
     for (size_t i = 0; i < q.size(); ++i)
     {
