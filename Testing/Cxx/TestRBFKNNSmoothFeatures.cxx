@@ -34,29 +34,32 @@ double Dot(const Point& a, const Point& b)
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/// The normal of the plain mode's plane of the points q[nb[j]]: the eigenvector of the
-/// smallest eigenvalue of their covariance about their mean (vtkMath::Jacobi); false
-/// where the plane is undefined.
-bool JacobiNormal(const std::vector<Point>& q, const std::vector<int>& nb, Point& normal)
+/// The plain mode's frame of `pts`: the eigenvectors of their covariance about their
+/// mean (vtkMath::Jacobi), by decreasing eigenvalue, into axes[0] = t1, axes[1] = t2,
+/// axes[2] = n; false where the plane is undefined.
+bool JacobiFrame(const std::vector<Point>& pts, Point axes[3])
 {
   Point c{ 0, 0, 0 };
-  for (int id : nb)
+  for (const Point& p : pts)
   {
     for (int a = 0; a < 3; ++a)
     {
-      c[a] += q[id][a] / nb.size();
+      c[a] += p[a] / pts.size();
     }
   }
+  // The six distinct entries of the symmetric covariance.
+  static const int entries[6][2] = { { 0, 0 }, { 0, 1 }, { 0, 2 }, { 1, 1 }, { 1, 2 }, { 2, 2 } };
   double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
-  for (int id : nb)
+  for (const Point& p : pts)
   {
-    for (int a = 0; a < 3; ++a)
+    for (const auto& e : entries)
     {
-      for (int b = 0; b < 3; ++b)
-      {
-        cov[a][b] += (q[id][a] - c[a]) * (q[id][b] - c[b]);
-      }
+      cov[e[0]][e[1]] += (p[e[0]] - c[e[0]]) * (p[e[1]] - c[e[1]]);
     }
+  }
+  for (const auto& e : entries)
+  {
+    cov[e[1]][e[0]] = cov[e[0]][e[1]];
   }
   double lambda[3], v[3][3];
   double* rows[3] = { cov[0], cov[1], cov[2] };
@@ -66,7 +69,27 @@ bool JacobiNormal(const std::vector<Point>& q, const std::vector<int>& nb, Point
   {
     return false;
   }
-  normal = { v[0][2], v[1][2], v[2][2] };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    axes[axis] = { v[0][axis], v[1][axis], v[2][axis] };
+  }
+  return true;
+}
+
+/// The normal of the plain mode's plane of the points q[nb[j]]; false where undefined.
+bool JacobiNormal(const std::vector<Point>& q, const std::vector<int>& nb, Point& normal)
+{
+  std::vector<Point> members;
+  for (int id : nb)
+  {
+    members.push_back(q[id]);
+  }
+  Point axes[3];
+  if (!JacobiFrame(members, axes))
+  {
+    return false;
+  }
+  normal = axes[2];
   return true;
 }
 
@@ -79,36 +102,16 @@ bool PlainMove(const std::vector<Point>& q, size_t i, const std::vector<int>& nb
 {
   const size_t kp = nb.size();
   std::vector<Point> d(kp);
-  Point c{ 0, 0, 0 };
   for (size_t j = 0; j < kp; ++j)
   {
     d[j] = { q[nb[j]][0] - q[i][0], q[nb[j]][1] - q[i][1], q[nb[j]][2] - q[i][2] };
-    for (int a = 0; a < 3; ++a)
-    {
-      c[a] += d[j][a] / kp;
-    }
   }
-  double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
-  for (size_t j = 0; j < kp; ++j)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      for (int b = 0; b < 3; ++b)
-      {
-        cov[a][b] += (d[j][a] - c[a]) * (d[j][b] - c[b]);
-      }
-    }
-  }
-  double lambda[3], v[3][3];
-  double* rows[3] = { cov[0], cov[1], cov[2] };
-  double* vectors[3] = { v[0], v[1], v[2] };
-  vtkMath::Jacobi(rows, lambda, vectors);
-  if (!(lambda[0] > 0) || lambda[1] <= 1e-12 * lambda[0] || lambda[0] == lambda[2])
+  Point axes[3];
+  if (!JacobiFrame(d, axes))
   {
     return false;
   }
-  const Point t1{ v[0][0], v[1][0], v[2][0] }, t2{ v[0][1], v[1][1], v[2][1] },
-    normal{ v[0][2], v[1][2], v[2][2] };
+  const Point &t1 = axes[0], &t2 = axes[1], &normal = axes[2];
   const int half = m / 2;
   const double cell = 2.0 * std::sqrt(Dot(d.back(), d.back())) / m;
   std::vector<std::vector<double>> sum(m, std::vector<double>(m, 0.0)), count = sum;
