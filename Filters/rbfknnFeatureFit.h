@@ -26,8 +26,6 @@
 #define rbfknnFeatureFit_h
 
 #include "rbfknnNeighborhood.h"
-#include "rbfknnNormals.h"
-#include "rbfknnTangentFrame.h"
 
 #include "vtkMath.h"
 #include "vtkSMPTools.h"
@@ -62,9 +60,9 @@ public:
     this->Valid.assign(slots, 0);
   }
 
-  /// Step 1 for sorted slot o at x (safe for distinct slots at once).
-  void Fit(vtkIdType o, const double* sorted, const std::vector<Neighbor>& neighbors,
-    const double x[3], std::vector<double>& offsets)
+  /// Step 1 for sorted slot o: its members, and n (null where the plane is undefined);
+  /// safe for distinct slots at once.
+  void Fit(vtkIdType o, const std::vector<Neighbor>& neighbors, const double* n)
   {
     const int count = std::min(static_cast<int>(neighbors.size()), this->K);
     this->Count[o] = count;
@@ -73,17 +71,9 @@ public:
     {
       members[j] = neighbors[j].Slot;
     }
-    if (count < 3)
+    if (n)
     {
-      return;
-    }
-    offsets.resize(3 * static_cast<size_t>(count));
-    double cov[3][3];
-    CenteredCovariance(
-      sorted, count, [&](int j) { return neighbors[j].Slot; }, x, offsets.data(), cov);
-    double lambda[3], t1[3], t2[3];
-    if (TangentFrame(cov, lambda, t1, t2, this->Normals.data() + 3 * o))
-    {
+      std::copy(n, n + 3, this->Normals.data() + 3 * o);
       this->Valid[o] = 1;
     }
   }

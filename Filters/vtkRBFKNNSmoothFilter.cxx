@@ -192,11 +192,13 @@ private:
     }
     if (this->Settings.TangentPlane)
     {
+      double n[3];
+      const bool moved = this->AlongNormal(x, neighbors, scratch, y, n);
+      this->MovedNow[i] = moved ? 1 : 0;
       if (this->Settings.Features) // FeaturePreserving: the normals (moves in Pass())
       {
-        this->Settings.Features->Fit(o, this->Sorted, neighbors, x, scratch.Offsets);
+        this->Settings.Features->Fit(o, neighbors, moved ? n : nullptr);
       }
-      this->MovedNow[i] = this->AlongNormal(x, neighbors, scratch, y) ? 1 : 0;
       return;
     }
     const rbfknn::detail::RankWeights& w = this->Settings.Kernel->Weights(kPrime, scratch.Weights);
@@ -248,10 +250,10 @@ private:
     return (sum + missing * this->Settings.Radius) / (this->Settings.KEffective - 1);
   }
 
-  /// The TANGENT_PLANE mapping: y = x + h' n. False (y left at x) where the plane is
-  /// undefined.
+  /// The TANGENT_PLANE mapping: y = x + h' n, and n into `normal`. False (y left at x)
+  /// where the plane is undefined.
   bool AlongNormal(const double* x, const std::vector<rbfknn::detail::Neighbor>& neighbors,
-    Scratch& scratch, double* y) const
+    Scratch& scratch, double* y, double* normal) const
   {
     const int kPrime = static_cast<int>(neighbors.size());
     if (kPrime < 3)
@@ -304,6 +306,7 @@ private:
     y[0] = x[0] + height * n[0];
     y[1] = x[1] + height * n[1];
     y[2] = x[2] + height * n[2];
+    std::copy(n, n + 3, normal);
     return true;
   }
 
