@@ -3,24 +3,24 @@
 /**
  * @file rbfknnFeatureFit.h
  * @brief FeaturePreserving for the TANGENT_PLANE mapping: bilaterally filtered normals,
- * then each point moved onto the tangent planes of its neighbours on its own face
- * (Documentation/FeaturePreserving.md).
+ * then each point near a crease moved onto the tangent planes of its neighbours on its
+ * own face (Documentation/FeaturePreserving.md).
  *
  * One pass, over the slots of a working set (all in the filter's normalized frame):
- * 1. Fit(): for each point that the pass may move, its neighbourhood N (k' members,
- *    nearest first, itself first) and the plain mode's plane normal n (the principal
- *    frame of the covariance of N about its mean, TangentFrame()); none where k' < 3 or
- *    the plane is undefined;
+ * 1. Fit(), from the pass's plain move: each point's neighbourhood N (k' members,
+ *    nearest first, itself first) and, where the plain mode moved it, its plane's
+ *    normal n; no normal otherwise (outliers, k' < 3, undefined planes);
  * 2. Rounds (3) times, from the normals of the round before: for every point with a
  *    normal, m = sum over the members j with a normal of w(n . n_j) sign(n . n_j) n_j,
  *    w(c) = exp(-((1 - |c|) / (1 - cos 20 deg))^2); n becomes m / |m| (unchanged when
  *    m = 0);
- * 3. Move(): each point with a normal moves to
- *    x + sum_j ((n_j - x) . n_j) n_j / |S|, over S, the members j with a normal and
- *    |n . n_j| >= cos 20 deg (x itself among them; x stays when S is empty).
- * Each value depends on the neighbourhoods within Rounds + 2 radii of the point, in
- * neighbour order: the same for any thread count, and under MPI with a halo of
- * MarginRadii radii.
+ * 3. Move(): the members with a normal split into S, those with |n . n_j| >= cos 20
+ *    deg (x itself among them), and the others. Without others the plain move stays;
+ *    else x moves to x + (sum over S of ((n_j - x) . n_j)(n_j . n)) / |S| n (x stays
+ *    when S is empty).
+ * Each value depends on the neighbourhoods within Rounds + 1 radii of the point, so on
+ * the points within MarginRadii = Rounds + 2 radii, in neighbour order: the same for
+ * any thread count, and exact under MPI with a halo of MarginRadii radii.
  */
 #ifndef rbfknnFeatureFit_h
 #define rbfknnFeatureFit_h

@@ -24,9 +24,9 @@
  * - MappingMode TANGENT_PLANE maps each neighbour by its position in the plane of
  *   N_i and moves p_i along that plane's normal only, so the points do not clump
  *   (Algorithm.md, "The Tangent Plane mapping");
- * - FeaturePreserving (TANGENT_PLANE only, off by default) refits each plane with
- *   robust weights of the members' distances to it, so that each point is fitted to
- *   its own face near sharp edges (Documentation/FeaturePreserving.md);
+ * - FeaturePreserving (TANGENT_PLANE only, off by default) filters the normals
+ *   bilaterally and moves each point near a crease onto the tangent planes of its
+ *   neighbours on its own face (Documentation/FeaturePreserving.md);
  * - OutlierMode STATISTICAL flags points whose mean distance to their neighbours is
  *   more than OutlierDeviations deviations above the cloud's, once, on the input; the
  *   points it flags stay where they were in every pass, removed or kept
@@ -173,15 +173,15 @@ public:
 
   ///@{
   /**
-   * TANGENT_PLANE mapping only: fit each point to its own face rather than across a
-   * crease (Documentation/FeaturePreserving.md). The plane starts from the nearest
-   * half of the neighbourhood; then, twice, every member is weighted by Tukey's
-   * biweight of its distance to the plane (cutoff 3 robust standard deviations,
-   * 1.4826 times the median distance) and the plane refitted, so that members across
-   * a crease get little or no weight; the heights are the weighted ones. On the
-   * quality benchmark (4 passes) it rounds edges less (about 0.9x the error near
-   * them), for 0.99-1.08x the error overall and 1.1-1.5x the time. Default off;
-   * ignored in the DISTANCE mode.
+   * TANGENT_PLANE mapping only: keep sharp edges (Documentation/FeaturePreserving.md).
+   * Each pass takes the plain mode's plane normal of every point, filters the normals
+   * bilaterally (3 rounds, neighbours' normals weighted by a Gaussian of width 20
+   * degrees on 1 - |cos| of their angle), then moves each point whose neighbourhood
+   * holds a normal more than 20 degrees from its own along its normal by the mean of
+   * its offsets to its same-face neighbours' tangent planes; the other points move as
+   * in the plain mode. On the quality benchmark (4 passes) the error near creases is
+   * 0.42-0.47x the plain mode's, 0.77-0.95x overall, for 1.1-1.25x the time. Default
+   * off; ignored in the DISTANCE mode.
    */
   vtkSetMacro(FeaturePreserving, bool);
   vtkGetMacro(FeaturePreserving, bool);
