@@ -93,8 +93,8 @@ struct PassSearch
 struct PassSettings
 {
   const SpiralKernel* Kernel = nullptr;
-  const std::vector<double>* Mask = nullptr;            ///< the TANGENT_PLANE mask
-  const rbfknn::detail::FeatureFit* Features = nullptr; ///< FeaturePreserving, or null
+  const std::vector<double>* Mask = nullptr;      ///< the TANGENT_PLANE mask
+  rbfknn::detail::FeatureFit* Features = nullptr; ///< FeaturePreserving, or null
   int OutlierThreshold = 0;
   bool CountRule = true; ///< NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
   bool TangentPlane = false;
@@ -168,7 +168,6 @@ private:
     std::vector<double> Offsets; // n_j - p_i
     std::vector<double> CellSum; // the heights in each mask cell
     std::vector<int> CellCount;
-    rbfknn::detail::FeatureScratch Feature;
   };
 
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
@@ -194,12 +193,13 @@ private:
     }
     if (this->Settings.TangentPlane)
     {
-      const bool moved = this->Settings.Features
-        ? this->Settings.Features->Move(
-            this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; },
-            std::sqrt(neighbors.back().Dist2), x, scratch.Feature, y)
-        : this->AlongNormal(x, neighbors, scratch, y);
+      double n[3];
+      const bool moved = this->AlongNormal(x, neighbors, scratch, y, n);
       this->MovedNow[i] = moved ? 1 : 0;
+      if (this->Settings.Features) // FeaturePreserving: the normals (moves in Pass())
+      {
+        this->Settings.Features->Fit(o, neighbors, moved ? n : nullptr);
+      }
       return;
     }
     const rbfknn::detail::RankWeights& w = this->Settings.Kernel->Weights(kPrime, scratch.Weights);
@@ -251,10 +251,10 @@ private:
     return (sum + missing * this->Settings.Radius) / (this->Settings.KEffective - 1);
   }
 
-  /// The TANGENT_PLANE mapping: y = x + h' n. False (y left at x) where the plane is
-  /// undefined.
+  /// The TANGENT_PLANE mapping: y = x + h' n, and n into `normal`. False (y left at x)
+  /// where the plane is undefined.
   bool AlongNormal(const double* x, const std::vector<rbfknn::detail::Neighbor>& neighbors,
-    Scratch& scratch, double* y) const
+    Scratch& scratch, double* y, double* normal) const
   {
     const int kPrime = static_cast<int>(neighbors.size());
     if (kPrime < 3)
@@ -307,6 +307,7 @@ private:
     y[0] = x[0] + height * n[0];
     y[1] = x[1] + height * n[1];
     y[2] = x[2] + height * n[2];
+    std::copy(n, n + 3, normal);
     return true;
   }
 
@@ -642,7 +643,7 @@ public:
 
 private:
   bool Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
-    const rbfknn::detail::FeatureFit* features);
+    rbfknn::detail::FeatureFit* features);
   /// The pass's outliers; frees `search` (the sorted copy and the locator) as soon as
   /// it has read it, before the points are compacted.
   void Outliers(rbfknn::detail::WorkingSet& set, std::unique_ptr<const PassSearch> search,
@@ -751,7 +752,7 @@ bool SmoothRun::Passes()
   const double sigmaScale = this->Filter->GetSigmaScale();
   const SpiralKernel kernel(this->K, this->KernelSize, sigmaScale);
   const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(this->KernelSize, sigmaScale);
-  const rbfknn::detail::FeatureFit features(mask, kernel.GetMaskSide(), this->Side);
+  rbfknn::detail::FeatureFit features;
   const bool robust = this->Filter->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE &&
     this->Filter->GetFeaturePreserving();
   for (int pass = 0; pass < this->NumberOfPasses; ++pass)
@@ -769,13 +770,15 @@ bool SmoothRun::Passes()
 }
 
 bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
-  const rbfknn::detail::FeatureFit* features)
+  rbfknn::detail::FeatureFit* features)
 {
   vtkRBFKNNSmoothFilter* self = this->Filter;
   const vtkIdType globalCount = this->Ranks.Sum(this->Cloud.Size());
   std::vector<vtkIdType> ids;
+  // FeaturePreserving reads the normals of neighbours' neighbours: a wider halo.
+  const double margin = features ? rbfknn::detail::FeatureFit::MarginRadii * this->R : this->R;
   rbfknn::detail::WorkingSet set(
-    this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), this->R);
+    this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), margin);
   // The pass writes every count anew (TakeOwn): the old ones are dead.
   std::vector<int>().swap(this->Counts);
   auto search =
@@ -795,6 +798,10 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   settings.KEffective = static_cast<int>(std::min<vtkIdType>(this->K, globalCount));
   settings.Move = self->GetNumberOfIterations() > 0;
   PassResult result(search->Size(), testStatistical);
+  if (features)
+  {
+    features->Reset(search->Size(), this->K);
+  }
   // Reads the sorted copy, writes the new positions over the working set's points.
   SmoothPass work(*search, settings, set.Points().data(), result);
   rbfknn::detail::ForWithProgress(
@@ -803,6 +810,11 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   if (this->Aborted()) // every rank stops when one does
   {
     return false;
+  }
+  if (features) // FeaturePreserving: the normals filtered, then the moves
+  {
+    features->Move(search->Sorted(), search->Order(), result.Outlier.data(), set.Points().data(),
+      result.MovedNow.data());
   }
   // STATISTICAL: the points the first pass flagged stay outliers in the later passes.
   this->Outliers(set, std::move(search), result, testStatistical, statistical && pass > 0);
