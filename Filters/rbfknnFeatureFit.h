@@ -44,9 +44,9 @@ class FeatureFit
 public:
   /// The rounds of normal filtering.
   static constexpr int Rounds = 3;
-  /// The width of the normal weight and the cone of the move, in degrees.
-  static constexpr double SigmaDegrees = 20.0;
-  static constexpr double ConeDegrees = 20.0;
+  /// The width of the normal weight and the cone of the move, in degrees
+  /// (vtkRBFKNNSmoothFilter::FeatureAngle).
+  void SetAngle(double degrees) { this->AngleDegrees = degrees; }
   /// The halo a pass needs under MPI, in radii.
   static constexpr int MarginRadii = Rounds + 2;
 
@@ -97,7 +97,7 @@ public:
         });
       this->Normals.swap(next);
     }
-    const double cone = std::cos(vtkMath::RadiansFromDegrees(ConeDegrees));
+    const double cone = std::cos(vtkMath::RadiansFromDegrees(this->AngleDegrees));
     vtkSMPTools::For(0, slots,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -124,7 +124,7 @@ private:
     {
       return;
     }
-    const double width = 1.0 - std::cos(vtkMath::RadiansFromDegrees(SigmaDegrees));
+    const double width = 1.0 - std::cos(vtkMath::RadiansFromDegrees(this->AngleDegrees));
     const vtkIdType* members = this->Members.data() + static_cast<size_t>(o) * this->K;
     double sum[3] = { 0.0, 0.0, 0.0 };
     for (int j = 0; j < this->Count[o]; ++j)
@@ -195,6 +195,7 @@ private:
   }
 
   int K = 0;
+  double AngleDegrees = 20.0;
   std::vector<int> Count;           // k', by sorted slot
   std::vector<vtkIdType> Members;   // the neighbourhoods' sorted slots, K a slot
   std::vector<double> Normals;      // n, by sorted slot

@@ -753,6 +753,7 @@ bool SmoothRun::Passes()
   const SpiralKernel kernel(this->K, this->KernelSize, sigmaScale);
   const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(this->KernelSize, sigmaScale);
   rbfknn::detail::FeatureFit features;
+  features.SetAngle(this->Filter->GetFeatureAngle());
   const bool robust = this->Filter->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE &&
     this->Filter->GetFeaturePreserving();
   for (int pass = 0; pass < this->NumberOfPasses; ++pass)
@@ -1098,6 +1099,7 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "MappingMode: " << this->GetMappingModeAsString() << "\n";
   os << indent << "FeaturePreserving: " << (this->FeaturePreserving ? "On" : "Off") << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "OutlierMode: " << this->GetOutlierModeAsString() << "\n";
   os << indent << "OutlierDeviations: " << this->OutlierDeviations << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";

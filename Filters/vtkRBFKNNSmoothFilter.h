@@ -188,6 +188,17 @@ public:
   vtkBooleanMacro(FeaturePreserving, bool);
   ///@}
 
+  ///@{
+  /**
+   * FeaturePreserving: the crease angle, in degrees (default 20, clamped to [1, 89]).
+   * Neighbours whose normal is more than this from a point's own are on another face;
+   * it is also the width of the normals' bilateral weight. Lower it for shallow
+   * creases, raise it for very noisy clouds, whose normals scatter more.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 1.0, 89.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
   /// Values of OutlierMode.
   enum OutlierModes
   {
@@ -331,6 +342,7 @@ private:
   int NumberOfIterations = 1;
   int MappingMode = DISTANCE;
   bool FeaturePreserving = false;
+  double FeatureAngle = 20.0;
   int OutlierMode = NEIGHBOR_COUNT;
   double OutlierDeviations = 3.0;
   bool ComputeNormals = false;

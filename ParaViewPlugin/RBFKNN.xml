@@ -75,6 +75,16 @@ The labels are the paraview.simple names: keep them stable.
         </Hints>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle"
+        number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="89" />
+        <Documentation>Feature Preserving: the crease angle in degrees. Neighbours whose normal is more than this from a point's own are on another face; it is also the width of the normals' bilateral weight. Lower it for shallow creases, raise it for very noisy clouds.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="MappingMode" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="OutlierMode" command="SetOutlierMode"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

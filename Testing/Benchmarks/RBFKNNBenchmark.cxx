@@ -656,14 +656,16 @@ void PrintSmoothing(const std::string& self, const CloudList& clouds, int repeat
 {
   std::printf("| cloud | points | work | RBFKNN, 1 thread | RBFKNN, %d threads | speed-up | "
               "k-NN floor, 1 thread | k-NN floor, %d threads | RBFKNN / floor (1; %d threads) | "
+              "Tangent Plane, %d threads | Tangent Plane / floor | "
               "vtkPointSmoothingFilter, %d threads | RBFKNN peak memory | input |\n",
-    threads, threads, threads, threads);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    threads, threads, threads, threads, threads);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& cloud : clouds)
   {
     vtkIdType n = 0;
     const Timing ours1 = Spawn(self, "smooth", cloud.second, 1, repeats, 0, &n);
     const Timing oursN = Spawn(self, "smooth", cloud.second, threads, repeats, 0);
+    const Timing tangentN = Spawn(self, "smooth-tangent", cloud.second, threads, repeats, 0);
     Timing theirs, floor1, floorN;
     if (!oursOnly && (full || n <= 500000))
     {
@@ -675,11 +677,12 @@ void PrintSmoothing(const std::string& self, const CloudList& clouds, int repeat
       floorN = Spawn(self, "floor", cloud.second, threads, repeats, 0);
     }
     std::printf("| %s | %lld | smooth k=25, 1 it. | %s | %s | %s | %s | %s | %s; %s | %s | %s | "
-                "%.0f MiB |\n",
+                "%s | %s | %.0f MiB |\n",
       cloud.first.c_str(), static_cast<long long>(n), TimeCell(ours1, n).c_str(),
       TimeCell(oursN, n).c_str(), Ratio(ours1.Seconds, oursN.Seconds).c_str(),
       TimeCell(floor1, n).c_str(), TimeCell(floorN, n).c_str(),
       Ratio(ours1.Seconds, floor1.Seconds).c_str(), Ratio(oursN.Seconds, floorN.Seconds).c_str(),
+      TimeCell(tangentN, n).c_str(), Ratio(tangentN.Seconds, floorN.Seconds).c_str(),
       TimeCell(theirs, n).c_str(), MemoryCell(oursN, n).c_str(), 3.0 * 8.0 * n / 1048576.0);
     std::fflush(stdout);
   }

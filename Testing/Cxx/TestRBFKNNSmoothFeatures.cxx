@@ -150,8 +150,8 @@ bool PlainMove(const std::vector<Point>& q, size_t i, const std::vector<int>& nb
 
 /// One FeaturePreserving pass over q with neighbourhoods nb (nearest first): the
 /// normals, three rounds of bilateral filtering (Gaussian in 1 - |cos| of width
-/// 1 - cos 20 degrees); then each point with a member whose normal is more than 20
-/// degrees from its own moves along its normal by the mean of its offsets to the
+/// 1 - cos FeatureAngle); then each point with a member whose normal is more than
+/// FeatureAngle from its own moves along its normal by the mean of its offsets to the
 /// planes of the other members, each times n_j . n_i; the others move as in the plain
 /// mode (the points with fewer than 3 members stay).
 std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<std::vector<int>>& nb,
@@ -164,7 +164,7 @@ std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<st
   {
     valid[i] = nb[i].size() >= 3 && JacobiNormal(q, nb[i], normal[i]);
   }
-  const double width = 1.0 - std::cos(20.0 * vtkMath::Pi() / 180.0);
+  const double width = 1.0 - std::cos(opt->GetFeatureAngle() * vtkMath::Pi() / 180.0);
   for (int round = 0; round < 3; ++round)
   {
     std::vector<Point> next = normal;
@@ -196,7 +196,7 @@ std::vector<Point> FeaturePass(const std::vector<Point>& q, const std::vector<st
     }
     normal = next;
   }
-  const double cone = std::cos(20.0 * vtkMath::Pi() / 180.0);
+  const double cone = std::cos(opt->GetFeatureAngle() * vtkMath::Pi() / 180.0);
   std::vector<Point> out = q;
   for (size_t i = 0; i < n; ++i)
   {
@@ -436,6 +436,20 @@ int TestRBFKNNSmoothFeatures(int, char*[])
     wide->SetRadius(0.5);
     failures += CompareWithLiteral("cube, SigmaScale 2.5", cube, wide);
     ++cases;
+    for (double angle : { 10.0, 35.0 })
+    {
+      auto crease = Features(2);
+      crease->SetRadius(0.3);
+      crease->SetFeatureAngle(angle);
+      failures += CompareWithLiteral(
+        angle < 20 ? "cube, FeatureAngle 10" : "cube, FeatureAngle 35", cube, crease);
+      ++cases;
+    }
+    {
+      auto clamped = Features(1);
+      clamped->SetFeatureAngle(120.0);
+      RBFKNN_CHECK(clamped->GetFeatureAngle() == 89.0);
+    }
     std::printf("%d of %d cases agree with the literal version\n", cases - failures, cases);
     RBFKNN_CHECK(failures == 0);
   }
