@@ -17,7 +17,9 @@
  * VTK_SMP_MAX_THREADS threads or one a core. A parallel backend already active is kept
  * with its thread count, as is a backend named in VTK_SMP_BACKEND_IN_USE. Under MPI
  * the cores of a node are divided among the ranks on that node (at least one thread a
- * rank). AS_CONFIGURED leaves vtkSMPTools exactly as the application set it.
+ * rank). Where that leaves one thread the work runs on Sequential (VTK 9.2's STDThread
+ * starts a worker thread for every loop even then). AS_CONFIGURED leaves vtkSMPTools
+ * exactly as the application set it.
  * GetNumberOfThreadsUsed() reports the threads of the last run
  * (Documentation/Performance.md).
  *
@@ -97,7 +99,8 @@ public:
    *   of TBB, OpenMP and STDThread that VTK has, with VTK_SMP_MAX_THREADS threads or
    *   one a core; an active parallel backend is kept with its thread count. Under MPI
    *   the cores of a node are divided among the ranks on that node (at least one
-   *   thread a rank), so that ranks do not oversubscribe their node.
+   *   thread a rank), so that ranks do not oversubscribe their node. One thread
+   *   runs on the Sequential backend.
    * - AS_CONFIGURED: vtkSMPTools is left as it is: the backend and thread count the
    *   application set (vtkSMPTools::SetBackend(), vtkSMPTools::Initialize(), the
    *   VTK_SMP_* environment variables) are used as they are, Sequential included.
