@@ -323,8 +323,10 @@ def build_parser():
                    help="MappingMode: the paper's distance ranks, or tangent-plane positions "
                         "with motion along the normal only (distance)")
     s.add_argument("--feature-preserving", action="store_true",
-                   help="FeaturePreserving, --mapping tangent-plane: fit each point to its own "
-                        "face, so sharp edges are rounded less")
+                   help="FeaturePreserving, --mapping tangent-plane: filter the normals and move "
+                        "points near a crease onto their own face, so sharp edges stay sharp")
+    s.add_argument("--feature-angle", type=float, default=20.0,
+                   help="FeatureAngle, --feature-preserving: the crease angle in degrees (20)")
     s.add_argument("--outliers", choices=("count", "statistical"), default="count",
                    help="OutlierMode: fewer than --outlier-threshold neighbours, or a mean "
                         "neighbour distance beyond --outlier-deviations sd (count)")
@@ -417,6 +419,7 @@ def main(argv=None):
         f.SetRadiusStep(args.radius_step)
         f.SetMappingMode(1 if args.mapping == "tangent-plane" else 0)
         f.SetFeaturePreserving(args.feature_preserving)
+        f.SetFeatureAngle(args.feature_angle)
         f.SetOutlierMode(1 if args.outliers == "statistical" else 0)
         f.SetOutlierThreshold(args.outlier_threshold)
         f.SetOutlierDeviations(args.outlier_deviations)

@@ -111,7 +111,7 @@ def main():
           0 < count_points(tangent) <= 3000,
           f"--mapping tangent-plane --outliers statistical ({out.strip()})")
     code, out = tool(ply, tangent, "--mapping", "tangent-plane", "--feature-preserving",
-                     "--iterations", "2")
+                     "--feature-angle", "30", "--iterations", "2")
     check(code == 0 and "TangentPlane mapping (feature-preserving)" in out and
           0 < count_points(tangent) <= 3000, f"--feature-preserving ({out.strip()})")
 
