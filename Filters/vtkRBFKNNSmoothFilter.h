@@ -180,7 +180,7 @@ public:
    * holds a normal more than 20 degrees from its own along its normal by the mean of
    * its offsets to its same-face neighbours' tangent planes; the other points move as
    * in the plain mode. On the quality benchmark (4 passes) the error near creases is
-   * 0.42-0.47x the plain mode's, 0.77-0.95x overall, for 1.1-1.25x the time. Default
+   * 0.42-0.47x the plain mode's, 0.77-0.95x overall, for 1.1-1.3x the time. Default
    * off; ignored in the DISTANCE mode.
    */
   vtkSetMacro(FeaturePreserving, bool);

@@ -68,7 +68,7 @@ The labels are the paraview.simple names: keep them stable.
       <IntVectorProperty name="FeaturePreserving" command="SetFeaturePreserving"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Tangent Plane mapping: keep sharp edges. Each pass filters the points' normals bilaterally (3 rounds; neighbours' normals count by how close they are to the point's own, with a width of 20 degrees), so that normals near an edge turn to one face instead of blending two; a point with a neighbour whose normal is more than 20 degrees from its own then moves onto the tangent planes of its neighbours on its own face, the others as without the option. After 4 iterations the error near edges is about 0.45x that without it, the error overall 0.8-0.95x, for 1.1-1.25x the time.</Documentation>
+        <Documentation>Tangent Plane mapping: keep sharp edges. Each pass filters the points' normals bilaterally (3 rounds; neighbours' normals count by how close they are to the point's own, with a width of 20 degrees), so that normals near an edge turn to one face instead of blending two; a point with a neighbour whose normal is more than 20 degrees from its own then moves onto the tangent planes of its neighbours on its own face, the others as without the option. After 4 iterations the error near edges is about 0.45x that without it, the error overall 0.8-0.95x, for 1.1-1.3x the time.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="MappingMode" value="1" />
