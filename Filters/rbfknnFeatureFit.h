@@ -12,10 +12,11 @@
  *    normal n; no normal otherwise (outliers, k' < 3, undefined planes);
  * 2. Rounds (3) times, from the normals of the round before: for every point with a
  *    normal, m = sum over the members j with a normal of w(n . n_j) sign(n . n_j) n_j,
- *    w(c) = exp(-((1 - |c|) / (1 - cos 20 deg))^2); n becomes m / |m| (unchanged when
+ *    w(c) = exp(-((1 - |c|) / (1 - cos a))^2), a the FeatureAngle (default 20
+ *    degrees); n becomes m / |m| (unchanged when
  *    m = 0);
- * 3. Move(): the members with a normal split into S, those with |n . n_j| >= cos 20
- *    deg (x itself among them), and the others. Without others the plain move stays;
+ * 3. Move(): the members with a normal split into S, those with |n . n_j| >= cos a
+ *    (x itself among them), and the others. Without others the plain move stays;
  *    else x moves to x + (sum over S of ((n_j - x) . n_j)(n_j . n)) / |S| n (x stays
  *    when S is empty).
  * Each value depends on the neighbourhoods within Rounds + 1 radii of the point, so on
