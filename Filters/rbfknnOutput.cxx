@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnOutput.h"
 
+#include "rbfknnProgress.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -39,7 +41,7 @@ vtkSmartPointer<vtkCellArray> VertexCells(vtkIdType n)
   connectivity->SetNumberOfValues(n);
   ValueT* o = offsets->GetPointer(0);
   ValueT* c = connectivity->GetPointer(0);
-  vtkSMPTools::For(0, n + 1,
+  vtkSMPTools::For(0, n + 1, rbfknn::detail::Grain(n + 1, 1),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)

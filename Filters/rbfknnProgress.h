@@ -19,6 +19,21 @@ namespace detail
 {
 
 /**
+ * The grain of a vtkSMPTools::For over `n` items that take about `nsPerItem`
+ * nanoseconds each: about 8 chunks a thread, but none under a millisecond of work.
+ * A parallel loop costs VTK 9.2's STDThread backend 0.1-0.3 ms on this project's
+ * 2-core machine (it starts its threads for every loop), so a loop of less than a
+ * millisecond runs on the calling thread (a grain of at least n is run in one call,
+ * by every backend): a small cloud is faster on one thread than on two.
+ */
+inline vtkIdType Grain(vtkIdType n, double nsPerItem)
+{
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const vtkIdType least = std::max<vtkIdType>(1, static_cast<vtkIdType>(1e6 / nsPerItem));
+  return std::max(least, n / (8 * threads));
+}
+
+/**
  * Run `work(b, e)` over [0, n) with vtkSMPTools::For, in consecutive slabs, and
  * between the slabs, on the thread that called the filter, report progress over
  * [begin, begin + span] of the algorithm's range and check for an abort request

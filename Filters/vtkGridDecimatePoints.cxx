@@ -227,7 +227,6 @@ public:
   template <typename Visit>
   void ForEachCandidate(const double* p, const std::int64_t box[6], Visit&& visit) const
   {
-    const double r2 = this->Radius * this->Radius;
     if (box[1] - box[0] > 1 || box[3] - box[2] > 1 || box[5] - box[4] > 1)
     {
       this->ForEachNode(box,
@@ -239,12 +238,47 @@ public:
         });
       return;
     }
-    if (box[1] < box[0] || box[3] < box[2] || box[5] < box[4])
+    Corners corners;
+    if (this->GetCorners(p, box, corners))
     {
-      return;
+      for (int j = 0; j < 8; ++j)
+      {
+        visit(corners.Id(j), corners.D2[j], ((corners.Within >> j) & 1u) != 0);
+      }
     }
+  }
+
+  /// A box of at most 2 nodes an axis as its 8 corners j = a + 2 b + 4 c (a, b, c: the
+  /// second node on x, y, z): the lowest node's id, the id steps to the second node of
+  /// each axis (0 where there is none: that corner repeats the first one at an
+  /// infinite distance), each corner's squared distance and a bit j for each within r.
+  struct Corners
+  {
+    std::int64_t Base;
+    std::int64_t Step[3];
+    double D2[8];
+    unsigned Within; ///< bit j: corner j within r
+    unsigned Number; ///< the corners within r
+
+    std::int64_t Id(int j) const
+    {
+      return this->Base + (j & 1) * this->Step[0] + ((j >> 1) & 1) * this->Step[1] +
+        ((j >> 2) & 1) * this->Step[2];
+    }
+    std::int64_t Last() const { return this->Base + this->Step[0] + this->Step[1] + this->Step[2]; }
+  };
+
+  /// The corners of `box` around point p (ForEachCandidate()); false, `corners` unset,
+  /// for an empty box or one of more than 2 nodes on an axis.
+  bool GetCorners(const double* p, const std::int64_t box[6], Corners& corners) const
+  {
+    if (box[1] - box[0] > 1 || box[3] - box[2] > 1 || box[5] - box[4] > 1 || box[1] < box[0] ||
+      box[3] < box[2] || box[5] < box[4])
+    {
+      return false;
+    }
+    const double r2 = this->Radius * this->Radius;
     double square[3][2];
-    std::int64_t step[3];
     const std::int64_t stride[3] = { 1, this->Count[0], this->Count[0] * this->Count[1] };
     for (int a = 0; a < 3; ++a)
     {
@@ -253,20 +287,20 @@ public:
       const double d1 = p[a] - this->Spacing[a] * static_cast<double>(box[2 * a] + (two ? 1 : 0));
       square[a][0] = d0 * d0;
       square[a][1] = two ? d1 * d1 : HUGE_VAL;
-      step[a] = two ? stride[a] : 0;
+      corners.Step[a] = two ? stride[a] : 0;
     }
-    const std::int64_t base = this->Id(box[0], box[2], box[4]);
-    for (int c = 0; c < 2; ++c)
+    corners.Base = this->Id(box[0], box[2], box[4]);
+    corners.Within = 0;
+    corners.Number = 0;
+    for (int j = 0; j < 8; ++j)
     {
-      for (int b = 0; b < 2; ++b)
-      {
-        for (int a = 0; a < 2; ++a)
-        {
-          const double d2 = (square[0][a] + square[1][b]) + square[2][c];
-          visit(base + a * step[0] + b * step[1] + c * step[2], d2, d2 <= r2);
-        }
-      }
+      const double d2 = (square[0][j & 1] + square[1][(j >> 1) & 1]) + square[2][(j >> 2) & 1];
+      const unsigned within = d2 <= r2 ? 1u : 0u;
+      corners.D2[j] = d2;
+      corners.Within |= within << j;
+      corners.Number += within;
     }
+    return true;
   }
 
   /// Whether point p lies within r of node position x, with its squared distance:
@@ -287,7 +321,7 @@ public:
   {
     const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
     std::atomic<std::int64_t> boxes{ 0 };
-    vtkSMPTools::For(0, n,
+    vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 10),
       [&](vtkIdType b, vtkIdType e)
       {
         std::int64_t local = 0;
@@ -348,7 +382,7 @@ bool DecimationGrid::BoxNodes(const Coordinates& q, Buffer<std::int64_t>& nodes)
     }
   }
   nodes.resize(offsets[n]);
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 20),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -365,7 +399,7 @@ std::vector<DecimationGrid::Cell> DecimationGrid::OccupiedCells(const Coordinate
 {
   const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
   Buffer<std::int64_t> ids(n); // the node id of each point's cell's lower corner
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 10),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -554,7 +588,7 @@ const Coordinates& StagePoints::GetXYZ() const
   if (this->Copy.empty() && this->N > 0)
   {
     this->Copy.resize(3 * this->N);
-    vtkSMPTools::For(0, this->N,
+    vtkSMPTools::For(0, this->N, rbfknn::detail::Grain(this->N, 3),
       [&](vtkIdType b, vtkIdType e)
       {
         for (vtkIdType i = b; i < e; ++i)
@@ -741,7 +775,8 @@ private:
 
   /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by its
   /// sub-buckets of 2^FineShift node ids, at most 4096 a bucket; one chunk of points
-  /// per thread (one for small clouds).
+  /// per thread, of at least 32768 points (a millisecond of work: one chunk, on the
+  /// calling thread, for a small cloud; see Grain() in rbfknnProgress.h).
   void ChooseBuckets()
   {
     const vtkIdType n = this->Points.Size();
@@ -750,8 +785,12 @@ private:
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
     const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 8192));
+    this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 32768));
   }
+
+  /// The distance between two chunks' rows of Counts: a cache line more than a row, so
+  /// that two threads never write to the same line (a few buckets share one otherwise).
+  std::int64_t CountStride() const { return this->NumberOfBuckets + 64 / sizeof(std::uint32_t); }
 
   /// The points [first, last) of chunk c.
   void ChunkRange(vtkIdType c, vtkIdType& first, vtkIdType& last) const
@@ -762,21 +801,22 @@ private:
   }
 
   /**
-   * Counts[c * NumberOfBuckets + b]: the pairs of chunk c in bucket b; then their
+   * Counts[c * CountStride() + b]: the pairs of chunk c in bucket b; then their
    * offsets, bucket after bucket, chunk after chunk within a bucket. False as soon as
    * the box nodes (the pairs tested) exceed `limit`.
    */
   bool CountPairs(std::int64_t limit)
   {
     const std::int64_t nb = this->NumberOfBuckets;
-    this->Counts.resize(this->Chunks * nb);
+    const std::int64_t stride = this->CountStride();
+    this->Counts.resize(this->Chunks * stride);
     std::atomic<std::int64_t> tested{ 0 };
     vtkSMPTools::For(0, this->Chunks, 1,
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)
         {
-          std::uint32_t* row = this->Counts.data() + c * nb;
+          std::uint32_t* row = this->Counts.data() + c * stride;
           std::fill_n(row, nb, 0u);
           vtkIdType first, last;
           this->ChunkRange(c, first, last);
@@ -790,9 +830,19 @@ private:
             local += DecimationGrid::Volume(box);
             if (local <= limit)
             {
-              this->Grid.ForEachCandidate(p, box,
-                [&](std::int64_t id, double, bool within)
-                { row[id >> this->Shift] += within ? 1 : 0; });
+              DecimationGrid::Corners corners;
+              if (this->Grid.GetCorners(p, box, corners) &&
+                (corners.Base >> this->Shift) == (corners.Last() >> this->Shift))
+              {
+                // The common case: all 8 corners in one bucket.
+                row[corners.Base >> this->Shift] += corners.Number;
+              }
+              else
+              {
+                this->Grid.ForEachCandidate(p, box,
+                  [&](std::int64_t id, double, bool within)
+                  { row[id >> this->Shift] += within ? 1 : 0; });
+              }
             }
           }
           tested += local;
@@ -810,8 +860,8 @@ private:
       this->BucketStart[b] = running;
       for (vtkIdType c = 0; c < this->Chunks; ++c)
       {
-        const std::uint32_t count = this->Counts[c * nb + b];
-        this->Counts[c * nb + b] = running;
+        const std::uint32_t count = this->Counts[c * stride + b];
+        this->Counts[c * stride + b] = running;
         running += count;
       }
     }
@@ -822,14 +872,14 @@ private:
   /// Each pair at its chunk's cursor in its bucket.
   void WritePairs()
   {
-    const std::int64_t nb = this->NumberOfBuckets;
-    this->Pairs.resize(this->BucketStart[nb]);
+    const std::int64_t stride = this->CountStride();
+    this->Pairs.resize(this->BucketStart[this->NumberOfBuckets]);
     vtkSMPTools::For(0, this->Chunks, 1,
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)
         {
-          std::uint32_t* cursor = this->Counts.data() + c * nb;
+          std::uint32_t* cursor = this->Counts.data() + c * stride;
           vtkIdType first, last;
           this->ChunkRange(c, first, last);
           for (vtkIdType i = first; i < last; ++i)
@@ -952,7 +1002,7 @@ private:
           this->KeptBefore[b + 1] = kept;
         }
       },
-      1);
+      16); // 16 buckets (about 65,536 points) or more a chunk
     for (std::int64_t b = 0; done && b < nb; ++b)
     {
       this->KeptBefore[b + 1] += this->KeptBefore[b];
@@ -1048,7 +1098,7 @@ private:
         this->ForEachKeptBlock(b0, b1, local.Runs,
           [&](const std::vector<KeptRun>& runs) { write(runs, local.Support); });
       },
-      1);
+      16);
     if (reduction && !this->Filter->GetAbortOutput())
     {
       reduction->Finish();
@@ -1230,7 +1280,7 @@ bool Bounds(const T* xyz, vtkIdType n, double lo[3], double hi[3])
     bool Finite = true;
   };
   vtkSMPThreadLocal<Box> boxes;
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 2),
     [&](vtkIdType b, vtkIdType e)
     {
       Box& box = boxes.Local();
