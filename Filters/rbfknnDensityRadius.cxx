@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnDensityRadius.h"
 
+#include "rbfknnProgress.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -33,7 +35,8 @@ double EstimateDensityRadius(
   constexpr size_t chunk = 8192;
   const size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::pair<double, size_t>> nearest(chunks);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1,
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks),
+    Grain(static_cast<vtkIdType>(chunks), 2.0 * chunk),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
@@ -61,7 +64,7 @@ double EstimateDensityRadius(
     }
   }
   std::vector<double> d2s(n);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), Grain(static_cast<vtkIdType>(n), 2),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)

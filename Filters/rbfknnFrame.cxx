@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnFrame.h"
 
+#include "rbfknnProgress.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -23,7 +25,7 @@ void ChunkedSum(vtkIdType n, F&& f, double sum[3])
   constexpr vtkIdType chunk = 8192;
   const vtkIdType chunks = (n + chunk - 1) / chunk;
   std::vector<double> partial(3 * chunks, 0.0);
-  vtkSMPTools::For(0, chunks, 1,
+  vtkSMPTools::For(0, chunks, Grain(chunks, 2.0 * chunk),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
@@ -102,7 +104,7 @@ void TransformCoordinates(Coordinates& xyz, F&& f)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   double* q = xyz.data();
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, Grain(n, 2),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)

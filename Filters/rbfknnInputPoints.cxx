@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnInputPoints.h"
 
+#include "rbfknnProgress.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkArrayDispatch.h"
 #include "vtkDataArrayRange.h"
@@ -30,7 +32,7 @@ struct GatherWorker
     buffer.XYZ.resize(3 * n);
     // Copy in parallel; the (rare) non-finite points are dropped afterwards.
     std::atomic<vtkIdType> nonFinite{ 0 };
-    vtkSMPTools::For(0, n,
+    vtkSMPTools::For(0, n, Grain(n, 5),
       [&](vtkIdType b, vtkIdType e)
       {
         vtkIdType bad = 0;

@@ -52,6 +52,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace rbfknn
@@ -83,6 +84,7 @@ struct NeighborScratch
   std::vector<double> Window;            ///< squared distances (BoundGuess, FindGroup)
   std::vector<double> Within;            ///< those within the guess (FindGroup)
   std::vector<vtkIdType> WithinLocation; ///< their locations
+  std::vector<Neighbor> Ranked;          ///< the K nearest by rank (Select)
   double KthDistance = -1.0;             ///< of the last query with k neighbours; < 0: none yet
   double Last[3] = { 0.0, 0.0, 0.0 };    ///< that query's position
   vtkTypeInt64 Examined = 0; ///< candidates examined: locator results and duplicates taken
@@ -478,15 +480,62 @@ private:
     }
   }
 
+  /**
+   * Select()'s result, by rank, for at most 64 candidates at distinct distances (Keep()
+   * leaves a few more than K): a candidate's place is the number of candidates nearer
+   * than it, counted without a branch, where a sort of so few mispredicts about every
+   * other comparison. False, `neighbors` unchanged, for more candidates or a tie in
+   * distance (the ids then decide: the caller sorts).
+   */
+  static bool RankSelect(std::vector<Neighbor>& neighbors, int k, NeighborScratch& scratch)
+  {
+    const size_t n = neighbors.size();
+    if (n > 64)
+    {
+      return false;
+    }
+    double d2[64];
+    for (size_t i = 0; i < n; ++i)
+    {
+      d2[i] = neighbors[i].Dist2;
+    }
+    std::vector<Neighbor>& ranked = scratch.Ranked;
+    ranked.resize(std::min(n, static_cast<size_t>(k)));
+    std::uint64_t taken = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      const double own = d2[i];
+      std::int64_t nearer = 0;
+      for (size_t j = 0; j < n; ++j)
+      {
+        nearer += d2[j] < own ? 1 : 0;
+      }
+      taken |= std::uint64_t(1) << nearer;
+      if (nearer < k)
+      {
+        ranked[nearer] = neighbors[i];
+      }
+    }
+    if (taken != (n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1))
+    {
+      return false; // two candidates share a place: a tie
+    }
+    neighbors.swap(ranked);
+    return true;
+  }
+
   /// Keep the K nearest of `neighbors` (of the query x), sorted, and update the guess.
   void Select(std::vector<Neighbor>& neighbors, const double x[3], NeighborScratch& scratch) const
   {
-    if (neighbors.size() > static_cast<size_t>(this->K))
+    if (!RankSelect(neighbors, this->K, scratch))
     {
-      std::nth_element(neighbors.begin(), neighbors.begin() + this->K, neighbors.end());
-      neighbors.resize(this->K);
+      if (neighbors.size() > static_cast<size_t>(this->K))
+      {
+        std::nth_element(neighbors.begin(), neighbors.begin() + this->K, neighbors.end());
+        neighbors.resize(this->K);
+      }
+      std::sort(neighbors.begin(), neighbors.end());
     }
-    std::sort(neighbors.begin(), neighbors.end());
     if (neighbors.size() == static_cast<size_t>(this->K))
     {
       scratch.KthDistance = std::sqrt(neighbors.back().Dist2);

@@ -61,27 +61,27 @@ inline void CenteredCovariance(
   {
     ca /= count;
   }
-  for (int a = 0; a < 3; ++a)
-  {
-    for (int b = 0; b < 3; ++b)
-    {
-      cov[a][b] = 0.0;
-    }
-  }
+  // Six sums in locals: an array of the centred offset made the compiler store it and
+  // load it back across the two stores (a store-forwarding stall every member).
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
   for (int j = 0; j < count; ++j)
   {
-    const double e[3] = { d[3 * j] - c[0], d[3 * j + 1] - c[1], d[3 * j + 2] - c[2] };
-    for (int a = 0; a < 3; ++a)
-    {
-      for (int b = a; b < 3; ++b)
-      {
-        cov[a][b] += e[a] * e[b];
-      }
-    }
+    const double ex = d[3 * j] - c[0];
+    const double ey = d[3 * j + 1] - c[1];
+    const double ez = d[3 * j + 2] - c[2];
+    xx += ex * ex;
+    xy += ex * ey;
+    xz += ex * ez;
+    yy += ey * ey;
+    yz += ey * ez;
+    zz += ez * ez;
   }
-  cov[1][0] = cov[0][1];
-  cov[2][0] = cov[0][2];
-  cov[2][1] = cov[1][2];
+  cov[0][0] = xx;
+  cov[0][1] = cov[1][0] = xy;
+  cov[0][2] = cov[2][0] = xz;
+  cov[1][1] = yy;
+  cov[1][2] = cov[2][1] = yz;
+  cov[2][2] = zz;
 }
 
 /**

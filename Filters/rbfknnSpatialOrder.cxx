@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnSpatialOrder.h"
 
+#include "rbfknnProgress.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -66,7 +68,7 @@ Buffer<vtkIdType> SpatialOrder(
     morton.Scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
   }
   Buffer<std::uint64_t> codes(n);
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, Grain(n, 10),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -121,7 +123,7 @@ SortedCloud SortedCopy(const Coordinates& xyz, bool withCodes)
   sorted.Order = SpatialOrder(xyz, &sorted.Morton, withCodes ? &sorted.Codes : nullptr);
   const vtkIdType n = static_cast<vtkIdType>(sorted.Order.size());
   sorted.XYZ.resize(3 * n);
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, Grain(n, 5),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType j = b; j < e; ++j)

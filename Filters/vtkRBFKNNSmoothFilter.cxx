@@ -456,7 +456,7 @@ void OrientNormals(const PassSearch& search, const std::vector<vtkIdType>& graph
   const vtkIdType size = search.Size();
   const vtkIdType* order = search.Order();
   std::vector<double> bySlot(3 * size);
-  vtkSMPTools::For(0, size,
+  vtkSMPTools::For(0, size, rbfknn::detail::Grain(size, 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -466,7 +466,7 @@ void OrientNormals(const PassSearch& search, const std::vector<vtkIdType>& graph
     });
   rbfknn::detail::OrientConsistently(
     search.Sorted(), size, graph.data(), stride, degree.data(), order, bySlot.data());
-  vtkSMPTools::For(0, size,
+  vtkSMPTools::For(0, size, rbfknn::detail::Grain(size, 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -493,7 +493,7 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const std::vector<double>& nor
   float* c = curvatureArray->GetPointer(0);
   const int mode = self->GetNormalOrientationMode();
   const double* v = self->GetViewpoint();
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 5),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -541,7 +541,7 @@ void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints,
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(n);
   T* out = displacement->GetPointer(0);
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 20),
     [&](vtkIdType b, vtkIdType e)
     {
       double x[3];
@@ -582,7 +582,7 @@ void KeepOutliers(const PassSearch& search, const std::vector<unsigned char>& ou
 {
   const double* sorted = search.Sorted();
   const vtkIdType* order = search.Order();
-  vtkSMPTools::For(0, search.Size(),
+  vtkSMPTools::For(0, search.Size(), rbfknn::detail::Grain(search.Size(), 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -907,7 +907,7 @@ vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input) const
   points->SetNumberOfPoints(kept);
   vtkDataArray* pointData = points->GetData();
   vtkPoints* inPoints = input->GetPoints();
-  vtkSMPTools::For(0, kept,
+  vtkSMPTools::For(0, kept, rbfknn::detail::Grain(kept, 20),
     [&](vtkIdType b, vtkIdType e)
     {
       double x[3];
