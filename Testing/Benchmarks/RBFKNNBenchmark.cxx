@@ -4,7 +4,7 @@
  * RBFKNN's speed benchmark: both filters against VTK's own point filters in the same
  * run, on generated noisy surface samples and on any PLY given on the command line.
  *
- *   RBFKNNBenchmark [--sizes 40000,400000,4000000] [--repeats 5] [--full]
+ *   RBFKNNBenchmark [--sizes 40000,400000,4000000] [--repeats 5] [--rounds 3] [--full]
  *                   [--only smooth|decimate] [--ours-only] [file.ply ...]
  *   RBFKNNBenchmark --adversarial [--sizes 200000] [--repeats 3] [--timeout 600]
  *
@@ -16,6 +16,9 @@
  * spatially sorted queries, index build included): the floor of any k-NN method.
  * Each case runs in a process of its own (the program calls itself with --case), and
  * its peak memory is the growth of its resident high-water mark over the loaded cloud.
+ * The cases of a table row (ours and the peers on one cloud) take turns, --rounds
+ * times, and each reports the median of its rounds: a slow spell of the machine falls
+ * on every case of the row, not on one, so the row's ratios hold still.
  * Slow VTK cases are skipped unless --full: vtkPointSmoothingFilter beyond 500,000
  * points and vtkVoxelGrid beyond 1e8 bins (it allocates every bin).
  *
@@ -570,6 +573,43 @@ Timing Spawn(const std::string& self, const std::string& work, const std::string
   return timing;
 }
 
+/// One case of a table row: a work on `threads` threads (on a grid of d for the
+/// decimation).
+struct Case
+{
+  std::string Work;
+  int Threads;
+  int Grid;
+};
+
+/**
+ * The cases of one table row on one cloud, spawned in turn `rounds` times (A B C, A B C,
+ * ...), so that a slow spell of the machine (this project's VM varies by +-20%) falls on
+ * all of them rather than on one and the row's ratios hold still. A case's time is the
+ * median of its rounds, each the median of `repeats` runs; `points` gets the cloud's size.
+ */
+std::vector<Timing> SpawnRounds(const std::string& self, const std::vector<Case>& cases,
+  const std::string& spec, int repeats, int rounds, vtkIdType* points)
+{
+  std::vector<std::vector<Timing>> runs(cases.size());
+  for (int round = 0; round < rounds; ++round)
+  {
+    for (size_t c = 0; c < cases.size(); ++c)
+    {
+      runs[c].push_back(Spawn(self, cases[c].Work, spec, cases[c].Threads, repeats,
+        cases[c].Grid, c == 0 && round == 0 ? points : nullptr));
+    }
+  }
+  std::vector<Timing> medians;
+  for (std::vector<Timing>& timings : runs)
+  {
+    std::sort(timings.begin(), timings.end(),
+      [](const Timing& a, const Timing& b) { return a.Seconds < b.Seconds; });
+    medians.push_back(timings[timings.size() / 2]);
+  }
+  return medians;
+}
+
 std::string Seconds(double s)
 {
   char text[32];
@@ -651,8 +691,8 @@ using CloudList = std::vector<std::pair<std::string, std::string>>; // name, spe
 
 /// The smoothing table: ours on 1 and `threads` threads against vtkPointSmoothingFilter
 /// (on `threads`) and the bare k-NN pass (on 1 and on `threads`).
-void PrintSmoothing(const std::string& self, const CloudList& clouds, int repeats, int threads,
-  bool full, bool oursOnly)
+void PrintSmoothing(const std::string& self, const CloudList& clouds, int repeats, int rounds,
+  int threads, bool full, bool oursOnly)
 {
   std::printf("| cloud | points | work | RBFKNN, 1 thread | RBFKNN, %d threads | speed-up | "
               "k-NN floor, 1 thread | k-NN floor, %d threads | RBFKNN / floor (1; %d threads) | "
@@ -663,18 +703,23 @@ void PrintSmoothing(const std::string& self, const CloudList& clouds, int repeat
   for (const auto& cloud : clouds)
   {
     vtkIdType n = 0;
-    const Timing ours1 = Spawn(self, "smooth", cloud.second, 1, repeats, 0, &n);
-    const Timing oursN = Spawn(self, "smooth", cloud.second, threads, repeats, 0);
-    const Timing tangentN = Spawn(self, "smooth-tangent", cloud.second, threads, repeats, 0);
-    Timing theirs, floor1, floorN;
+    std::vector<Case> cases{ { "smooth", 1, 0 }, { "smooth", threads, 0 },
+      { "smooth-tangent", threads, 0 } };
+    if (!oursOnly)
+    {
+      cases.push_back({ "floor", 1, 0 });
+      cases.push_back({ "floor", threads, 0 });
+    }
+    const std::vector<Timing> row = SpawnRounds(self, cases, cloud.second, repeats, rounds, &n);
+    const Timing& ours1 = row[0];
+    const Timing& oursN = row[1];
+    const Timing& tangentN = row[2];
+    const Timing floor1 = oursOnly ? Timing() : row[3];
+    const Timing floorN = oursOnly ? Timing() : row[4];
+    Timing theirs; // far slower: once, not in the rounds
     if (!oursOnly && (full || n <= 500000))
     {
       theirs = Spawn(self, "vtk-smooth", cloud.second, threads, repeats, 0);
-    }
-    if (!oursOnly)
-    {
-      floor1 = Spawn(self, "floor", cloud.second, 1, repeats, 0);
-      floorN = Spawn(self, "floor", cloud.second, threads, repeats, 0);
     }
     std::printf("| %s | %lld | smooth k=25, 1 it. | %s | %s | %s | %s | %s | %s; %s | %s | %s | "
                 "%s | %s | %.0f MiB |\n",
@@ -703,8 +748,8 @@ double Fastest(const Timing& a, const Timing& b)
 
 /// The decimation table: ours on 1 and `threads` threads against PCL's VoxelGrid and
 /// CGAL's grid_simplify_point_set (1 thread each) and vtkVoxelGrid (on `threads`).
-void PrintDecimation(const std::string& self, const CloudList& clouds, int repeats, int threads,
-  bool full, bool oursOnly)
+void PrintDecimation(const std::string& self, const CloudList& clouds, int repeats, int rounds,
+  int threads, bool full, bool oursOnly)
 {
   std::printf("| cloud | points | grid | RBFKNN out | RBFKNN, 1 thread | RBFKNN, %d threads | "
               "speed-up | PCL VoxelGrid, 1 thread (out) | CGAL grid_simplify, 1 thread (out) | "
@@ -718,17 +763,21 @@ void PrintDecimation(const std::string& self, const CloudList& clouds, int repea
     for (int d : { 50, 400, 1000 })
     {
       vtkIdType n = 0;
-      const Timing dec1 = Spawn(self, "decimate", cloud.second, 1, repeats, d, &n);
-      const Timing decN = Spawn(self, "decimate", cloud.second, threads, repeats, d);
-      Timing pcl, cgal, voxel;
+      std::vector<Case> cases{ { "decimate", 1, d }, { "decimate", threads, d } };
       if (!oursOnly)
       {
-        pcl = Spawn(self, "pcl-voxel", cloud.second, 1, repeats, d);
-        cgal = Spawn(self, "cgal-grid", cloud.second, 1, repeats, d);
-        if (full || static_cast<double>(d) * d * d <= 1e8)
-        {
-          voxel = Spawn(self, "vtk-voxel", cloud.second, threads, repeats, d);
-        }
+        cases.push_back({ "pcl-voxel", 1, d });
+        cases.push_back({ "cgal-grid", 1, d });
+      }
+      const std::vector<Timing> row = SpawnRounds(self, cases, cloud.second, repeats, rounds, &n);
+      const Timing& dec1 = row[0];
+      const Timing& decN = row[1];
+      const Timing pcl = oursOnly ? Timing() : row[2];
+      const Timing cgal = oursOnly ? Timing() : row[3];
+      Timing voxel; // far slower: once, not in the rounds
+      if (!oursOnly && (full || static_cast<double>(d) * d * d <= 1e8))
+      {
+        voxel = Spawn(self, "vtk-voxel", cloud.second, threads, repeats, d);
       }
       const double peer = Fastest(pcl, cgal);
       std::printf(
@@ -838,6 +887,7 @@ int main(int argc, char* argv[])
 {
   std::vector<vtkIdType> sizes{ 40000, 400000, 4000000 };
   int repeats = 5;
+  int rounds = 3;
   bool full = false;
   bool oursOnly = false; // for profiling: no VTK filters, no floor
   bool adversarial = false;
@@ -873,6 +923,10 @@ int main(int argc, char* argv[])
     {
       timeout = std::max(0, std::atoi(argv[++a]));
     }
+    else if (arg == "--rounds" && a + 1 < argc)
+    {
+      rounds = std::max(1, std::atoi(argv[++a]));
+    }
     else if (arg == "--full")
     {
       full = true;
@@ -903,8 +957,8 @@ int main(int argc, char* argv[])
     }
     else if (arg == "-h" || arg == "--help")
     {
-      std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--full] [--only smooth|decimate] "
-                  "[--ours-only] [file.ply ...]\n       %s --adversarial [--sizes N,...] "
+      std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--rounds R] [--full] "
+                  "[--only smooth|decimate] [--ours-only] [file.ply ...]\n       %s --adversarial [--sizes N,...] "
                   "[--repeats R] [--timeout seconds]\n",
         argv[0], argv[0]);
       return EXIT_SUCCESS;
@@ -949,11 +1003,12 @@ int main(int argc, char* argv[])
       }
     }
   }
-  std::printf("RBFKNN benchmark on %s, vtkSMPTools STDThread, VTK %s; median of %d runs (1 when "
-              "a run takes over 10 s); each case in its own process; time per point in ns/pt; "
+  std::printf("RBFKNN benchmark on %s, vtkSMPTools STDThread, VTK %s; median of %d rounds, each "
+              "the median of %d runs (1 when a run takes over 10 s) in a process of its own, the "
+              "cases of a row taking turns round by round; time per point in ns/pt; "
               "peak memory = the resident-set growth over the loaded cloud, per point in B/pt; "
               "every peer on 1 thread, RBFKNN on 1 and %d threads\n",
-    cpu.c_str(), vtkVersion::GetVTKVersion(), repeats, threads);
+    cpu.c_str(), vtkVersion::GetVTKVersion(), rounds, repeats, threads);
   std::printf("Peers (\"skipped\" when not built in or not run, never estimated): k-NN floor %s, "
               "PCL VoxelGrid %s, CGAL grid_simplify_point_set %s\n\n",
     RBFKNN_HAVE_NANOFLANN ? "nanoflann" : "not found",
@@ -970,11 +1025,11 @@ int main(int argc, char* argv[])
   );
   if (only.empty() || only == "smooth")
   {
-    PrintSmoothing(self, clouds, repeats, threads, full, oursOnly);
+    PrintSmoothing(self, clouds, repeats, rounds, threads, full, oursOnly);
   }
   if (only.empty() || only == "decimate")
   {
-    PrintDecimation(self, clouds, repeats, threads, full, oursOnly);
+    PrintDecimation(self, clouds, repeats, rounds, threads, full, oursOnly);
   }
   return EXIT_SUCCESS;
 }
