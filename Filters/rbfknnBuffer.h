@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnBuffer.h
- * @brief Large buffers that threaded loops fill without first zeroing them.
+ * @brief Large buffers that threaded loops fill without first zeroing them, and the
+ * prefetch hints for reading or writing such buffers at random.
  */
 #ifndef rbfknnBuffer_h
 #define rbfknnBuffer_h
@@ -18,6 +19,27 @@ namespace rbfknn
 {
 namespace detail
 {
+
+/// A hint that `address` will be read soon (random reads of a large buffer).
+inline void PrefetchRead(const void* address)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
+
+/// A hint that `address` will be written soon: a store to a line not in the cache
+/// holds up the stores behind it until the line arrives.
+inline void PrefetchWrite(void* address)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(address, 1);
+#else
+  (void)address;
+#endif
+}
 
 /// An allocator whose value-less construct() leaves trivial types uninitialized, so
 /// that resize() of a large buffer neither zeroes it nor touches its pages: the

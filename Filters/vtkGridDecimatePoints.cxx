@@ -509,16 +509,6 @@ bool DecimationGrid::DilateAlong(
   return true;
 }
 
-/// A hint that `address` will be read soon.
-inline void PrefetchRead(const void* address)
-{
-#if defined(__GNUC__)
-  __builtin_prefetch(address);
-#else
-  (void)address;
-#endif
-}
-
 /**
  * The points the node stage reads, relative to p_min: a view of double or float
  * coordinates from which p_min is subtracted on reading (the input's own array in a
@@ -563,8 +553,8 @@ public:
   /// Ask the memory for point i ahead of its use (random reads of the node stage).
   void Prefetch(vtkIdType i) const
   {
-    PrefetchRead(this->Double ? static_cast<const void*>(this->Double + 3 * i)
-                              : static_cast<const void*>(this->Single + 3 * i));
+    rbfknn::detail::PrefetchRead(this->Double ? static_cast<const void*>(this->Double + 3 * i)
+                                              : static_cast<const void*>(this->Single + 3 * i));
   }
   /// The points as one relative copy (made on first use where the view is not one).
   const Coordinates& GetXYZ() const;

@@ -174,6 +174,7 @@ private:
   void Smooth(vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors, Scratch& scratch)
   {
     const vtkIdType i = this->Input->Order()[o];
+    this->PrefetchOutputs(o + 4);
     const double* x = this->Sorted + 3 * o;
     double* y = this->Out + 3 * i;
     const int kPrime = static_cast<int>(neighbors.size());
@@ -232,6 +233,20 @@ private:
     y[0] = acc[0];
     y[1] = acc[1];
     y[2] = acc[2];
+  }
+
+  /// The outputs of slot o are written in the input's order, at random in a large
+  /// cloud: ask for their lines a few slots ahead (4% of a pass at 4M points).
+  void PrefetchOutputs(vtkIdType o) const
+  {
+    if (o < this->Input->Size())
+    {
+      const vtkIdType i = this->Input->Order()[o];
+      rbfknn::detail::PrefetchWrite(this->Out + 3 * i);
+      rbfknn::detail::PrefetchWrite(this->Counts + i);
+      rbfknn::detail::PrefetchWrite(this->Outlier + i);
+      rbfknn::detail::PrefetchWrite(this->MovedNow + i);
+    }
   }
 
   /// d_i of the STATISTICAL outlier mode: the mean distance to the K - 1 nearest

@@ -596,8 +596,8 @@ std::vector<Timing> SpawnRounds(const std::string& self, const std::vector<Case>
   {
     for (size_t c = 0; c < cases.size(); ++c)
     {
-      runs[c].push_back(Spawn(self, cases[c].Work, spec, cases[c].Threads, repeats,
-        cases[c].Grid, c == 0 && round == 0 ? points : nullptr));
+      runs[c].push_back(Spawn(self, cases[c].Work, spec, cases[c].Threads, repeats, cases[c].Grid,
+        c == 0 && round == 0 ? points : nullptr));
     }
   }
   std::vector<Timing> medians;
@@ -958,7 +958,8 @@ int main(int argc, char* argv[])
     else if (arg == "-h" || arg == "--help")
     {
       std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--rounds R] [--full] "
-                  "[--only smooth|decimate] [--ours-only] [file.ply ...]\n       %s --adversarial [--sizes N,...] "
+                  "[--only smooth|decimate] [--ours-only] [file.ply ...]\n       %s --adversarial "
+                  "[--sizes N,...] "
                   "[--repeats R] [--timeout seconds]\n",
         argv[0], argv[0]);
       return EXIT_SUCCESS;
