@@ -24,7 +24,7 @@ namespace detail
  * A parallel loop costs VTK 9.2's STDThread backend 0.1-0.3 ms on this project's
  * 2-core machine (it starts its threads for every loop), so a loop of less than a
  * millisecond runs on the calling thread (a grain of at least n is run in one call,
- * by every backend): a small cloud is faster on one thread than on two.
+ * by every backend), where it takes less time than on two.
  */
 inline vtkIdType Grain(vtkIdType n, double nsPerItem)
 {
