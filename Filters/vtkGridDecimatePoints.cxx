@@ -227,25 +227,20 @@ public:
   template <typename Visit>
   void ForEachCandidate(const double* p, const std::int64_t box[6], Visit&& visit) const
   {
-    if (box[1] - box[0] > 1 || box[3] - box[2] > 1 || box[5] - box[4] > 1)
-    {
-      this->ForEachNode(box,
-        [&](std::int64_t id, const double* x)
-        {
-          double d2;
-          const bool within = this->Within(p, x, d2);
-          visit(id, d2, within);
-        });
-      return;
-    }
     Corners corners;
     if (this->GetCorners(p, box, corners))
     {
-      for (int j = 0; j < 8; ++j)
-      {
-        visit(corners.Id(j), corners.D2[j], ((corners.Within >> j) & 1u) != 0);
-      }
+      corners.ForEach(visit);
+      return;
     }
+    // More than 2 nodes on an axis (an empty box visits nothing).
+    this->ForEachNode(box,
+      [&](std::int64_t id, const double* x)
+      {
+        double d2;
+        const bool within = this->Within(p, x, d2);
+        visit(id, d2, within);
+      });
   }
 
   /// A box of at most 2 nodes an axis as its 8 corners j = a + 2 b + 4 c (a, b, c: the
@@ -266,6 +261,15 @@ public:
         ((j >> 2) & 1) * this->Step[2];
     }
     std::int64_t Last() const { return this->Base + this->Step[0] + this->Step[1] + this->Step[2]; }
+    /// visit(node id, squared distance, within r) for each of the 8 corners.
+    template <typename Visit>
+    void ForEach(Visit&& visit) const
+    {
+      for (int j = 0; j < 8; ++j)
+      {
+        visit(this->Id(j), this->D2[j], ((this->Within >> j) & 1u) != 0);
+      }
+    }
   };
 
   /// The corners of `box` around point p (ForEachCandidate()); false, `corners` unset,
@@ -820,18 +824,21 @@ private:
             local += DecimationGrid::Volume(box);
             if (local <= limit)
             {
+              const auto count = [&](std::int64_t id, double, bool within)
+              { row[id >> this->Shift] += within ? 1 : 0; };
               DecimationGrid::Corners corners;
-              if (this->Grid.GetCorners(p, box, corners) &&
-                (corners.Base >> this->Shift) == (corners.Last() >> this->Shift))
+              if (!this->Grid.GetCorners(p, box, corners))
+              {
+                this->Grid.ForEachCandidate(p, box, count);
+              }
+              else if ((corners.Base >> this->Shift) == (corners.Last() >> this->Shift))
               {
                 // The common case: all 8 corners in one bucket.
                 row[corners.Base >> this->Shift] += corners.Number;
               }
               else
               {
-                this->Grid.ForEachCandidate(p, box,
-                  [&](std::int64_t id, double, bool within)
-                  { row[id >> this->Shift] += within ? 1 : 0; });
+                corners.ForEach(count);
               }
             }
           }
