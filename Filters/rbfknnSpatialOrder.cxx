@@ -7,6 +7,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace rbfknn
 {
@@ -39,6 +41,104 @@ std::uint64_t MortonFrame::Code(const double x[3]) const
   return code;
 }
 
+namespace
+{
+/// A point's Morton code and index, the key and value the sort moves together.
+struct Keyed
+{
+  std::uint64_t Code;
+  vtkIdType Index;
+};
+
+/// The chunks a threaded loop over n items splits them into: one a thread, each of
+/// at least 2^17 items (a millisecond of work and more); one for small inputs.
+vtkIdType Chunks(vtkIdType n)
+{
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  return std::max<vtkIdType>(1, std::min(threads, n >> 17));
+}
+
+/// The first item of chunk c of `chunks` over n items.
+vtkIdType ChunkBegin(vtkIdType n, vtkIdType chunks, vtkIdType c)
+{
+  return n * c / chunks;
+}
+
+/**
+ * Sort `items` by Code, stably (equal codes keep their order): a least-significant-
+ * digit radix sort, 11 bits a digit, that skips the digits every code shares. Each
+ * digit is two threaded loops over fixed chunks of the items: their histograms, then
+ * the stable scatter of each chunk to its buckets' offsets. Small inputs take one
+ * chunk, on the calling thread.
+ */
+void SortByCode(Buffer<Keyed>& items)
+{
+  constexpr int Bits = 11;
+  constexpr vtkIdType Buckets = vtkIdType(1) << Bits;
+  constexpr std::uint64_t Mask = Buckets - 1;
+  const vtkIdType n = static_cast<vtkIdType>(items.size());
+  const vtkIdType chunks = Chunks(n);
+  std::uint64_t varying = 0;
+  for (vtkIdType i = 1; i < n; ++i)
+  {
+    varying |= items[i].Code ^ items[0].Code;
+  }
+  Buffer<Keyed> other(n);
+  Keyed* source = items.data();
+  Keyed* target = other.data();
+  std::vector<vtkIdType> offsets(static_cast<size_t>(chunks * Buckets));
+  for (int shift = 0; shift < 64; shift += Bits)
+  {
+    if (((varying >> shift) & Mask) == 0)
+    {
+      continue; // every code has this digit
+    }
+    vtkSMPTools::For(0, chunks, 1,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType c = b; c < e; ++c)
+        {
+          vtkIdType* row = &offsets[c * Buckets];
+          std::fill_n(row, Buckets, 0);
+          for (vtkIdType i = ChunkBegin(n, chunks, c); i < ChunkBegin(n, chunks, c + 1); ++i)
+          {
+            ++row[(source[i].Code >> shift) & Mask];
+          }
+        }
+      });
+    // Bucket by bucket, chunk by chunk: where each chunk writes its first item of
+    // each bucket.
+    vtkIdType sum = 0;
+    for (vtkIdType d = 0; d < Buckets; ++d)
+    {
+      for (vtkIdType c = 0; c < chunks; ++c)
+      {
+        const vtkIdType count = offsets[c * Buckets + d];
+        offsets[c * Buckets + d] = sum;
+        sum += count;
+      }
+    }
+    vtkSMPTools::For(0, chunks, 1,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType c = b; c < e; ++c)
+        {
+          vtkIdType* row = &offsets[c * Buckets];
+          for (vtkIdType i = ChunkBegin(n, chunks, c); i < ChunkBegin(n, chunks, c + 1); ++i)
+          {
+            target[row[(source[i].Code >> shift) & Mask]++] = source[i];
+          }
+        }
+      });
+    std::swap(source, target);
+  }
+  if (source != items.data())
+  {
+    items.swap(other);
+  }
+}
+} // namespace
+
 Buffer<vtkIdType> SpatialOrder(
   const Coordinates& xyz, MortonFrame* frame, Buffer<std::uint64_t>* sortedCodes)
 {
@@ -67,45 +167,86 @@ Buffer<vtkIdType> SpatialOrder(
     morton.Lo[a] = lo[a];
     morton.Scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
   }
-  Buffer<std::uint64_t> codes(n);
+  Buffer<Keyed> items(n);
   vtkSMPTools::For(0, n, Grain(n, 10),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
       {
-        codes[i] = morton.Code(&xyz[3 * i]);
-        order[i] = i;
+        items[i] = Keyed{ morton.Code(&xyz[3 * i]), i };
       }
     });
-  // Within a code, by coordinates: exact duplicates end up next to each other, in
-  // index order (CollapseDuplicates). Codes rarely tie except at duplicates.
-  vtkSMPTools::Sort(order.begin(), order.end(),
-    [&](vtkIdType a, vtkIdType b)
+  SortByCode(items);
+  // Within a code, by coordinates, then index: exact duplicates end up next to each
+  // other, in index order (CollapseDuplicates). Codes rarely tie except at
+  // duplicates. First the runs of one code (each found by the chunk it starts in),
+  // then each run sorted.
+  const vtkIdType chunks = Chunks(n);
+  std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> runs(chunks);
+  vtkSMPTools::For(0, chunks, 1,
+    [&](vtkIdType b, vtkIdType e)
     {
-      if (codes[a] != codes[b])
+      for (vtkIdType c = b; c < e; ++c)
       {
-        return codes[a] < codes[b];
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        if (xyz[3 * a + c] != xyz[3 * b + c])
+        const vtkIdType last = ChunkBegin(n, chunks, c + 1);
+        for (vtkIdType run = ChunkBegin(n, chunks, c); run < last; ++run)
         {
-          return xyz[3 * a + c] < xyz[3 * b + c];
+          if (run + 1 < n && items[run + 1].Code == items[run].Code &&
+            (run == 0 || items[run - 1].Code != items[run].Code))
+          {
+            vtkIdType end = run + 2;
+            while (end < n && items[end].Code == items[run].Code)
+            {
+              ++end;
+            }
+            runs[c].emplace_back(run, end);
+          }
         }
       }
-      return a < b;
+    });
+  std::vector<std::pair<vtkIdType, vtkIdType>> ties;
+  for (const auto& list : runs)
+  {
+    ties.insert(ties.end(), list.begin(), list.end());
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ties.size()), 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        std::sort(items.begin() + ties[t].first, items.begin() + ties[t].second,
+          [&](const Keyed& p, const Keyed& q)
+          {
+            for (int a = 0; a < 3; ++a)
+            {
+              if (xyz[3 * p.Index + a] != xyz[3 * q.Index + a])
+              {
+                return xyz[3 * p.Index + a] < xyz[3 * q.Index + a];
+              }
+            }
+            return p.Index < q.Index;
+          });
+      }
+    });
+  if (sortedCodes)
+  {
+    sortedCodes->resize(n);
+  }
+  vtkSMPTools::For(0, n, Grain(n, 2),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType j = b; j < e; ++j)
+      {
+        order[j] = items[j].Index;
+        if (sortedCodes)
+        {
+          (*sortedCodes)[j] = items[j].Code;
+        }
+      }
     });
   if (frame)
   {
     *frame = morton;
-  }
-  if (sortedCodes)
-  {
-    sortedCodes->resize(n);
-    for (vtkIdType j = 0; j < n; ++j)
-    {
-      (*sortedCodes)[j] = codes[order[j]];
-    }
   }
   return order;
 }
