@@ -6,6 +6,7 @@ set(classes
   vtkRBFKNNSmoothFilter)
 
 set(sources
+  rbfknnBuffer.cxx
   rbfknnDensityRadius.cxx
   rbfknnDistributed.cxx
   rbfknnFrame.cxx

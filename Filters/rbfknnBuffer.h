@@ -10,6 +10,7 @@
 
 #include "vtkType.h"
 
+#include <cstddef>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -41,6 +42,13 @@ inline void PrefetchWrite(void* address)
 #endif
 }
 
+/// `bytes` of memory; from 4 MiB on, aligned to and padded to 2 MiB and marked for
+/// transparent huge pages where the system has them (Linux): a first touch then
+/// faults once per 2 MiB instead of once per 4 KiB.
+void* AllocateLarge(std::size_t bytes);
+/// Free what AllocateLarge(bytes) returned.
+void FreeLarge(void* p, std::size_t bytes) noexcept;
+
 /// An allocator whose value-less construct() leaves trivial types uninitialized, so
 /// that resize() of a large buffer neither zeroes it nor touches its pages: the
 /// threaded loop that fills it first touches them, on every thread at once.
@@ -67,6 +75,8 @@ struct DefaultInitAllocator : std::allocator<T>
   {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
+  T* allocate(std::size_t n) { return static_cast<T*>(AllocateLarge(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { FreeLarge(p, n * sizeof(T)); }
 };
 
 /// A large buffer that threaded loops fill (see DefaultInitAllocator).
