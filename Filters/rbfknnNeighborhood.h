@@ -36,14 +36,20 @@
  * - every query counts the candidates it examines (NeighborScratch::Examined), so
  *   tests can bound the search's work without timing it.
  *
+ * - the locations may be split into pieces of consecutive locations, a locator on
+ *   each (LocatorPieces), so that the locators build in parallel; a query asks only
+ *   the pieces its ball can reach, and the answer is the same set of candidates.
+ *
  * Concurrency: Find() is const and takes its scratch space from the caller, so
- * threads may share one NeighborSearch. The locator must answer FindPointsWithinRadius
+ * threads may share one NeighborSearch. The locators must answer FindPointsWithinRadius
  * concurrently once built: vtkKdTreePointLocator (its queries only read the tree;
  * BuildLocator() returns at once when the tree is up to date) and
- * vtkStaticPointLocator do. Build the locator serially before the threaded loop.
+ * vtkStaticPointLocator do. Build them before the threaded loop.
  */
 #ifndef rbfknnNeighborhood_h
 #define rbfknnNeighborhood_h
+
+#include "rbfknnSpatialOrder.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkIdList.h"
@@ -78,6 +84,7 @@ struct Neighbor
 struct NeighborScratch
 {
   vtkSmartPointer<vtkIdList> Candidates = vtkSmartPointer<vtkIdList>::New();
+  vtkSmartPointer<vtkIdList> PieceCandidates = vtkSmartPointer<vtkIdList>::New(); ///< Query()
   std::vector<Neighbor> Neighbors;
   std::vector<double> Gathered;          ///< a group's candidates: all x, all y, all z (FindGroup)
   std::vector<vtkIdType> Locations;      ///< a group's candidates' locations (FindGroup)
@@ -107,20 +114,36 @@ struct NeighborScratch
   }
 };
 
+/**
+ * The locators a NeighborSearch asks: one on each piece of consecutive locations,
+ * answering with ids within its piece. The locations are in Morton order
+ * (SpatialOrder), so piece p holds every location whose code lies in
+ * CodeLo[p] .. CodeHi[p], and only those; a Morton code grows with each coordinate,
+ * so every point of a box has a code between those of the box's lowest and highest
+ * corners, and a query asks only the pieces whose codes meet that range.
+ */
+struct LocatorPieces
+{
+  std::vector<vtkAbstractPointLocator*> Locators;
+  std::vector<vtkIdType> First; ///< the first location of each piece
+  std::vector<std::uint64_t> CodeLo, CodeHi;
+  MortonFrame Morton; ///< the frame of the codes
+};
+
 class NeighborSearch
 {
 public:
   /**
-   * `locator` must already be built on a point set whose coordinates are `xyz`
-   * (3 doubles a location, locations as the locator's point ids). `start` lists the
-   * slots of each location (Locations::Start: location u holds slots start[u] ..
-   * start[u + 1] - 1, in id order); null: each slot is its own location. `slotIds`
-   * gives the point id of each slot (null: the slot itself), so that a buffer sorted
-   * for locality (SortedCloud) still breaks ties by the points' own ids.
+   * The locators of `pieces` must already be built, each on its piece of `xyz`
+   * (3 doubles a location; location First[p] + i is point i of piece p's locator). `start` lists
+   * the slots of each location (Locations::Start: location u holds slots start[u] .. start[u + 1] -
+   * 1, in id order); null: each slot is its own location. `slotIds` gives the point id of each slot
+   * (null: the slot itself), so that a buffer sorted for locality (SortedCloud) still breaks ties
+   * by the points' own ids.
    */
-  NeighborSearch(vtkAbstractPointLocator* locator, const double* xyz, const vtkIdType* start,
+  NeighborSearch(const LocatorPieces& pieces, const double* xyz, const vtkIdType* start,
     const vtkIdType* slotIds, double radius, int numberOfNeighbors)
-    : Locator(locator)
+    : Pieces(pieces)
     , Points(xyz)
     , Start(start)
     , SlotIds(slotIds)
@@ -253,7 +276,7 @@ private:
     }
     // One query for the group, its candidates gathered next to each other.
     vtkIdList* candidates = scratch.Candidates;
-    this->Locator->FindPointsWithinRadius(LocatorRadius(center, spread + g), center, candidates);
+    this->Query(LocatorRadius(center, spread + g), center, scratch);
     const vtkIdType n = candidates->GetNumberOfIds();
     scratch.Examined += n;
     this->Gather(candidates->GetPointer(0), n, scratch);
@@ -547,7 +570,7 @@ private:
   void Collect(const double x[3], double g, NeighborScratch& scratch) const
   {
     vtkIdList* candidates = scratch.Candidates;
-    this->Locator->FindPointsWithinRadius(LocatorRadius(x, g), x, candidates);
+    this->Query(LocatorRadius(x, g), x, scratch);
     const vtkIdType n = candidates->GetNumberOfIds();
     const vtkIdType* ids = candidates->GetPointer(0);
     scratch.Examined += n;
@@ -567,7 +590,47 @@ private:
     }
   }
 
-  vtkAbstractPointLocator* Locator;
+  /// The locations within `radius` of x, as the locators find them (unordered), into
+  /// scratch.Candidates: from each piece the ball's bounding box can reach.
+  void Query(double radius, const double x[3], NeighborScratch& scratch) const
+  {
+    const LocatorPieces& pieces = this->Pieces;
+    vtkIdList* candidates = scratch.Candidates;
+    const size_t count = pieces.Locators.size();
+    if (count == 1)
+    {
+      pieces.Locators[0]->FindPointsWithinRadius(radius, x, candidates);
+      return;
+    }
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = x[a] - radius;
+      hi[a] = x[a] + radius;
+    }
+    const std::uint64_t low = pieces.Morton.Code(lo);
+    const std::uint64_t high = pieces.Morton.Code(hi);
+    candidates->Reset();
+    for (size_t p = 0; p < count; ++p)
+    {
+      if (pieces.CodeHi[p] < low || pieces.CodeLo[p] > high)
+      {
+        continue;
+      }
+      vtkIdList* found = scratch.PieceCandidates;
+      pieces.Locators[p]->FindPointsWithinRadius(radius, x, found);
+      const vtkIdType m = found->GetNumberOfIds();
+      const vtkIdType first = pieces.First[p];
+      const vtkIdType* ids = found->GetPointer(0);
+      vtkIdType* out = candidates->WritePointer(candidates->GetNumberOfIds(), m);
+      for (vtkIdType i = 0; i < m; ++i)
+      {
+        out[i] = ids[i] + first;
+      }
+    }
+  }
+
+  LocatorPieces Pieces;
   const double* Points;   ///< by location
   const vtkIdType* Start; ///< the slots of each location; null: one slot each
   const vtkIdType* SlotIds;

@@ -8,6 +8,9 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
 
 namespace rbfknn
 {
@@ -20,21 +23,49 @@ SearchCloud MakeSearchCloud(
   SearchCloud cloud;
   cloud.Sorted = SortedCopy(xyz, withCodes);
   cloud.Unique = CollapseDuplicates(cloud.Sorted.XYZ);
-  cloud.Locator = NewLocatorLike(prototype);
-  if (!xyz.empty())
+  const vtkIdType n = cloud.NumberOfLocations();
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const vtkIdType pieces = std::max<vtkIdType>(1, std::min(threads, n / SearchCloud::MinimumPiece));
+  LocatorPieces& parts = cloud.Pieces;
+  parts.Morton = cloud.Sorted.Morton;
+  parts.First.resize(pieces + 1);
+  parts.CodeLo.resize(pieces);
+  parts.CodeHi.resize(pieces);
+  cloud.DataSets.resize(pieces);
+  for (vtkIdType p = 0; p < pieces; ++p)
   {
-    cloud.DataSet =
-      BuildLocator(cloud.Locator, cloud.Unique.Empty() ? cloud.Sorted.XYZ : cloud.Unique.XYZ);
+    parts.First[p] = n * p / pieces;
+    cloud.Locators.push_back(NewLocatorLike(prototype));
+    parts.Locators.push_back(cloud.Locators.back());
   }
+  parts.First[pieces] = n;
+  if (n == 0)
+  {
+    return cloud;
+  }
+  const double* locations = cloud.LocationXYZ();
+  // One piece a thread: each locator builds on the thread that takes its piece.
+  vtkSMPTools::For(0, pieces, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType p = b; p < e; ++p)
+      {
+        const vtkIdType first = parts.First[p], last = parts.First[p + 1];
+        cloud.DataSets[p] = BuildLocator(cloud.Locators[p], locations + 3 * first, last - first);
+        parts.CodeLo[p] = parts.Morton.Code(locations + 3 * first);
+        parts.CodeHi[p] = parts.Morton.Code(locations + 3 * (last - 1));
+      }
+    });
   return cloud;
 }
 
-vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, Coordinates& xyz)
+vtkSmartPointer<vtkPolyData> BuildLocator(
+  vtkAbstractPointLocator* locator, const double* xyz, vtkIdType n)
 {
   vtkNew<vtkDoubleArray> data;
   data->SetNumberOfComponents(3);
-  // save = 1: the array references the buffer and never frees it.
-  data->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
+  // save = 1: the array references the buffer and never frees (nor writes) it.
+  data->SetArray(const_cast<double*>(xyz), 3 * n, 1);
   vtkNew<vtkPoints> points;
   points->SetData(data);
   auto dataSet = vtkSmartPointer<vtkPolyData>::New();

@@ -9,9 +9,12 @@
 #define rbfknnSearchCloud_h
 
 #include "rbfknnBuffer.h"
+#include "rbfknnNeighborhood.h"
 #include "rbfknnSpatialOrder.h"
 
 #include "vtkSmartPointer.h"
+
+#include <vector>
 
 class vtkAbstractPointLocator;
 class vtkPolyData;
@@ -22,22 +25,33 @@ namespace detail
 {
 
 /**
- * What a NeighborSearch reads: a cloud's SortedCopy, its distinct positions, and a
- * locator of the prototype's class built on those positions (the slots themselves
- * when there is no duplicate). DataSet holds the locator's points; it references the
- * buffers, which a move keeps in place.
+ * What a NeighborSearch reads: a cloud's SortedCopy, its distinct positions (the
+ * slots themselves when there is no duplicate), and locators of the prototype's
+ * class on them: one a thread, each on a piece of consecutive positions of at least
+ * MinimumPiece, built at the same time (VTK's kd-tree builds on one thread: on
+ * 400,000 points it took a tenth of a smoothing pass). DataSets hold the locators'
+ * points; they reference the buffers, which a move keeps in place.
  */
 struct SearchCloud
 {
+  static constexpr vtkIdType MinimumPiece = 16384;
+
   SortedCloud Sorted;
   Locations Unique;
-  vtkSmartPointer<vtkAbstractPointLocator> Locator;
-  vtkSmartPointer<vtkPolyData> DataSet;
+  std::vector<vtkSmartPointer<vtkAbstractPointLocator>> Locators;
+  std::vector<vtkSmartPointer<vtkPolyData>> DataSets;
+  LocatorPieces Pieces; ///< what NeighborSearch asks: the Locators and their pieces
 
   /// The locator's points: the distinct positions, 3 doubles each.
   const double* LocationXYZ() const
   {
     return this->Unique.Empty() ? this->Sorted.XYZ.data() : this->Unique.XYZ.data();
+  }
+  /// The number of distinct positions.
+  vtkIdType NumberOfLocations() const
+  {
+    return static_cast<vtkIdType>(
+      (this->Unique.Empty() ? this->Sorted.XYZ.size() : this->Unique.XYZ.size()) / 3);
   }
   /// Locations::Start, or null when each slot is its own location.
   const vtkIdType* LocationStart() const
@@ -45,17 +59,19 @@ struct SearchCloud
     return this->Unique.Empty() ? nullptr : this->Unique.Start.data();
   }
 };
-/// The SearchCloud of `xyz`, its locator like `prototype` (NewLocatorLike), built
-/// when xyz is not empty; `withCodes` as for SortedCopy().
+/// The SearchCloud of `xyz`, its locators like `prototype` (NewLocatorLike), built
+/// when xyz is not empty (one unbuilt locator when it is); `withCodes` as for
+/// SortedCopy().
 SearchCloud MakeSearchCloud(
   const Coordinates& xyz, vtkAbstractPointLocator* prototype, bool withCodes = false);
 
 /**
- * Build `locator` (or, when it is null, nothing) on the points `xyz` through a
- * vtkPolyData that references the buffer without copying; the returned data set
- * must outlive the queries.
+ * Build `locator` (or, when it is null, nothing) on the n points at `xyz` (3 doubles
+ * each) through a vtkPolyData that references them without copying; the returned
+ * data set must outlive the queries.
  */
-vtkSmartPointer<vtkPolyData> BuildLocator(vtkAbstractPointLocator* locator, Coordinates& xyz);
+vtkSmartPointer<vtkPolyData> BuildLocator(
+  vtkAbstractPointLocator* locator, const double* xyz, vtkIdType n);
 
 /// A locator of the same class as `prototype` (VTK's vtkKdTreePointLocator when null),
 /// carrying its vtkLocator settings, so the user's own locator is never reconfigured.

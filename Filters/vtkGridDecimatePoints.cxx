@@ -1137,7 +1137,7 @@ public:
     , K(k)
     , MinimumSupport(minimumSupport)
     , Cloud(rbfknn::detail::MakeSearchCloud(points.GetXYZ(), prototype, true))
-    , Search(this->Cloud.Locator, this->Cloud.LocationXYZ(), this->Cloud.LocationStart(),
+    , Search(this->Cloud.Pieces, this->Cloud.LocationXYZ(), this->Cloud.LocationStart(),
         this->Cloud.Sorted.Order.data(), grid.GetRadius(), k)
   {
   }

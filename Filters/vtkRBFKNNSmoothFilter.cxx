@@ -77,7 +77,7 @@ struct PassSearch
   PassSearch(const rbfknn::detail::Coordinates& xyz, double radius, int k,
     vtkAbstractPointLocator* prototype)
     : Cloud(rbfknn::detail::MakeSearchCloud(xyz, prototype))
-    , Search(Cloud.Locator, Cloud.LocationXYZ(), Cloud.LocationStart(), Cloud.Sorted.Order.data(),
+    , Search(Cloud.Pieces, Cloud.LocationXYZ(), Cloud.LocationStart(), Cloud.Sorted.Order.data(),
         radius, k)
   {
   }

@@ -37,7 +37,9 @@ int ExpectedThreads()
 
 int TestRBFKNNSmoothThreads(int, char*[])
 {
-  auto pts = rbfknn_test::NoisySphere(20000, 1.0, 0.02, 31);
+  // 40,000 points: 2 and 4 threads split the locator in two pieces
+  // (SearchCloud::MinimumPiece), 1 thread keeps one.
+  auto pts = rbfknn_test::NoisySphere(40000, 1.0, 0.02, 31);
   auto halo = rbfknn_test::UniformBox(300, -3.0, 3.0, 32); // outliers, removed
   pts.insert(pts.end(), halo.begin(), halo.end());
   auto cloud = rbfknn_test::MakeCloud(pts);
