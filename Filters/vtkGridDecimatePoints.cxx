@@ -57,6 +57,9 @@ constexpr std::int64_t DenseBoxes = 32;
 
 /// The binning strategy counts its pairs in 32 bits.
 constexpr std::int64_t MaximumBinnedPairs = std::numeric_limits<std::uint32_t>::max();
+// The binning visits each point's box once up to this many points (its pairs kept in
+// a second buffer, at most some 25 MiB), twice beyond (no second buffer).
+constexpr vtkIdType StagedPoints = vtkIdType(1) << 20;
 
 /// TotalBoxVolume() counts up to this, above both limits.
 constexpr std::int64_t BoxVolumeCap = std::int64_t(1) << 40;
@@ -683,6 +686,7 @@ struct BinningBuffers
   Buffer<std::uint32_t> BucketStart; ///< the first pair of each bucket, and the total
   Buffer<std::uint32_t> KeptBefore;  ///< per bucket: the kept nodes before it
   Buffer<BinningPair> Pairs;
+  std::vector<Buffer<BinningPair>> Staged; ///< per chunk: its pairs in point order
 };
 
 /**
@@ -708,6 +712,7 @@ public:
     , BucketStart(buffers.BucketStart)
     , KeptBefore(buffers.KeptBefore)
     , Pairs(buffers.Pairs)
+    , Staged(buffers.Staged)
   {
   }
 
@@ -723,13 +728,26 @@ public:
       return false;
     }
     this->ChooseBuckets();
-    if (!this->CountPairs(std::min<std::int64_t>(DenseBoxes * n, MaximumBinnedPairs)))
+    const std::int64_t limit = std::min<std::int64_t>(DenseBoxes * n, MaximumBinnedPairs);
+    // Up to StagedPoints points (and node ids of 32 bits), the point boxes are visited
+    // once, their pairs kept in point order, then moved to their buckets; beyond, twice
+    // (a count, then the write), with no second copy of the pairs.
+    const bool staged = n <= StagedPoints &&
+      this->Grid.GetNumberOfNodes() <= std::int64_t(std::numeric_limits<std::uint32_t>::max());
+    if (!(staged ? this->StagePairs(limit) : this->CountPairs(limit)))
     {
       return false;
     }
     // Progress (and the abort check) between the stages too, on the calling thread.
     this->Filter->UpdateProgress(0.15);
-    this->WritePairs();
+    if (staged)
+    {
+      this->MoveStagedPairs();
+    }
+    else
+    {
+      this->WritePairs();
+    }
     if (this->Filter->CheckAbort())
     {
       return true; // Execute() leaves an empty output
@@ -850,6 +868,16 @@ private:
       return false;
     }
     this->Examined += tested.load();
+    this->Offsets();
+    return true;
+  }
+
+  /// Counts (the pairs of each chunk in each bucket) to each chunk's first offset in
+  /// each bucket, bucket after bucket, chunk after chunk within a bucket; BucketStart.
+  void Offsets()
+  {
+    const std::int64_t nb = this->NumberOfBuckets;
+    const std::int64_t stride = this->CountStride();
     this->BucketStart.resize(nb + 1);
     std::uint32_t running = 0;
     for (std::int64_t b = 0; b < nb; ++b)
@@ -863,7 +891,84 @@ private:
       }
     }
     this->BucketStart[nb] = running;
+  }
+
+  /**
+   * CountPairs() and the pairs themselves, in one visit of each point's box: chunk c's
+   * pairs in point order into Staged[c] (Node the whole node id), counted by bucket.
+   * False as soon as the box nodes exceed `limit`.
+   */
+  bool StagePairs(std::int64_t limit)
+  {
+    const std::int64_t nb = this->NumberOfBuckets;
+    const std::int64_t stride = this->CountStride();
+    this->Counts.resize(this->Chunks * stride);
+    this->Staged.resize(this->Chunks);
+    std::atomic<std::int64_t> tested{ 0 };
+    vtkSMPTools::For(0, this->Chunks, 1,
+      [&](vtkIdType c0, vtkIdType c1)
+      {
+        for (vtkIdType c = c0; c < c1; ++c)
+        {
+          std::uint32_t* row = this->Counts.data() + c * stride;
+          std::fill_n(row, nb, 0u);
+          Buffer<Pair>& staged = this->Staged[c];
+          staged.clear();
+          vtkIdType first, last;
+          this->ChunkRange(c, first, last);
+          std::int64_t local = 0;
+          for (vtkIdType i = first; i < last && local <= limit; ++i)
+          {
+            double p[3];
+            this->Points.Get(i, p);
+            std::int64_t box[6];
+            this->Grid.Box(p, box);
+            local += DecimationGrid::Volume(box);
+            if (local <= limit)
+            {
+              this->Grid.ForEachCandidate(p, box,
+                [&](std::int64_t id, double d2, bool within)
+                {
+                  if (within)
+                  {
+                    ++row[id >> this->Shift];
+                    staged.push_back(
+                      Pair{ d2, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id) });
+                  }
+                });
+            }
+          }
+          tested += local;
+        }
+      });
+    if (tested.load() > limit)
+    {
+      return false;
+    }
+    this->Examined += tested.load();
+    this->Offsets();
     return true;
+  }
+
+  /// The staged pairs at their chunk's cursors in their buckets, as WritePairs() puts
+  /// them (the same order).
+  void MoveStagedPairs()
+  {
+    const std::int64_t stride = this->CountStride();
+    this->Pairs.resize(this->BucketStart[this->NumberOfBuckets]);
+    vtkSMPTools::For(0, this->Chunks, 1,
+      [&](vtkIdType c0, vtkIdType c1)
+      {
+        for (vtkIdType c = c0; c < c1; ++c)
+        {
+          std::uint32_t* cursor = this->Counts.data() + c * stride;
+          for (const Pair& pair : this->Staged[c])
+          {
+            this->Pairs[cursor[pair.Node >> this->Shift]++] =
+              Pair{ pair.Dist2, pair.Id, static_cast<std::uint32_t>(pair.Node & this->Mask) };
+          }
+        }
+      });
   }
 
   /// Each pair at its chunk's cursor in its bucket.
@@ -1117,6 +1222,7 @@ private:
   Buffer<std::uint32_t>& BucketStart;
   Buffer<std::uint32_t>& KeptBefore;
   Buffer<Pair>& Pairs;
+  std::vector<Buffer<Pair>>& Staged;
 };
 
 /**
