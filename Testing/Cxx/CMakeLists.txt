@@ -28,7 +28,8 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNComposite.cxx
   TestRBFKNNLocators.cxx
   TestRBFKNNRobustness.cxx
-  TestRBFKNNAdversarial.cxx)
+  TestRBFKNNAdversarial.cxx
+  TestRBFKNNSearchPieces.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -36,7 +37,8 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestGridDecimateImage.cxx)
 vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
-# The private headers of the module (the SMP scope helper) are tested directly.
+# The private headers of the module (the SMP scope helper, the search structure) are
+# tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 
 foreach (test IN LISTS tests)
