@@ -57,8 +57,8 @@ constexpr std::int64_t DenseBoxes = 32;
 
 /// The binning strategy counts its pairs in 32 bits.
 constexpr std::int64_t MaximumBinnedPairs = std::numeric_limits<std::uint32_t>::max();
-// The binning visits each point's box once up to this many points (its pairs kept in
-// a second buffer, at most some 25 MiB), twice beyond (no second buffer).
+// On one thread the binning visits each point's box once up to this many points (its
+// pairs kept in a second buffer), twice beyond (no second buffer).
 constexpr vtkIdType StagedPoints = vtkIdType(1) << 20;
 
 /// TotalBoxVolume() counts up to this, above both limits.
@@ -729,10 +729,13 @@ public:
     }
     this->ChooseBuckets();
     const std::int64_t limit = std::min<std::int64_t>(DenseBoxes * n, MaximumBinnedPairs);
-    // Up to StagedPoints points (and node ids of 32 bits), the point boxes are visited
-    // once, their pairs kept in point order, then moved to their buckets; beyond, twice
-    // (a count, then the write), with no second copy of the pairs.
-    const bool staged = n <= StagedPoints &&
+    // On one chunk of up to StagedPoints points (and node ids of 32 bits), the point
+    // boxes are visited once, their pairs kept in point order, then moved to their
+    // buckets; otherwise twice (a count, then the write), with no second copy of the
+    // pairs. Measured at 40K and 400K points: staged takes 0.75x the time on one chunk,
+    // 1.1x on two (where the count pass is pure arithmetic that scales, the staging
+    // writes memory).
+    const bool staged = this->Chunks == 1 && n <= StagedPoints &&
       this->Grid.GetNumberOfNodes() <= std::int64_t(std::numeric_limits<std::uint32_t>::max());
     if (!(staged ? this->StagePairs(limit) : this->CountPairs(limit)))
     {
