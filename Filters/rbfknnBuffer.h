@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnBuffer.h
- * @brief Large buffers that threaded loops fill without first zeroing them, and the
- * prefetch hints for reading or writing such buffers at random.
+ * @brief Large buffers that threaded loops fill without first zeroing them (in huge
+ * pages from 16 MiB on), and the prefetch hints for reading or writing such buffers at
+ * random.
  */
 #ifndef rbfknnBuffer_h
 #define rbfknnBuffer_h
@@ -42,9 +43,9 @@ inline void PrefetchWrite(void* address)
 #endif
 }
 
-/// `bytes` of memory; from 4 MiB on, aligned to and padded to 2 MiB and marked for
-/// transparent huge pages where the system has them (Linux): a first touch then
-/// faults once per 2 MiB instead of once per 4 KiB.
+/// `bytes` of memory: from 16 MiB on (Linux), a mapping of its own that starts on a
+/// 2 MiB boundary, its whole 2 MiB pages marked for transparent huge pages, so that a
+/// first touch faults once per 2 MiB instead of once per 4 KiB; below, operator new.
 void* AllocateLarge(std::size_t bytes);
 /// Free what AllocateLarge(bytes) returned.
 void FreeLarge(void* p, std::size_t bytes) noexcept;

@@ -12,11 +12,11 @@
 
 #include "rbfknnTestHelpers.h"
 
-#include "vtkKdTreePointLocator.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <random>
 #include <vector>
