@@ -34,8 +34,7 @@
  *   be among the k nearest. A query thus costs O(locations within g * k), never the
  *   number of copies: a cloud of 2 positions x 100,000 copies is not quadratic;
  * - every query counts the candidates it examines (NeighborScratch::Examined), so
- *   tests can bound the search's work without timing it.
- *
+ *   tests can bound the search's work without timing it;
  * - the locations may be split into pieces of consecutive locations, a locator on
  *   each (LocatorPieces), so that the locators build in parallel; a query asks only
  *   the pieces its ball can reach, and the answer is the same set of candidates.
@@ -134,12 +133,13 @@ class NeighborSearch
 {
 public:
   /**
-   * The locators of `pieces` must already be built, each on its piece of `xyz`
-   * (3 doubles a location; location First[p] + i is point i of piece p's locator). `start` lists
-   * the slots of each location (Locations::Start: location u holds slots start[u] .. start[u + 1] -
-   * 1, in id order); null: each slot is its own location. `slotIds` gives the point id of each slot
-   * (null: the slot itself), so that a buffer sorted for locality (SortedCloud) still breaks ties
-   * by the points' own ids.
+   * The locators of `pieces` must already be built, each on its piece of `xyz` (3
+   * doubles a location; location First[p] + i is point i of piece p's locator).
+   * `start` lists the slots of each location (Locations::Start: location u holds the
+   * slots start[u] to start[u + 1] - 1, in id order); null: each slot is its own
+   * location. `slotIds` gives the point id of each slot (null: the slot itself), so
+   * that a buffer sorted for locality (SortedCloud) still breaks ties by the points'
+   * own ids.
    */
   NeighborSearch(const LocatorPieces& pieces, const double* xyz, const vtkIdType* start,
     const vtkIdType* slotIds, double radius, int numberOfNeighbors)

@@ -209,7 +209,9 @@ Buffer<vtkIdType> SpatialOrder(
   {
     ties.insert(ties.end(), list.begin(), list.end());
   }
-  vtkSMPTools::For(0, static_cast<vtkIdType>(ties.size()), 1,
+  // A run is a few points as a rule (about 200 ns to sort): grains of many runs.
+  const vtkIdType numberOfTies = static_cast<vtkIdType>(ties.size());
+  vtkSMPTools::For(0, numberOfTies, Grain(numberOfTies, 200),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType t = b; t < e; ++t)
