@@ -33,6 +33,14 @@ inline vtkIdType Grain(vtkIdType n, double nsPerItem)
   return std::max(least, n / (8 * threads));
 }
 
+/// The number of chunks, one a thread, that n items split into when each chunk must
+/// hold at least `least` of them: 1 for fewer than 2 * least.
+inline vtkIdType ChunkCount(vtkIdType n, vtkIdType least)
+{
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  return std::max<vtkIdType>(1, std::min(threads, n / least));
+}
+
 /**
  * Run `work(b, e)` over [0, n) with vtkSMPTools::For, in consecutive slabs, and
  * between the slabs, on the thread that called the filter, report progress over

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnSearchCloud.h"
 
+#include "rbfknnProgress.h"
+
 #include "vtkAbstractPointLocator.h"
 #include "vtkDoubleArray.h"
 #include "vtkKdTreePointLocator.h"
@@ -9,8 +11,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
-
-#include <algorithm>
 
 namespace rbfknn
 {
@@ -24,8 +24,7 @@ SearchCloud MakeSearchCloud(
   cloud.Sorted = SortedCopy(xyz, withCodes);
   cloud.Unique = CollapseDuplicates(cloud.Sorted.XYZ);
   const vtkIdType n = cloud.NumberOfLocations();
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  const vtkIdType pieces = std::max<vtkIdType>(1, std::min(threads, n / SearchCloud::MinimumPiece));
+  const vtkIdType pieces = ChunkCount(n, SearchCloud::MinimumPiece);
   LocatorPieces& parts = cloud.Pieces;
   parts.Morton = cloud.Sorted.Morton;
   parts.First.resize(pieces + 1);

@@ -50,12 +50,11 @@ struct Keyed
   vtkIdType Index;
 };
 
-/// The chunks a threaded loop over n items splits them into: one a thread, each of
-/// at least 2^17 items (a millisecond of work and more); one for small inputs.
+/// The chunks of the sort's threaded loops over n items: one a thread, each of at
+/// least 2^17 items (a millisecond of work and more); one for small inputs.
 vtkIdType Chunks(vtkIdType n)
 {
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  return std::max<vtkIdType>(1, std::min(threads, n >> 17));
+  return ChunkCount(n, vtkIdType(1) << 17);
 }
 
 /// The first item of chunk c of `chunks` over n items.

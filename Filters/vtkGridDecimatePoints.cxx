@@ -799,8 +799,7 @@ private:
     this->FineShift = std::max(0, this->Shift - 12);
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
-    const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    this->Chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(threads, n / 32768));
+    this->Chunks = rbfknn::detail::ChunkCount(n, 32768);
   }
 
   /// The distance between two chunks' rows of Counts: a cache line more than a row, so
@@ -816,11 +815,14 @@ private:
   }
 
   /**
-   * Counts[c * CountStride() + b]: the pairs of chunk c in bucket b; then their
-   * offsets, bucket after bucket, chunk after chunk within a bucket. False as soon as
-   * the box nodes (the pairs tested) exceed `limit`.
+   * The visit of the point boxes that CountPairs() and StagePairs() share, threaded
+   * over the chunks: chunk c's row of Counts zeroed, start(c), then
+   * visit(c, row, i, p, box) for each of its points while the box nodes (the pairs
+   * tested) stay within `limit`. False as soon as they exceed it; else Examined counts
+   * them and Counts become offsets (Offsets()).
    */
-  bool CountPairs(std::int64_t limit)
+  template <typename Start, typename Visit>
+  bool VisitBoxes(std::int64_t limit, Start&& start, Visit&& visit)
   {
     const std::int64_t nb = this->NumberOfBuckets;
     const std::int64_t stride = this->CountStride();
@@ -833,6 +835,7 @@ private:
         {
           std::uint32_t* row = this->Counts.data() + c * stride;
           std::fill_n(row, nb, 0u);
+          start(c);
           vtkIdType first, last;
           this->ChunkRange(c, first, last);
           std::int64_t local = 0;
@@ -845,22 +848,7 @@ private:
             local += DecimationGrid::Volume(box);
             if (local <= limit)
             {
-              const auto count = [&](std::int64_t id, double, bool within)
-              { row[id >> this->Shift] += within ? 1 : 0; };
-              DecimationGrid::Corners corners;
-              if (!this->Grid.GetCorners(p, box, corners))
-              {
-                this->Grid.ForEachCandidate(p, box, count);
-              }
-              else if ((corners.Base >> this->Shift) == (corners.Last() >> this->Shift))
-              {
-                // The common case: all 8 corners in one bucket.
-                row[corners.Base >> this->Shift] += corners.Number;
-              }
-              else
-              {
-                corners.ForEach(count);
-              }
+              visit(c, row, i, p, box);
             }
           }
           tested += local;
@@ -873,6 +861,36 @@ private:
     this->Examined += tested.load();
     this->Offsets();
     return true;
+  }
+
+  /**
+   * Counts[c * CountStride() + b]: the pairs of chunk c in bucket b; then their
+   * offsets, bucket after bucket, chunk after chunk within a bucket. False as soon as
+   * the box nodes (the pairs tested) exceed `limit`.
+   */
+  bool CountPairs(std::int64_t limit)
+  {
+    return this->VisitBoxes(
+      limit, [](vtkIdType) {},
+      [&](vtkIdType, std::uint32_t* row, vtkIdType, const double* p, const std::int64_t* box)
+      {
+        const auto count = [&](std::int64_t id, double, bool within)
+        { row[id >> this->Shift] += within ? 1 : 0; };
+        DecimationGrid::Corners corners;
+        if (!this->Grid.GetCorners(p, box, corners))
+        {
+          this->Grid.ForEachCandidate(p, box, count);
+        }
+        else if ((corners.Base >> this->Shift) == (corners.Last() >> this->Shift))
+        {
+          // The common case: all 8 corners in one bucket.
+          row[corners.Base >> this->Shift] += corners.Number;
+        }
+        else
+        {
+          corners.ForEach(count);
+        }
+      });
   }
 
   /// Counts (the pairs of each chunk in each bucket) to each chunk's first offset in
@@ -903,54 +921,23 @@ private:
    */
   bool StagePairs(std::int64_t limit)
   {
-    const std::int64_t nb = this->NumberOfBuckets;
-    const std::int64_t stride = this->CountStride();
-    this->Counts.resize(this->Chunks * stride);
     this->Staged.resize(this->Chunks);
-    std::atomic<std::int64_t> tested{ 0 };
-    vtkSMPTools::For(0, this->Chunks, 1,
-      [&](vtkIdType c0, vtkIdType c1)
+    return this->VisitBoxes(
+      limit, [&](vtkIdType c) { this->Staged[c].clear(); },
+      [&](vtkIdType c, std::uint32_t* row, vtkIdType i, const double* p, const std::int64_t* box)
       {
-        for (vtkIdType c = c0; c < c1; ++c)
-        {
-          std::uint32_t* row = this->Counts.data() + c * stride;
-          std::fill_n(row, nb, 0u);
-          Buffer<Pair>& staged = this->Staged[c];
-          staged.clear();
-          vtkIdType first, last;
-          this->ChunkRange(c, first, last);
-          std::int64_t local = 0;
-          for (vtkIdType i = first; i < last && local <= limit; ++i)
+        Buffer<Pair>& staged = this->Staged[c];
+        this->Grid.ForEachCandidate(p, box,
+          [&](std::int64_t id, double d2, bool within)
           {
-            double p[3];
-            this->Points.Get(i, p);
-            std::int64_t box[6];
-            this->Grid.Box(p, box);
-            local += DecimationGrid::Volume(box);
-            if (local <= limit)
+            if (within)
             {
-              this->Grid.ForEachCandidate(p, box,
-                [&](std::int64_t id, double d2, bool within)
-                {
-                  if (within)
-                  {
-                    ++row[id >> this->Shift];
-                    staged.push_back(
-                      Pair{ d2, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id) });
-                  }
-                });
+              ++row[id >> this->Shift];
+              staged.push_back(
+                Pair{ d2, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id) });
             }
-          }
-          tested += local;
-        }
+          });
       });
-    if (tested.load() > limit)
-    {
-      return false;
-    }
-    this->Examined += tested.load();
-    this->Offsets();
-    return true;
   }
 
   /// The staged pairs at their chunk's cursors in their buckets, as WritePairs() puts
