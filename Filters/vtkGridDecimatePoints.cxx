@@ -57,12 +57,29 @@ constexpr std::int64_t DenseBoxes = 32;
 
 /// The binning strategy counts its pairs in 32 bits.
 constexpr std::int64_t MaximumBinnedPairs = std::numeric_limits<std::uint32_t>::max();
-// On one thread the binning visits each point's box once up to this many points (its
-// pairs kept in a second buffer), twice beyond (no second buffer).
+/// The binning visits each point's box once up to this many points, its pairs kept in
+/// a second buffer (0.6-0.8x the time of two visits at 40K, 400K and 4M points, on one
+/// thread or two), and twice beyond, where a second copy of the pairs (16 bytes each,
+/// about 13 a point at the default radius) would add half the input's size to the peak.
 constexpr vtkIdType StagedPoints = vtkIdType(1) << 20;
 
 /// TotalBoxVolume() counts up to this, above both limits.
 constexpr std::int64_t BoxVolumeCap = std::int64_t(1) << 40;
+
+/// The index of the lowest set bit of bits != 0.
+inline int CountTrailingZeros(unsigned bits)
+{
+#if defined(__GNUC__)
+  return __builtin_ctz(bits);
+#else
+  int j = 0;
+  for (; (bits & 1u) == 0; bits >>= 1)
+  {
+    ++j;
+  }
+  return j;
+#endif
+}
 
 /// a * b, or -1 when it overflows int64 (a, b > 0).
 std::int64_t CheckedProduct(std::int64_t a, std::int64_t b)
@@ -220,15 +237,14 @@ public:
   }
 
   /**
-   * Call visit(node id, squared distance, within r) for each node of `box` around point
-   * p (`within` false for some that are not, all of them valid nodes), with the bits
-   * Within() gives ((dx^2 + dy^2) + dz^2). Boxes of at most 2 nodes an axis (the
-   * default radius |h| / 3 always gives those) take a path without data-dependent
-   * branches: the 8 corners, a missing second node on an axis counted at an infinite
-   * distance (ids and sums of the existing one).
+   * Call visit(node id, squared distance) for each node of `box` within r of point p,
+   * in node order, with the bits Within() gives ((dx^2 + dy^2) + dz^2). Boxes of at
+   * most 2 nodes an axis (the default radius |h| / 3 always gives those) take their 8
+   * corners' distances without data-dependent branches, then visit the set bits of
+   * the corners' Within mask only (Corners).
    */
   template <typename Visit>
-  void ForEachCandidate(const double* p, const std::int64_t box[6], Visit&& visit) const
+  void ForEachWithin(const double* p, const std::int64_t box[6], Visit&& visit) const
   {
     Corners corners;
     if (this->GetCorners(p, box, corners))
@@ -241,8 +257,10 @@ public:
       [&](std::int64_t id, const double* x)
       {
         double d2;
-        const bool within = this->Within(p, x, d2);
-        visit(id, d2, within);
+        if (this->Within(p, x, d2))
+        {
+          visit(id, d2);
+        }
       });
   }
 
@@ -264,18 +282,21 @@ public:
         ((j >> 2) & 1) * this->Step[2];
     }
     std::int64_t Last() const { return this->Base + this->Step[0] + this->Step[1] + this->Step[2]; }
-    /// visit(node id, squared distance, within r) for each of the 8 corners.
+    /// visit(node id, squared distance) for each corner within r, in corner order (a
+    /// point has fewer than one on average at the default radius: a loop over the set
+    /// bits, not over 8 corners and a branch each).
     template <typename Visit>
     void ForEach(Visit&& visit) const
     {
-      for (int j = 0; j < 8; ++j)
+      for (unsigned bits = this->Within; bits != 0; bits &= bits - 1)
       {
-        visit(this->Id(j), this->D2[j], ((this->Within >> j) & 1u) != 0);
+        const int j = CountTrailingZeros(bits);
+        visit(this->Id(j), this->D2[j]);
       }
     }
   };
 
-  /// The corners of `box` around point p (ForEachCandidate()); false, `corners` unset,
+  /// The corners of `box` around point p (ForEachWithin()); false, `corners` unset,
   /// for an empty box or one of more than 2 nodes on an axis.
   bool GetCorners(const double* p, const std::int64_t box[6], Corners& corners) const
   {
@@ -686,7 +707,13 @@ struct BinningBuffers
   Buffer<std::uint32_t> BucketStart; ///< the first pair of each bucket, and the total
   Buffer<std::uint32_t> KeptBefore;  ///< per bucket: the kept nodes before it
   Buffer<BinningPair> Pairs;
-  std::vector<Buffer<BinningPair>> Staged; ///< per chunk: its pairs in point order
+  /// A chunk's pairs in point order, alone on its cache lines: the threads staging
+  /// side by side each move their own vector's end at every pair.
+  struct alignas(64) StagedChunk
+  {
+    Buffer<BinningPair> Pairs;
+  };
+  std::vector<StagedChunk> Staged; ///< per chunk
 };
 
 /**
@@ -729,13 +756,10 @@ public:
     }
     this->ChooseBuckets();
     const std::int64_t limit = std::min<std::int64_t>(DenseBoxes * n, MaximumBinnedPairs);
-    // On one chunk of up to StagedPoints points (and node ids of 32 bits), the point
-    // boxes are visited once, their pairs kept in point order, then moved to their
-    // buckets; otherwise twice (a count, then the write), with no second copy of the
-    // pairs. Measured at 40K and 400K points: staged takes 0.75x the time on one chunk,
-    // 1.1x on two (where the count pass is pure arithmetic that scales, the staging
-    // writes memory).
-    const bool staged = this->Chunks == 1 && n <= StagedPoints &&
+    // Up to StagedPoints points (and node ids of 32 bits), the point boxes are visited
+    // once, their pairs kept in point order by chunk, then moved to their buckets;
+    // beyond, twice (a count, then the write), with no second copy of the pairs.
+    const bool staged = n <= StagedPoints &&
       this->Grid.GetNumberOfNodes() <= std::int64_t(std::numeric_limits<std::uint32_t>::max());
     if (!(staged ? this->StagePairs(limit) : this->CountPairs(limit)))
     {
@@ -789,14 +813,16 @@ private:
   }
 
   /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by its
-  /// sub-buckets of 2^FineShift node ids, at most 4096 a bucket; one chunk of points
+  /// sub-buckets of 2^FineShift node ids, at most 16384 a bucket (their counts fit
+  /// the L1 and L2 caches; at 40K points and 50^3, one node a sub-bucket and no sort by
+  /// node took 0.66x the time of 4096 and a sort of 4 nodes each); one chunk of points
   /// per thread, of at least 32768 points (a millisecond of work: one chunk, on the
   /// calling thread, for a small cloud; see Grain() in rbfknnProgress.h).
   void ChooseBuckets()
   {
     const vtkIdType n = this->Points.Size();
     this->Shift = BucketShift(this->Grid, n);
-    this->FineShift = std::max(0, this->Shift - 12);
+    this->FineShift = std::max(0, this->Shift - 14);
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
     this->Chunks = rbfknn::detail::ChunkCount(n, 32768);
@@ -874,12 +900,11 @@ private:
       limit, [](vtkIdType) {},
       [&](vtkIdType, std::uint32_t* row, vtkIdType, const double* p, const std::int64_t* box)
       {
-        const auto count = [&](std::int64_t id, double, bool within)
-        { row[id >> this->Shift] += within ? 1 : 0; };
+        const auto count = [&](std::int64_t id, double) { ++row[id >> this->Shift]; };
         DecimationGrid::Corners corners;
         if (!this->Grid.GetCorners(p, box, corners))
         {
-          this->Grid.ForEachCandidate(p, box, count);
+          this->Grid.ForEachWithin(p, box, count);
         }
         else if ((corners.Base >> this->Shift) == (corners.Last() >> this->Shift))
         {
@@ -923,19 +948,16 @@ private:
   {
     this->Staged.resize(this->Chunks);
     return this->VisitBoxes(
-      limit, [&](vtkIdType c) { this->Staged[c].clear(); },
+      limit, [&](vtkIdType c) { this->Staged[c].Pairs.clear(); },
       [&](vtkIdType c, std::uint32_t* row, vtkIdType i, const double* p, const std::int64_t* box)
       {
-        Buffer<Pair>& staged = this->Staged[c];
-        this->Grid.ForEachCandidate(p, box,
-          [&](std::int64_t id, double d2, bool within)
+        Buffer<Pair>& staged = this->Staged[c].Pairs;
+        this->Grid.ForEachWithin(p, box,
+          [&](std::int64_t id, double d2)
           {
-            if (within)
-            {
-              ++row[id >> this->Shift];
-              staged.push_back(
-                Pair{ d2, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id) });
-            }
+            ++row[id >> this->Shift];
+            staged.push_back(
+              Pair{ d2, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id) });
           });
       });
   }
@@ -952,7 +974,7 @@ private:
         for (vtkIdType c = c0; c < c1; ++c)
         {
           std::uint32_t* cursor = this->Counts.data() + c * stride;
-          for (const Pair& pair : this->Staged[c])
+          for (const Pair& pair : this->Staged[c].Pairs)
           {
             this->Pairs[cursor[pair.Node >> this->Shift]++] =
               Pair{ pair.Dist2, pair.Id, static_cast<std::uint32_t>(pair.Node & this->Mask) };
@@ -980,14 +1002,11 @@ private:
             this->Points.Get(i, p);
             std::int64_t box[6];
             this->Grid.Box(p, box);
-            this->Grid.ForEachCandidate(p, box,
-              [&](std::int64_t id, double d2, bool within)
+            this->Grid.ForEachWithin(p, box,
+              [&](std::int64_t id, double d2)
               {
-                if (within)
-                {
-                  this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2,
-                    static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(id & this->Mask) };
-                }
+                this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2, static_cast<std::uint32_t>(i),
+                  static_cast<std::uint32_t>(id & this->Mask) };
               });
           }
         }
@@ -1212,7 +1231,7 @@ private:
   Buffer<std::uint32_t>& BucketStart;
   Buffer<std::uint32_t>& KeptBefore;
   Buffer<Pair>& Pairs;
-  std::vector<Buffer<Pair>>& Staged;
+  std::vector<BinningBuffers::StagedChunk>& Staged;
 };
 
 /**
