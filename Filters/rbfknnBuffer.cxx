@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <mutex>
 #include <new>
+#include <unordered_map>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -18,7 +20,7 @@ namespace detail
 namespace
 {
 constexpr std::size_t HugePage = std::size_t(2) << 20;
-constexpr std::size_t LargeBuffer = std::size_t(16) << 20;
+constexpr std::size_t LargeBuffer = LargeArrayBytes;
 constexpr std::size_t SmallPage = 4096;
 
 /// The bytes a large buffer maps: whole small pages.
@@ -74,6 +76,57 @@ void FreeLarge(void* p, std::size_t bytes) noexcept
   }
 #endif
   ::operator delete(p);
+}
+
+namespace
+{
+/// The sizes of the blocks AllocateLargeArrayMemory() handed out (VTK's free function
+/// takes the pointer only), by address; never destroyed, since an array may be freed
+/// after this library's statics are (a data set held until the program exits).
+std::mutex& LargeArraysMutex()
+{
+  static auto* mutex = new std::mutex;
+  return *mutex;
+}
+std::unordered_map<void*, std::size_t>& LargeArrays()
+{
+  static auto* sizes = new std::unordered_map<void*, std::size_t>;
+  return *sizes;
+}
+} // namespace
+
+void* AllocateLargeArrayMemory(std::size_t bytes)
+{
+  void* p = AllocateLarge(bytes);
+  std::lock_guard<std::mutex> lock(LargeArraysMutex());
+  LargeArrays()[p] = bytes;
+  return p;
+}
+
+std::size_t LargeArraysInUse()
+{
+  std::lock_guard<std::mutex> lock(LargeArraysMutex());
+  return LargeArrays().size();
+}
+
+void FreeLargeArray(void* p)
+{
+  if (!p)
+  {
+    return;
+  }
+  std::size_t bytes = 0;
+  {
+    std::lock_guard<std::mutex> lock(LargeArraysMutex());
+    auto found = LargeArrays().find(p);
+    if (found == LargeArrays().end())
+    {
+      return; // not ours: never the case, but never a wrong munmap either
+    }
+    bytes = found->second;
+    LargeArrays().erase(found);
+  }
+  FreeLarge(p, bytes);
 }
 
 } // namespace detail

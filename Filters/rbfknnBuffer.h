@@ -43,6 +43,9 @@ inline void PrefetchWrite(void* address)
 #endif
 }
 
+/// The size from which AllocateLarge() maps memory of its own.
+constexpr std::size_t LargeArrayBytes = std::size_t(16) << 20;
+
 /// `bytes` of memory: from 16 MiB on (Linux), a mapping of its own that starts on a
 /// 2 MiB boundary, its whole 2 MiB pages marked for transparent huge pages, so that a
 /// first touch faults once per 2 MiB instead of once per 4 KiB; below, operator new.
@@ -79,6 +82,38 @@ struct DefaultInitAllocator : std::allocator<T>
   T* allocate(std::size_t n) { return static_cast<T*>(AllocateLarge(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) noexcept { FreeLarge(p, n * sizeof(T)); }
 };
+
+/// AllocateLarge(bytes), its size recorded so that FreeLargeArray(p) can free it.
+void* AllocateLargeArrayMemory(std::size_t bytes);
+/// Free what AllocateLargeArrayMemory() returned (the free function of the VTK arrays
+/// AllocateLargeArray() gives that memory to).
+void FreeLargeArray(void* p);
+/// The blocks AllocateLargeArrayMemory() handed out that are not freed yet.
+std::size_t LargeArraysInUse();
+
+/**
+ * Give `array` (a vtkAOSDataArrayTemplate) `tuples` tuples of `components` values,
+ * uninitialized; from 16 MiB on, in memory of AllocateLarge() (huge pages) that the
+ * array frees through FreeLargeArray(). The output arrays are written once, in full, by
+ * the filters: on this project's VM a first touch in 4 KiB pages cost 14 us a page,
+ * more than computing a 4M-point decimation's output.
+ */
+template <typename ArrayT>
+void AllocateLargeArray(ArrayT* array, int components, vtkIdType tuples)
+{
+  using ValueT = typename ArrayT::ValueType;
+  array->SetNumberOfComponents(components);
+  const vtkIdType values = static_cast<vtkIdType>(components) * tuples;
+  const std::size_t bytes = static_cast<std::size_t>(values) * sizeof(ValueT);
+  if (bytes < LargeArrayBytes)
+  {
+    array->SetNumberOfTuples(tuples);
+    return;
+  }
+  auto* memory = static_cast<ValueT*>(AllocateLargeArrayMemory(bytes));
+  array->SetArray(memory, values, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
+  array->SetArrayFreeFunction(&FreeLargeArray);
+}
 
 /// A large buffer that threaded loops fill (see DefaultInitAllocator).
 template <typename T>

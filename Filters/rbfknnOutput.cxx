@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnOutput.h"
 
+#include "rbfknnBuffer.h"
 #include "rbfknnProgress.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -37,8 +39,8 @@ vtkSmartPointer<vtkCellArray> VertexCells(vtkIdType n)
   using ValueT = typename ArrayT::ValueType;
   vtkNew<ArrayT> offsets;
   vtkNew<ArrayT> connectivity;
-  offsets->SetNumberOfValues(n + 1);
-  connectivity->SetNumberOfValues(n);
+  rbfknn::detail::AllocateLargeArray(offsets.GetPointer(), 1, n + 1);
+  rbfknn::detail::AllocateLargeArray(connectivity.GetPointer(), 1, n);
   ValueT* o = offsets->GetPointer(0);
   ValueT* c = connectivity->GetPointer(0);
   vtkSMPTools::For(0, n + 1, rbfknn::detail::Grain(n + 1, 1),
@@ -64,6 +66,24 @@ vtkSmartPointer<vtkCellArray> MakeVertexCells(vtkIdType n)
   // 32-bit storage while the ids fit: half the memory of vtkIdType.
   return n < VTK_TYPE_INT32_MAX ? VertexCells<vtkTypeInt32Array>(n)
                                 : VertexCells<vtkTypeInt64Array>(n);
+}
+
+vtkSmartPointer<vtkPoints> NewOutputPoints(int type, vtkIdType n)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  if (type == VTK_FLOAT)
+  {
+    vtkNew<vtkFloatArray> data;
+    AllocateLargeArray(data.GetPointer(), 3, n);
+    points->SetData(data);
+  }
+  else
+  {
+    vtkNew<vtkDoubleArray> data;
+    AllocateLargeArray(data.GetPointer(), 3, n);
+    points->SetData(data);
+  }
+  return points;
 }
 
 int OutputPointsType(int precision, vtkPoints* inputPoints)

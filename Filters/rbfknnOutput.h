@@ -29,6 +29,10 @@ void AddFieldArray(vtkFieldData* fieldData, const char* name, const double* valu
 /// One vertex cell per point, 0..n-1.
 vtkSmartPointer<vtkCellArray> MakeVertexCells(vtkIdType n);
 
+/// n points of `type` (VTK_FLOAT or VTK_DOUBLE), uninitialized, large ones in huge
+/// pages (AllocateLargeArray()).
+vtkSmartPointer<vtkPoints> NewOutputPoints(int type, vtkIdType n);
+
 /// Output points of VTK_FLOAT or VTK_DOUBLE for the OutputPointsPrecision `precision`
 /// (vtkAlgorithm::DEFAULT_PRECISION: double unless the input points are float).
 int OutputPointsType(int precision, vtkPoints* inputPoints);

@@ -627,15 +627,16 @@ class Decimation
 public:
   Decimation(int type, const double origin[3])
     : Origin{ origin[0], origin[1], origin[2] }
+    , Type(type)
+    , Points(rbfknn::detail::NewOutputPoints(type, 0))
   {
-    this->Points->SetDataType(type);
     this->Support->SetName("SupportCount");
   }
   /// Room for `kept` nodes.
   void Allocate(vtkIdType kept)
   {
-    this->Points->SetNumberOfPoints(kept);
-    this->Support->SetNumberOfValues(kept);
+    this->Points = rbfknn::detail::NewOutputPoints(this->Type, kept);
+    rbfknn::detail::AllocateLargeArray(this->Support.GetPointer(), 1, kept);
     this->Single = vtkFloatArray::FastDownCast(this->Points->GetData());
     this->Double = vtkDoubleArray::FastDownCast(this->Points->GetData());
   }
@@ -660,7 +661,8 @@ public:
 
 private:
   double Origin[3];
-  vtkNew<vtkPoints> Points;
+  int Type;
+  vtkSmartPointer<vtkPoints> Points;
   vtkNew<vtkIntArray> Support;
   vtkFloatArray* Single = nullptr;
   vtkDoubleArray* Double = nullptr;

@@ -916,10 +916,9 @@ bool SmoothRun::Normals()
 vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input) const
 {
   const vtkIdType kept = this->Cloud.Size();
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataType(
-    rbfknn::detail::OutputPointsType(this->Filter->GetOutputPointsPrecision(), input->GetPoints()));
-  points->SetNumberOfPoints(kept);
+  vtkSmartPointer<vtkPoints> points = rbfknn::detail::NewOutputPoints(
+    rbfknn::detail::OutputPointsType(this->Filter->GetOutputPointsPrecision(), input->GetPoints()),
+    kept);
   vtkDataArray* pointData = points->GetData();
   vtkPoints* inPoints = input->GetPoints();
   vtkSMPTools::For(0, kept, rbfknn::detail::Grain(kept, 20),

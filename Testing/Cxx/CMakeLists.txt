@@ -29,7 +29,8 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNLocators.cxx
   TestRBFKNNRobustness.cxx
   TestRBFKNNAdversarial.cxx
-  TestRBFKNNSearchPieces.cxx)
+  TestRBFKNNSearchPieces.cxx
+  TestRBFKNNLargeArrays.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests

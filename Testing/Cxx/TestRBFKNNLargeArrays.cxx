@@ -1,0 +1,156 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The output arrays of 16 MiB and more live in memory of the filters' own (huge pages,
+// AllocateLargeArray()) that VTK frees through a free function: such an array must
+// behave as any VTK array when it is copied, shared, grown and freed, and a decimation
+// whose output is that large must give what the locator strategy gives, bit for bit.
+#include "rbfknnBuffer.h"
+
+#include "rbfknnTestHelpers.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkGridDecimatePoints.h"
+#include "vtkIdList.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace
+{
+using rbfknn::detail::AllocateLargeArray;
+
+bool Fail(const char* what)
+{
+  std::fprintf(stderr, "TestRBFKNNLargeArrays: %s\n", what);
+  return false;
+}
+
+/// A large array filled, shallow-copied, deep-copied, grown and freed in every order.
+bool LargeArrayLifetime()
+{
+  const vtkIdType tuples = 1000000; // 24 MB of doubles
+  const std::size_t before = rbfknn::detail::LargeArraysInUse();
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  AllocateLargeArray(array.GetPointer(), 3, tuples);
+  if (array->GetNumberOfTuples() != tuples || array->GetNumberOfComponents() != 3)
+  {
+    return Fail("a large array has the wrong shape");
+  }
+  if (rbfknn::detail::LargeArraysInUse() != before + 1)
+  {
+    return Fail("a large array is not in memory of the filters' own");
+  }
+  for (vtkIdType i = 0; i < 3 * tuples; ++i)
+  {
+    array->SetValue(i, static_cast<double>(i));
+  }
+  vtkNew<vtkDoubleArray> shared;
+  shared->ShallowCopy(array);
+  vtkNew<vtkDoubleArray> copied;
+  copied->DeepCopy(array);
+  array = nullptr; // the shared buffer lives on in `shared`
+  for (vtkIdType i = 0; i < 3 * tuples; i += 4099)
+  {
+    if (shared->GetValue(i) != static_cast<double>(i) ||
+      copied->GetValue(i) != static_cast<double>(i))
+    {
+      return Fail("a copy of a large array lost its values");
+    }
+  }
+  // Growing moves the values to memory of VTK's and frees ours through the function.
+  shared->InsertNextValue(-1.0);
+  shared->Resize(2 * tuples);
+  if (shared->GetValue(3 * tuples - 1) != static_cast<double>(3 * tuples - 1))
+  {
+    return Fail("a grown large array lost its values");
+  }
+  if (rbfknn::detail::LargeArraysInUse() != before)
+  {
+    return Fail("a grown large array did not free its first memory");
+  }
+  // A small array is VTK's own; the free function ignores what it did not hand out.
+  vtkNew<vtkIntArray> small;
+  AllocateLargeArray(small.GetPointer(), 1, 10);
+  if (small->GetNumberOfTuples() != 10)
+  {
+    return Fail("a small array has the wrong shape");
+  }
+  int foreign = 0;
+  rbfknn::detail::FreeLargeArray(&foreign);
+  rbfknn::detail::FreeLargeArray(nullptr);
+  return true;
+}
+
+/// 1M points in a cube on a 200^3 grid keep about 770,000 nodes: 18 MB of double
+/// points, 3 MB of counts, 6 MB of vertex cells. Binning and locator strategies agree.
+bool LargeDecimation()
+{
+  auto cloud = rbfknn_test::MakeCloud(rbfknn_test::UniformBox(1000000, 0.0, 1.0, 11));
+  vtkPolyData* out[2] = { nullptr, nullptr };
+  vtkNew<vtkPolyData> kept[2];
+  for (int s = 0; s < 2; ++s)
+  {
+    vtkNew<vtkGridDecimatePoints> filter;
+    filter->SetGridResolution(200, 200, 200);
+    if (s == 1)
+    {
+      filter->SetSearchStrategyToLocator();
+    }
+    filter->SetInputData(cloud);
+    filter->Update();
+    kept[s]->ShallowCopy(filter->GetOutput()); // outlives the filter
+    out[s] = kept[s];
+  }
+  const vtkIdType n = out[0]->GetNumberOfPoints();
+  const std::size_t held = rbfknn::detail::LargeArraysInUse();
+  if (held < 2) // the points of both outputs at least
+  {
+    return Fail("the large outputs are not in memory of the filters' own");
+  }
+  if (n < 700000 || n * 24 < (vtkIdType(16) << 20))
+  {
+    return Fail("the decimation's output is not large enough to test");
+  }
+  if (out[1]->GetNumberOfPoints() != n || out[0]->GetNumberOfVerts() != n)
+  {
+    return Fail("large outputs differ in size, or lack a vertex a point");
+  }
+  if (!rbfknn_test::SameBits(rbfknn_test::Bits(out[0]), rbfknn_test::Bits(out[1])))
+  {
+    return Fail("the binning and locator strategies differ on a large output");
+  }
+  vtkNew<vtkIdList> ids;
+  out[0]->GetVerts()->GetCellAtId(n - 1, ids);
+  if (ids->GetNumberOfIds() != 1 || ids->GetId(0) != n - 1)
+  {
+    return Fail("the last vertex cell is not the last point");
+  }
+  vtkNew<vtkPolyData> deep;
+  deep->DeepCopy(out[0]);
+  kept[0]->Initialize(); // frees its large arrays
+  if (rbfknn::detail::LargeArraysInUse() != held / 2)
+  {
+    return Fail("a released large output did not free its arrays");
+  }
+  double bounds[6];
+  deep->GetBounds(bounds);
+  if (!(bounds[0] >= 0.0 && bounds[1] <= 1.0 && bounds[4] >= 0.0 && bounds[5] <= 1.0))
+  {
+    return Fail("a deep copy of a large output lies outside the cloud");
+  }
+  return true;
+}
+} // namespace
+
+int TestRBFKNNLargeArrays(int, char*[])
+{
+  const bool ok = LargeArrayLifetime() && LargeDecimation();
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
