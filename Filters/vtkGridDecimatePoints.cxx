@@ -36,6 +36,10 @@
 #include <type_traits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h> // GetCorners(): SSE2, part of every x86-64
+#endif
+
 vtkStandardNewMacro(vtkGridDecimatePoints);
 
 namespace
@@ -318,6 +322,27 @@ public:
       corners.Step[a] = two ? stride[a] : 0;
     }
     corners.Base = this->Id(box[0], box[2], box[4]);
+#if defined(__SSE2__)
+    // The same sums two corners at a time (x's two nodes in the two lanes), and the
+    // comparisons as a mask: IEEE additions in the same order, the same bits.
+    const __m128d x = _mm_set_pd(square[0][1], square[0][0]);
+    const __m128d xy[2] = { _mm_add_pd(x, _mm_set1_pd(square[1][0])),
+      _mm_add_pd(x, _mm_set1_pd(square[1][1])) };
+    const __m128d rr = _mm_set1_pd(r2);
+    unsigned within = 0;
+    for (int q = 0; q < 4; ++q)
+    {
+      const __m128d d2 = _mm_add_pd(xy[q & 1], _mm_set1_pd(square[2][q >> 1]));
+      _mm_storeu_pd(corners.D2 + 2 * q, d2);
+      within |= static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(d2, rr))) << (2 * q);
+    }
+    corners.Within = within;
+    corners.Number = 0;
+    for (; within != 0; within &= within - 1)
+    {
+      ++corners.Number;
+    }
+#else
     corners.Within = 0;
     corners.Number = 0;
     for (int j = 0; j < 8; ++j)
@@ -328,6 +353,7 @@ public:
       corners.Within |= within << j;
       corners.Number += within;
     }
+#endif
     return true;
   }
 
@@ -814,6 +840,28 @@ private:
     return a.Dist2 < b.Dist2 || (a.Dist2 == b.Dist2 && a.Id < b.Id);
   }
 
+  /// Sort the k pairs at `run` by Nearer(): an insertion sort in place for the few of a
+  /// typical node (2 to 25 at the default radius and k; std::sort's call and set-up cost
+  /// more than the sort), std::sort beyond. Nearer() is a total order: the same result.
+  static void SortNearest(Pair* run, std::int64_t k)
+  {
+    if (k > 32)
+    {
+      std::sort(run, run + k, Nearer);
+      return;
+    }
+    for (std::int64_t i = 1; i < k; ++i)
+    {
+      const Pair pair = run[i];
+      std::int64_t j = i;
+      for (; j > 0 && Nearer(pair, run[j - 1]); --j)
+      {
+        run[j] = run[j - 1];
+      }
+      run[j] = pair;
+    }
+  }
+
   /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by its
   /// sub-buckets of 2^FineShift node ids, at most 16384 a bucket (their counts fit
   /// the L1 and L2 caches; at 40K points and 50^3, one node a sub-bucket and no sort by
@@ -1032,6 +1080,18 @@ private:
     }
   }
 
+  /// Call visit(first, size) for each run of bucket b once SelectSupports() has marked
+  /// them: a jump from run to run, no comparison of nodes.
+  template <typename Visit>
+  void ForEachSelectedRun(std::int64_t b, Visit&& visit) const
+  {
+    const std::int64_t end = this->BucketStart[b + 1];
+    for (std::int64_t p = this->BucketStart[b]; p < end; p += this->Pairs[p].Node)
+    {
+      visit(p, static_cast<std::int64_t>(this->Pairs[p].Node));
+    }
+  }
+
   /// Whether the run at `first` with `size` pairs (its k nearest first) gives a point.
   bool Kept(std::int64_t first, std::int64_t size) const
   {
@@ -1083,9 +1143,10 @@ private:
     }
   }
 
-  /// Order each bucket by node and put each node's k nearest first, in NNSearch order;
-  /// KeptBefore[b]: the kept nodes of the buckets before b. Progress over [0.3, 0.6];
-  /// false on an abort.
+  /// Order each bucket by node and put each node's k nearest first, in NNSearch order,
+  /// the first pair's Node then the run's size (ForEachSelectedRun()); KeptBefore[b]:
+  /// the kept nodes of the buckets before b. Progress over [0.3, 0.6]; false on an
+  /// abort.
   bool SelectSupports()
   {
     const std::int64_t nb = this->NumberOfBuckets;
@@ -1109,8 +1170,10 @@ private:
               {
                 std::nth_element(run, run + k - 1, run + size, Nearer);
               }
-              std::sort(run, run + k, Nearer);
+              SortNearest(run, k);
               kept += this->Kept(p, size) ? 1 : 0;
+              // The node is no longer needed, the run's size is (ForEachSelectedRun()).
+              run[0].Node = static_cast<std::uint32_t>(size);
             });
           this->KeptBefore[b + 1] = kept;
         }
@@ -1141,7 +1204,7 @@ private:
     for (std::int64_t b = b0; b < b1; ++b)
     {
       vtkIdType o = this->KeptBefore[b];
-      this->ForEachRun(b,
+      this->ForEachSelectedRun(b,
         [&](std::int64_t p, std::int64_t size)
         {
           if (this->Kept(p, size))

@@ -88,11 +88,12 @@ bool LargeArrayLifetime()
   return true;
 }
 
-/// 1M points in a cube on a 200^3 grid keep about 770,000 nodes: 18 MB of double
-/// points, 3 MB of counts, 6 MB of vertex cells. Binning and locator strategies agree.
+/// 1.1M points in a cube on a 200^3 grid keep about 840,000 nodes: 20 MB of double
+/// points, 3 MB of counts, 7 MB of vertex cells. Binning (beyond 2^20 points: its two
+/// visits of the boxes, no staging) and locator strategies agree.
 bool LargeDecimation()
 {
-  auto cloud = rbfknn_test::MakeCloud(rbfknn_test::UniformBox(1000000, 0.0, 1.0, 11));
+  auto cloud = rbfknn_test::MakeCloud(rbfknn_test::UniformBox(1100000, 0.0, 1.0, 11));
   vtkPolyData* out[2] = { nullptr, nullptr };
   vtkNew<vtkPolyData> kept[2];
   for (int s = 0; s < 2; ++s)
