@@ -94,9 +94,9 @@ std::size_t LargeArraysInUse();
 /**
  * Give `array` (a vtkAOSDataArrayTemplate) `tuples` tuples of `components` values,
  * uninitialized; from 16 MiB on, in memory of AllocateLarge() (huge pages) that the
- * array frees through FreeLargeArray(). The output arrays are written once, in full, by
- * the filters: on this project's VM a first touch in 4 KiB pages cost 14 us a page,
- * more than computing a 4M-point decimation's output.
+ * array frees through FreeLargeArray(). The filters write their output arrays once, in
+ * full: on this project's VM a first touch costs 14 us a 4 KiB page, and a 4M-point
+ * decimation at 400^3 took 1.3x as long with its output in small pages.
  */
 template <typename ArrayT>
 void AllocateLargeArray(ArrayT* array, int components, vtkIdType tuples)
