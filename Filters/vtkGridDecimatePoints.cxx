@@ -62,9 +62,10 @@ constexpr std::int64_t DenseBoxes = 32;
 /// The binning strategy counts its pairs in 32 bits.
 constexpr std::int64_t MaximumBinnedPairs = std::numeric_limits<std::uint32_t>::max();
 /// The binning visits each point's box once up to this many points, its pairs kept in
-/// a second buffer (0.6-0.8x the time of two visits at 40K, 400K and 4M points, on one
-/// thread or two), and twice beyond, where a second copy of the pairs (16 bytes each,
-/// about 13 a point at the default radius) would add half the input's size to the peak.
+/// a second buffer (0.75-0.8x the time of two visits at 40K and 400K points, on one
+/// thread or two; 0.7-0.87x at 4M), and twice beyond, where a second copy of the pairs
+/// (16 bytes each, about 13 a point at the default radius) would add half the input's
+/// size to the peak.
 constexpr vtkIdType StagedPoints = vtkIdType(1) << 20;
 
 /// TotalBoxVolume() counts up to this, above both limits.
@@ -841,8 +842,8 @@ private:
   }
 
   /// Sort the k pairs at `run` by Nearer(): an insertion sort in place for the few of a
-  /// typical node (2 to 25 at the default radius and k; std::sort's call and set-up cost
-  /// more than the sort), std::sort beyond. Nearer() is a total order: the same result.
+  /// typical node (at most k = 25 by default; std::sort's call and set-up cost more than
+  /// the sort), std::sort beyond. Nearer() is a total order: the same result.
   static void SortNearest(Pair* run, std::int64_t k)
   {
     if (k > 32)
