@@ -654,7 +654,6 @@ class Decimation
 public:
   Decimation(int type, const double origin[3])
     : Origin{ origin[0], origin[1], origin[2] }
-    , Type(type)
     , Points(rbfknn::detail::NewOutputPoints(type, 0))
   {
     this->Support->SetName("SupportCount");
@@ -662,7 +661,7 @@ public:
   /// Room for `kept` nodes.
   void Allocate(vtkIdType kept)
   {
-    this->Points = rbfknn::detail::NewOutputPoints(this->Type, kept);
+    this->Points = rbfknn::detail::NewOutputPoints(this->Points->GetDataType(), kept);
     rbfknn::detail::AllocateLargeArray(this->Support.GetPointer(), 1, kept);
     this->Single = vtkFloatArray::FastDownCast(this->Points->GetData());
     this->Double = vtkDoubleArray::FastDownCast(this->Points->GetData());
@@ -688,8 +687,7 @@ public:
 
 private:
   double Origin[3];
-  int Type;
-  vtkSmartPointer<vtkPoints> Points;
+  vtkSmartPointer<vtkPoints> Points; ///< of the output's type (empty until Allocate())
   vtkNew<vtkIntArray> Support;
   vtkFloatArray* Single = nullptr;
   vtkDoubleArray* Double = nullptr;

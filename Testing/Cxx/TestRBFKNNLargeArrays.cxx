@@ -14,13 +14,11 @@
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <vector>
 
 namespace
 {
