@@ -1446,17 +1446,20 @@ private:
 };
 
 /// The per-axis minimum and maximum of the n points `xyz` (threaded; exact, so the
-/// same for any thread count). False when a coordinate is NaN or infinite.
+/// same for any thread count). False when a coordinate is NaN or infinite. The loop
+/// waits on memory (2 ns a point, the first read of the cloud): one chunk a thread
+/// from 262,144 points on (400,000 points on 2 threads: 0.56-0.61 against 0.77 ms).
 template <typename T>
 bool Bounds(const T* xyz, vtkIdType n, double lo[3], double hi[3])
 {
+  const vtkIdType chunks = rbfknn::detail::ChunkCount(n, 131072);
   struct Box
   {
     double Value[6] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
     bool Finite = true;
   };
   vtkSMPThreadLocal<Box> boxes;
-  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 2),
+  vtkSMPTools::For(0, n, std::max<vtkIdType>(1, (n + chunks - 1) / chunks),
     [&](vtkIdType b, vtkIdType e)
     {
       Box& box = boxes.Local();
