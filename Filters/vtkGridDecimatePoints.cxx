@@ -741,6 +741,13 @@ struct BinningBuffers
     Buffer<BinningPair> Pairs;
   };
   std::vector<StagedChunk> Staged; ///< per chunk
+  /// A kept node's support count and mean, from the selection (staged runs).
+  struct NodeMean
+  {
+    double Mean[3];
+    int Count;
+  };
+  std::vector<Buffer<NodeMean>> Means; ///< per bucket, its kept nodes in node order
 };
 
 /**
@@ -767,6 +774,7 @@ public:
     , KeptBefore(buffers.KeptBefore)
     , Pairs(buffers.Pairs)
     , Staged(buffers.Staged)
+    , Means(buffers.Means)
   {
   }
 
@@ -792,6 +800,9 @@ public:
     {
       return false;
     }
+    // Staged runs may compute the means as they select (SelectSupports()); beyond,
+    // WriteNodes() does, with no buffer of means.
+    this->MeansSelected = staged;
     // Progress (and the abort check) between the stages too, on the calling thread.
     this->Filter->UpdateProgress(0.15);
     if (staged)
@@ -1144,14 +1155,19 @@ private:
 
   /// Order each bucket by node and put each node's k nearest first, in NNSearch order,
   /// the first pair's Node then the run's size (ForEachSelectedRun()); KeptBefore[b]:
-  /// the kept nodes of the buckets before b. Progress over [0.3, 0.6]; false on an
-  /// abort.
+  /// the kept nodes of the buckets before b. Where MeansSelected and the bucket holds
+  /// DenseRuns pairs or more a kept node, also the means of its kept nodes (HasMeans()).
+  /// Progress over [0.3, 0.6]; false on an abort.
   bool SelectSupports()
   {
     const std::int64_t nb = this->NumberOfBuckets;
     this->KeptBefore.resize(nb + 1);
     this->KeptBefore[0] = 0;
     vtkSMPThreadLocal<OrderScratch> order;
+    if (this->MeansSelected)
+    {
+      this->Means.resize(nb);
+    }
     const bool done = rbfknn::detail::ForWithProgress(
       this->Filter, nb, 0.3, 0.3,
       [&](std::int64_t b0, std::int64_t b1)
@@ -1174,6 +1190,15 @@ private:
               // The node is no longer needed, the run's size is (ForEachSelectedRun()).
               run[0].Node = static_cast<std::uint32_t>(size);
             });
+          if (this->MeansSelected)
+          {
+            const std::uint32_t pairs = this->BucketStart[b + 1] - this->BucketStart[b];
+            this->Means[b].clear();
+            if (std::uint64_t(pairs) >= std::uint64_t(DenseRuns) * kept)
+            {
+              this->BucketMeans(b, this->Means[b]);
+            }
+          }
           this->KeptBefore[b + 1] = kept;
         }
       },
@@ -1185,33 +1210,104 @@ private:
     return done;
   }
 
+  /**
+   * The pairs a kept node a bucket must hold (on average) for SelectSupports() to take
+   * the bucket's means: then a node's pairs are many, read once instead of twice and on
+   * the core that has them in its cache. Where the nodes hold few (a fine grid), the
+   * buffer of means costs more than the second read of the pairs. 400,000 points on
+   * 2 threads: at 50^3 (160 pairs a kept node) select and means 4.0 against 4.7 ms;
+   * at 400^3 (2 pairs) 5.7 against 4.8 ms.
+   */
+  static constexpr std::uint32_t DenseRuns = 8;
+
+  /// Whether SelectSupports() took the means of bucket b's kept nodes (Means[b]).
+  bool HasMeans(std::int64_t b) const
+  {
+    return this->MeansSelected &&
+      this->Means[b].size() == this->KeptBefore[b + 1] - this->KeptBefore[b];
+  }
+
+  /// The support count and mean of each kept node of bucket b, once selected, into
+  /// `means`, while the bucket's pairs are still in this core's cache. The points are
+  /// read in the order of the pairs (random in the cloud): those of the kept nodes a
+  /// few ahead are prefetched.
+  void BucketMeans(std::int64_t b, Buffer<BinningBuffers::NodeMean>& means) const
+  {
+    const int ahead = 4;
+    const Pair* pairs = this->Pairs.data();
+    const std::int64_t end = this->BucketStart[b + 1];
+    const auto nextKept = [&](std::int64_t& p)
+    {
+      while (p < end && !this->Kept(p, pairs[p].Node))
+      {
+        p += pairs[p].Node;
+      }
+    };
+    const auto prefetch = [&](std::int64_t& p)
+    {
+      const std::int64_t count = std::min<std::int64_t>(pairs[p].Node, this->K);
+      for (std::int64_t s = 0; s < count; ++s)
+      {
+        this->Points.Prefetch(pairs[p + s].Id);
+      }
+      p += pairs[p].Node;
+      nextKept(p);
+    };
+    means.clear();
+    std::int64_t p = this->BucketStart[b];
+    nextKept(p);
+    std::int64_t q = p; // the prefetch's cursor, `ahead` kept nodes before p
+    for (int a = 0; a < ahead && q < end; ++a)
+    {
+      prefetch(q);
+    }
+    for (; p < end; p += pairs[p].Node, nextKept(p))
+    {
+      if (q < end)
+      {
+        prefetch(q);
+      }
+      BinningBuffers::NodeMean node;
+      node.Count = static_cast<int>(std::min<std::int64_t>(pairs[p].Node, this->K));
+      Mean(
+        node.Count, [&](int s, double x[3]) { this->Points.Get(pairs[p + s].Id, x); }, node.Mean);
+      means.push_back(node);
+    }
+  }
+
   /// A kept node's support (its first pair and count) and output id.
   struct KeptRun
   {
     std::int64_t First;
     int Count;
     vtkIdType Output;
+    bool HasMean; ///< its mean in Means (HasMeans())
   };
 
-  /// Call flush(runs) with the kept nodes of buckets [b0, b1), a block at a time.
-  template <typename Flush>
-  void ForEachKeptBlock(
-    std::int64_t b0, std::int64_t b1, std::vector<KeptRun>& runs, Flush&& flush) const
+  /// Call flush(runs) with the kept nodes of the buckets in [b0, b1) that `wanted`
+  /// accepts, a block at a time.
+  template <typename Wanted, typename Flush>
+  void ForEachKeptBlock(std::int64_t b0, std::int64_t b1, std::vector<KeptRun>& runs,
+    Wanted&& wanted, Flush&& flush) const
   {
     const size_t block = 256;
     runs.clear();
     for (std::int64_t b = b0; b < b1; ++b)
     {
       vtkIdType o = this->KeptBefore[b];
-      this->ForEachSelectedRun(b,
-        [&](std::int64_t p, std::int64_t size)
-        {
-          if (this->Kept(p, size))
+      const bool hasMean = this->HasMeans(b);
+      if (wanted(b))
+      {
+        this->ForEachSelectedRun(b,
+          [&](std::int64_t p, std::int64_t size)
           {
-            runs.push_back(
-              KeptRun{ p, static_cast<int>(std::min<std::int64_t>(size, this->K)), o++ });
-          }
-        });
+            if (this->Kept(p, size))
+            {
+              runs.push_back(KeptRun{
+                p, static_cast<int>(std::min<std::int64_t>(size, this->K)), o++, hasMean });
+            }
+          });
+      }
       if (runs.size() >= block || b + 1 == b1)
       {
         flush(runs);
@@ -1244,16 +1340,20 @@ private:
       const size_t ahead = 4;
       for (size_t r = 0; r < runs.size(); ++r)
       {
-        for (int s = 0; r + ahead < runs.size() && s < runs[r + ahead].Count; ++s)
+        const bool fetch = r + ahead < runs.size() && !runs[r + ahead].HasMean;
+        for (int s = 0; fetch && s < runs[r + ahead].Count; ++s)
         {
           this->Points.Prefetch(this->Pairs[runs[r + ahead].First + s].Id);
         }
         const Pair* pairs = this->Pairs.data() + runs[r].First;
         const int count = runs[r].Count;
-        double mean[3];
-        Mean(
-          count, [&](int s, double q[3]) { this->Points.Get(pairs[s].Id, q); }, mean);
-        result.Set(runs[r].Output, count, mean);
+        if (!runs[r].HasMean)
+        {
+          double mean[3];
+          Mean(
+            count, [&](int s, double q[3]) { this->Points.Get(pairs[s].Id, q); }, mean);
+          result.Set(runs[r].Output, count, mean);
+        }
         if (reduction)
         {
           support.resize(count);
@@ -1269,8 +1369,18 @@ private:
       this->Filter, this->NumberOfBuckets, 0.6, 0.4,
       [&](vtkIdType b0, vtkIdType b1)
       {
+        for (vtkIdType b = b0; b < b1; ++b)
+        {
+          vtkIdType o = this->KeptBefore[b];
+          for (size_t m = 0; this->HasMeans(b) && m < this->Means[b].size(); ++m)
+          {
+            result.Set(o++, this->Means[b][m].Count, this->Means[b][m].Mean);
+          }
+        }
+        // The nodes whose means are not taken yet, and with point data all of them.
         Scratch& local = scratch.Local();
-        this->ForEachKeptBlock(b0, b1, local.Runs,
+        this->ForEachKeptBlock(
+          b0, b1, local.Runs, [&](std::int64_t b) { return reduction || !this->HasMeans(b); },
           [&](const std::vector<KeptRun>& runs) { write(runs, local.Support); });
       },
       16);
@@ -1296,6 +1406,8 @@ private:
   Buffer<std::uint32_t>& KeptBefore;
   Buffer<Pair>& Pairs;
   std::vector<BinningBuffers::StagedChunk>& Staged;
+  std::vector<Buffer<BinningBuffers::NodeMean>>& Means;
+  bool MeansSelected = false; ///< SelectSupports() may take means (staged runs)
 };
 
 /**
