@@ -1213,10 +1213,10 @@ private:
   /**
    * The pairs a kept node a bucket must hold (on average) for SelectSupports() to take
    * the bucket's means: then a node's pairs are many, read once instead of twice and on
-   * the core that has them in its cache. Where the nodes hold few (a fine grid), the
-   * buffer of means costs more than the second read of the pairs. 400,000 points on
-   * 2 threads: at 50^3 (160 pairs a kept node) select and means 4.0 against 4.7 ms;
-   * at 400^3 (2 pairs) 5.7 against 4.8 ms.
+   * the core that has them in its cache (400,000 points at 50^3, 160 pairs a kept node,
+   * on 2 threads: select and means 4.0 against 4.7 ms). Where the nodes hold few (a
+   * fine grid) that gains nothing (at 400^3, 2 pairs a kept node: 0.98-1.0x the time)
+   * and the buffer of means costs 32 bytes a kept node (a peak of 33 against 22 MiB).
    */
   static constexpr std::uint32_t DenseRuns = 8;
 
