@@ -65,13 +65,19 @@ rbfknn_root_unmount() {
 
 # Mount /proc, /sys and /dev (with /dev/pts and /dev/shm, for Xvfb and Open MPI) in the
 # root. The /dev tree is a recursive bind made a slave, so nothing done in the root
-# propagates back to the machine's /dev.
+# propagates back to the machine's /dev. With a second argument, that folder of the
+# machine is bound on the root's /var/cache/apt/archives: the packages apt downloads
+# there are kept for the next root (apt checks each against the archive's index).
 rbfknn_root_mount() {
-  local root=$1
+  local root=$1 debs=${2:-}
   mount -t proc proc "$root/proc"
   mount -t sysfs sysfs "$root/sys"
   mount --rbind /dev "$root/dev"
   mount --make-rslave "$root/dev"
+  if [ -n "$debs" ]; then
+    mkdir -p "$debs" "$root/var/cache/apt/archives"
+    mount --bind "$debs" "$root/var/cache/apt/archives"
+  fi
   cp -L /etc/resolv.conf "$root/etc/resolv.conf" 2>/dev/null || true
 }
 
@@ -88,9 +94,10 @@ rbfknn_root_remove() {
 }
 
 # Make a minimal root of Debian release $2 at $1 with debootstrap, from this machine's
-# archive; built beside the target and moved there only when complete.
+# archive; built beside the target and moved there only when complete. With a third
+# argument (an absolute path), debootstrap keeps and reuses its packages there.
 rbfknn_root_make() {
-  local root=$1 release=$2 mirror
+  local root=$1 release=$2 debs=${3:-} mirror
   mirror=$(rbfknn_debian_mirror)
   command -v debootstrap > /dev/null || {
     apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q debootstrap
@@ -98,7 +105,13 @@ rbfknn_root_make() {
   rbfknn_root_remove "$root.partial"
   mkdir -p "$(dirname "$root")"
   echo "debian-root: debootstrap $release into $root"
-  debootstrap --variant=minbase "$release" "$root.partial" "$mirror" > "$root.log" 2>&1 || {
+  local cache=()
+  if [ -n "$debs" ]; then
+    mkdir -p "$debs"
+    cache=(--cache-dir="$debs")
+  fi
+  debootstrap --variant=minbase "${cache[@]}" "$release" "$root.partial" "$mirror" \
+    > "$root.log" 2>&1 || {
     tail -20 "$root.log" >&2
     return 1
   }

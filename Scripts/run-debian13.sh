@@ -17,6 +17,9 @@
 # The root is cached in $RBFKNN_ROOT_CACHE (default /var/cache/rbfknn), as
 # debian13-paraview or debian13-vtk, so that a second run reuses its packages. /proc,
 # /sys and /dev are mounted in it while the command runs and unmounted on every exit.
+# The packages debootstrap and apt download are kept in $RBFKNN_ROOT_CACHE/debian13-debs
+# (bound on the root's /var/cache/apt/archives), so that a fresh root, of either
+# flavour, downloads only what no root before it did.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 . "$top/Scripts/debian-root.sh"
@@ -43,8 +46,9 @@ if [ "$(id -u)" -ne 0 ]; then
   exit 2
 fi
 
-cache=${RBFKNN_ROOT_CACHE:-/var/cache/rbfknn}
+cache=$(realpath -m "${RBFKNN_ROOT_CACHE:-/var/cache/rbfknn}") # debootstrap wants it absolute
 root="$cache/debian13-$flavor"
+debs="$cache/debian13-debs"
 trap 'rbfknn_root_unmount "$root"' EXIT
 rbfknn_root_unmount "$root"
 if [ "$fresh" -eq 1 ]; then
@@ -52,7 +56,7 @@ if [ "$fresh" -eq 1 ]; then
 fi
 if [ ! -x "$root/bin/bash" ]; then
   start=$SECONDS
-  rbfknn_root_make "$root" trixie
+  rbfknn_root_make "$root" trixie "$debs"
   echo "run-debian13: root made in $((SECONDS - start)) s"
 fi
 
@@ -68,7 +72,7 @@ else
     --exclude=./results -cf - . | tar -xf - -C "$src"
 fi
 
-rbfknn_root_mount "$root"
+rbfknn_root_mount "$root" "$debs"
 plain_vtk=0
 [ "$flavor" = vtk ] && plain_vtk=1
 echo "run-debian13: running ${command[*]} in $root ($flavor)"
