@@ -1227,13 +1227,31 @@ private:
       this->Means[b].size() == this->KeptBefore[b + 1] - this->KeptBefore[b];
   }
 
+  /// The kept nodes ahead of the one whose mean is taken whose points are prefetched
+  /// (the points are read in the order of the pairs, random in the cloud).
+  static constexpr int MeanAhead = 4;
+
+  /// Ask the memory for the `count` points of the selected run at `run`.
+  void PrefetchRun(const Pair* run, std::int64_t count) const
+  {
+    for (std::int64_t s = 0; s < count; ++s)
+    {
+      this->Points.Prefetch(run[s].Id);
+    }
+  }
+
+  /// The mean of the `count` points of the selected run at `run`, summed in its order.
+  void RunMean(const Pair* run, int count, double mean[3]) const
+  {
+    Mean(
+      count, [&](int s, double q[3]) { this->Points.Get(run[s].Id, q); }, mean);
+  }
+
   /// The support count and mean of each kept node of bucket b, once selected, into
-  /// `means`, while the bucket's pairs are still in this core's cache. The points are
-  /// read in the order of the pairs (random in the cloud): those of the kept nodes a
-  /// few ahead are prefetched.
+  /// `means`, while the bucket's pairs are still in this core's cache; the points of
+  /// the kept nodes MeanAhead ahead are prefetched.
   void BucketMeans(std::int64_t b, Buffer<BinningBuffers::NodeMean>& means) const
   {
-    const int ahead = 4;
     const Pair* pairs = this->Pairs.data();
     const std::int64_t end = this->BucketStart[b + 1];
     const auto nextKept = [&](std::int64_t& p)
@@ -1245,19 +1263,15 @@ private:
     };
     const auto prefetch = [&](std::int64_t& p)
     {
-      const std::int64_t count = std::min<std::int64_t>(pairs[p].Node, this->K);
-      for (std::int64_t s = 0; s < count; ++s)
-      {
-        this->Points.Prefetch(pairs[p + s].Id);
-      }
+      this->PrefetchRun(pairs + p, std::min<std::int64_t>(pairs[p].Node, this->K));
       p += pairs[p].Node;
       nextKept(p);
     };
     means.clear();
     std::int64_t p = this->BucketStart[b];
     nextKept(p);
-    std::int64_t q = p; // the prefetch's cursor, `ahead` kept nodes before p
-    for (int a = 0; a < ahead && q < end; ++a)
+    std::int64_t q = p; // the prefetch's cursor, MeanAhead kept nodes before p
+    for (int a = 0; a < MeanAhead && q < end; ++a)
     {
       prefetch(q);
     }
@@ -1269,8 +1283,7 @@ private:
       }
       BinningBuffers::NodeMean node;
       node.Count = static_cast<int>(std::min<std::int64_t>(pairs[p].Node, this->K));
-      Mean(
-        node.Count, [&](int s, double x[3]) { this->Points.Get(pairs[p + s].Id, x); }, node.Mean);
+      this->RunMean(pairs + p, node.Count, node.Mean);
       means.push_back(node);
     }
   }
@@ -1337,21 +1350,19 @@ private:
     vtkSMPThreadLocal<Scratch> scratch;
     const auto write = [&](const std::vector<KeptRun>& runs, std::vector<Neighbor>& support)
     {
-      const size_t ahead = 4;
       for (size_t r = 0; r < runs.size(); ++r)
       {
-        const bool fetch = r + ahead < runs.size() && !runs[r + ahead].HasMean;
-        for (int s = 0; fetch && s < runs[r + ahead].Count; ++s)
+        const size_t a = r + MeanAhead;
+        if (a < runs.size() && !runs[a].HasMean)
         {
-          this->Points.Prefetch(this->Pairs[runs[r + ahead].First + s].Id);
+          this->PrefetchRun(this->Pairs.data() + runs[a].First, runs[a].Count);
         }
         const Pair* pairs = this->Pairs.data() + runs[r].First;
         const int count = runs[r].Count;
         if (!runs[r].HasMean)
         {
           double mean[3];
-          Mean(
-            count, [&](int s, double q[3]) { this->Points.Get(pairs[s].Id, q); }, mean);
+          this->RunMean(pairs, count, mean);
           result.Set(runs[r].Output, count, mean);
         }
         if (reduction)
@@ -1371,10 +1382,14 @@ private:
       {
         for (vtkIdType b = b0; b < b1; ++b)
         {
-          vtkIdType o = this->KeptBefore[b];
-          for (size_t m = 0; this->HasMeans(b) && m < this->Means[b].size(); ++m)
+          if (!this->HasMeans(b))
           {
-            result.Set(o++, this->Means[b][m].Count, this->Means[b][m].Mean);
+            continue;
+          }
+          vtkIdType o = this->KeptBefore[b];
+          for (const BinningBuffers::NodeMean& node : this->Means[b])
+          {
+            result.Set(o++, node.Count, node.Mean);
           }
         }
         // The nodes whose means are not taken yet, and with point data all of them.
