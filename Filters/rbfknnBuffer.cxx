@@ -11,6 +11,9 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace rbfknn
 {
@@ -76,6 +79,29 @@ void FreeLarge(void* p, std::size_t bytes) noexcept
   }
 #endif
   ::operator delete(p);
+}
+
+void ReleasePages(void* p, std::size_t bytes) noexcept
+{
+#if defined(__linux__)
+  const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t first = (start + SmallPage - 1) / SmallPage * SmallPage;
+  const std::uintptr_t last = (start + bytes) / SmallPage * SmallPage;
+  if (last > first)
+  {
+    madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+  }
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+void TrimHeaps() noexcept
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 namespace

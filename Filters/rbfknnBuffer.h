@@ -83,6 +83,22 @@ struct DefaultInitAllocator : std::allocator<T>
   void deallocate(T* p, std::size_t n) noexcept { FreeLarge(p, n * sizeof(T)); }
 };
 
+/**
+ * Give the whole pages within [p, p + bytes) of a buffer the caller owns back to the
+ * system (on Linux; elsewhere nothing happens): they read as zero afterwards, and
+ * count again once written. A pass that streams a large buffer frees what it is done
+ * with this way, long before the buffer itself is freed.
+ */
+void ReleasePages(void* p, std::size_t bytes) noexcept;
+
+/**
+ * Give the free memory of the C library's heaps back to the system (glibc's
+ * malloc_trim; elsewhere nothing happens). What the worker threads free stays mapped
+ * in their heaps, in the middle of which a pass's locators come and go: a streamed
+ * pass calls this when it unloads a slab.
+ */
+void TrimHeaps() noexcept;
+
 /// AllocateLarge(bytes), its size recorded so that FreeLargeArray(p) can free it.
 void* AllocateLargeArrayMemory(std::size_t bytes);
 /// Free what AllocateLargeArrayMemory() returned (the free function of the VTK arrays

@@ -37,7 +37,9 @@
  *   tests can bound the search's work without timing it;
  * - the locations may be split into pieces of consecutive locations, a locator on
  *   each (LocatorPieces), so that the locators build in parallel; a query asks only
- *   the pieces its ball can reach, and the answer is the same set of candidates.
+ *   the pieces its ball can reach, and the answer is the same set of candidates. A
+ *   piece without a locator is not asked: a streamed pass (SlabCloud) builds only the
+ *   pieces its queries can find a neighbour in.
  *
  * Concurrency: Find() is const and takes its scratch space from the caller, so
  * threads may share one NeighborSearch. The locators must answer FindPointsWithinRadius
@@ -153,6 +155,18 @@ public:
   }
 
   int GetNumberOfNeighbors() const { return this->K; }
+
+  /**
+   * Piece p's locator, built on its locations, whose codes lie in lo .. hi; null: the
+   * piece is not asked (SlabCloud: its points are out of reach of every query until
+   * it is set). Not thread-safe: between threaded loops only.
+   */
+  void SetPiece(size_t p, vtkAbstractPointLocator* locator, std::uint64_t lo, std::uint64_t hi)
+  {
+    this->Pieces.Locators[p] = locator;
+    this->Pieces.CodeLo[p] = lo;
+    this->Pieces.CodeHi[p] = hi;
+  }
 
   /**
    * The radius to ask the locator for, so that it returns every point within g of x
@@ -597,7 +611,7 @@ private:
     const LocatorPieces& pieces = this->Pieces;
     vtkIdList* candidates = scratch.Candidates;
     const size_t count = pieces.Locators.size();
-    if (count == 1)
+    if (count == 1 && pieces.Locators[0])
     {
       pieces.Locators[0]->FindPointsWithinRadius(radius, x, candidates);
       return;
@@ -613,7 +627,7 @@ private:
     candidates->Reset();
     for (size_t p = 0; p < count; ++p)
     {
-      if (pieces.CodeHi[p] < low || pieces.CodeLo[p] > high)
+      if (!pieces.Locators[p] || pieces.CodeHi[p] < low || pieces.CodeLo[p] > high)
       {
         continue;
       }

@@ -12,6 +12,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace rbfknn
 {
@@ -42,18 +43,45 @@ inline vtkIdType ChunkCount(vtkIdType n, vtkIdType least)
 }
 
 /**
- * Run `work(b, e)` over [0, n) with vtkSMPTools::For, in consecutive slabs, and
- * between the slabs, on the thread that called the filter, report progress over
+ * Run `work(b, e)` over the consecutive ranges bounds[s] .. bounds[s + 1] - 1, one
+ * vtkSMPTools::For each, with before(s) and after(s) on the thread that called the
+ * filter around range s; between the ranges, on that thread too, report progress over
  * [begin, begin + span] of the algorithm's range and check for an abort request
- * (vtkAlgorithm::CheckAbort). Returns false when the work was aborted, with the slabs
- * after the request not run.
+ * (vtkAlgorithm::CheckAbort). Returns false when the work was aborted, with the ranges
+ * after the request not run (nor their hooks). Each range is split into chunks of at
+ * least `minGrain` items, about 8 per thread, for an even load.
  *
  * Observers (a Python one above all) are thus only ever called from the calling
  * thread: VTK 9.3's Python wrapping takes the interpreter lock in an observer, which a
  * worker would wait for while the calling thread holds it waiting for the workers.
- * There are up to 32 slabs of at least 4096 items (16 chunks of heavy ones): a live
- * progress bar for long runs, one parallel loop for small inputs. Each slab is split into chunks of
- * at least `minGrain` items (256 unless the items are heavy), about 8 per thread, for an even load.
+ */
+template <typename Before, typename Work, typename After>
+bool ForRangesWithProgress(vtkAlgorithm* algorithm, const std::vector<vtkIdType>& bounds,
+  double begin, double span, Before&& before, Work&& work, After&& after, vtkIdType minGrain = 256)
+{
+  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const vtkIdType n = std::max<vtkIdType>(bounds.back() - bounds.front(), 1);
+  for (size_t s = 0; s + 1 < bounds.size(); ++s)
+  {
+    const vtkIdType b = bounds[s];
+    const vtkIdType e = bounds[s + 1];
+    if (algorithm->CheckAbort())
+    {
+      return false;
+    }
+    algorithm->UpdateProgress(begin + span * static_cast<double>(b - bounds.front()) / n);
+    before(static_cast<vtkIdType>(s));
+    const vtkIdType grain = std::max<vtkIdType>(minGrain, (e - b) / (8 * threads));
+    vtkSMPTools::For(b, e, grain, work);
+    after(static_cast<vtkIdType>(s));
+  }
+  return !algorithm->CheckAbort();
+}
+
+/**
+ * ForRangesWithProgress() over [0, n) in up to 32 slabs of at least 4096 items (16
+ * chunks of heavy ones): a live progress bar for long runs, one parallel loop for
+ * small inputs.
  */
 template <typename Work>
 bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double span, Work&& work,
@@ -62,20 +90,13 @@ bool ForWithProgress(vtkAlgorithm* algorithm, vtkIdType n, double begin, double 
   constexpr vtkIdType maxSlabs = 32;
   const vtkIdType minSlab = std::min<vtkIdType>(4096, 16 * minGrain);
   const vtkIdType slabs = std::max<vtkIdType>(1, std::min(maxSlabs, n / minSlab));
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  for (vtkIdType s = 0; s < slabs; ++s)
+  std::vector<vtkIdType> bounds(slabs + 1);
+  for (vtkIdType s = 0; s <= slabs; ++s)
   {
-    const vtkIdType b = n * s / slabs;
-    const vtkIdType e = n * (s + 1) / slabs;
-    if (algorithm->CheckAbort())
-    {
-      return false;
-    }
-    algorithm->UpdateProgress(begin + span * static_cast<double>(b) / std::max<vtkIdType>(n, 1));
-    const vtkIdType grain = std::max<vtkIdType>(minGrain, (e - b) / (8 * threads));
-    vtkSMPTools::For(b, e, grain, work);
+    bounds[s] = n * s / slabs;
   }
-  return !algorithm->CheckAbort();
+  auto nothing = [](vtkIdType) {};
+  return ForRangesWithProgress(algorithm, bounds, begin, span, nothing, work, nothing, minGrain);
 }
 
 } // namespace detail

@@ -138,19 +138,12 @@ void SortByCode(Buffer<Keyed>& items)
 }
 } // namespace
 
-Buffer<vtkIdType> SpatialOrder(
-  const Coordinates& xyz, MortonFrame* frame, Buffer<std::uint64_t>* sortedCodes)
+void CloudBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3])
 {
-  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  Buffer<vtkIdType> order(n);
-  if (n == 0)
-  {
-    return order;
-  }
-  double lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
-    lo[a] = hi[a] = xyz[a];
+    lo[a] = n > 0 ? xyz[a] : 0.0;
+    hi[a] = lo[a];
   }
   for (vtkIdType i = 1; i < n; ++i)
   {
@@ -160,19 +153,34 @@ Buffer<vtkIdType> SpatialOrder(
       hi[a] = std::max(hi[a], xyz[3 * i + a]);
     }
   }
+}
+
+MortonFrame MortonFrame::Of(const double lo[3], const double hi[3])
+{
   MortonFrame morton;
   for (int a = 0; a < 3; ++a)
   {
     morton.Lo[a] = lo[a];
     morton.Scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
   }
+  return morton;
+}
+
+void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType* ids, vtkIdType n,
+  vtkIdType* sorted, std::uint64_t* sortedCodes)
+{
+  if (n == 0)
+  {
+    return;
+  }
   Buffer<Keyed> items(n);
   vtkSMPTools::For(0, n, Grain(n, 10),
     [&](vtkIdType b, vtkIdType e)
     {
-      for (vtkIdType i = b; i < e; ++i)
+      for (vtkIdType j = b; j < e; ++j)
       {
-        items[i] = Keyed{ morton.Code(&xyz[3 * i]), i };
+        const vtkIdType i = ids ? ids[j] : j;
+        items[j] = Keyed{ morton.Code(xyz + 3 * i), i };
       }
     });
   SortByCode(items);
@@ -229,22 +237,34 @@ Buffer<vtkIdType> SpatialOrder(
           });
       }
     });
-  if (sortedCodes)
-  {
-    sortedCodes->resize(n);
-  }
   vtkSMPTools::For(0, n, Grain(n, 2),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType j = b; j < e; ++j)
       {
-        order[j] = items[j].Index;
+        sorted[j] = items[j].Index;
         if (sortedCodes)
         {
-          (*sortedCodes)[j] = items[j].Code;
+          sortedCodes[j] = items[j].Code;
         }
       }
     });
+}
+
+Buffer<vtkIdType> SpatialOrder(
+  const Coordinates& xyz, MortonFrame* frame, Buffer<std::uint64_t>* sortedCodes)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  Buffer<vtkIdType> order(n);
+  double lo[3], hi[3];
+  CloudBounds(xyz.data(), n, lo, hi);
+  const MortonFrame morton = MortonFrame::Of(lo, hi);
+  if (sortedCodes)
+  {
+    sortedCodes->resize(n);
+  }
+  SortSpatially(
+    xyz.data(), morton, nullptr, n, order.data(), sortedCodes ? sortedCodes->data() : nullptr);
   if (frame)
   {
     *frame = morton;

@@ -24,7 +24,21 @@ struct MortonFrame
   double Lo[3] = { 0.0, 0.0, 0.0 };
   double Scale[3] = { 0.0, 0.0, 0.0 }; ///< 2^21 - 1 over the box's side (0: flat axis)
   std::uint64_t Code(const double x[3]) const;
+  /// The frame of the box lo .. hi.
+  static MortonFrame Of(const double lo[3], const double hi[3]);
 };
+
+/// The bounding box of the n points at xyz (3 doubles each); lo = hi = 0 when n = 0.
+void CloudBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3]);
+
+/**
+ * The n points `ids` of `xyz` (null: 0 .. n-1) into `sorted` (which may be `ids`) in
+ * Morton order of `frame`, points of one Morton cell by coordinates, then index;
+ * with `sortedCodes`, their codes too. Threaded; SpatialOrder() is this on a whole
+ * cloud in its own bounding box.
+ */
+void SortSpatially(const double* xyz, const MortonFrame& frame, const vtkIdType* ids, vtkIdType n,
+  vtkIdType* sorted, std::uint64_t* sortedCodes = nullptr);
 
 /**
  * The point indices of `xyz` in Morton (Z-curve) order of their position in the
