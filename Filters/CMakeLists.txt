@@ -15,6 +15,7 @@ set(sources
   rbfknnOutput.cxx
   rbfknnPointDataReduction.cxx
   rbfknnSearchCloud.cxx
+  rbfknnSlabCloud.cxx
   rbfknnSpatialOrder.cxx)
 
 set(private_headers
@@ -31,6 +32,7 @@ set(private_headers
   rbfknnProgress.h
   rbfknnSMPScope.h
   rbfknnSearchCloud.h
+  rbfknnSlabCloud.h
   rbfknnSpatialOrder.h
   rbfknnSpiralKernel.h
   rbfknnTangentFrame.h

@@ -30,6 +30,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNRobustness.cxx
   TestRBFKNNAdversarial.cxx
   TestRBFKNNSearchPieces.cxx
+  TestRBFKNNSlabCloud.cxx
   TestRBFKNNLargeArrays.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.

@@ -1,0 +1,271 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rbfknnSlabCloud.h"
+
+#include "rbfknnProgress.h"
+#include "rbfknnSearchCloud.h"
+
+#include "vtkAbstractPointLocator.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+namespace
+{
+/// The chunks of the threaded passes over all points: one a thread, each of at least
+/// 2^17 points; one for small clouds.
+vtkIdType PointChunks(vtkIdType n)
+{
+  return ChunkCount(n, vtkIdType(1) << 17);
+}
+} // namespace
+
+SlabCloud::SlabCloud(const Coordinates& xyz, double radius, int k,
+  vtkAbstractPointLocator* prototype, vtkIdType slabPoints)
+  : Source(xyz.data())
+  , Prototype(prototype)
+{
+  this->OrderBySlab(xyz, radius, slabPoints);
+  const vtkIdType n = this->Size();
+  // Uninitialized: no page of it is resident before its slab is loaded.
+  this->XYZ.resize(3 * static_cast<size_t>(n));
+
+  // The pieces: one a thread in each slab, of consecutive slots; none in an empty cloud.
+  const vtkIdType slabs = this->NumberOfSlabs();
+  this->PieceFirst.assign(1, 0);
+  for (vtkIdType s = 0; s < slabs; ++s)
+  {
+    const vtkIdType count = this->SlabEnd(s) - this->SlabBegin(s);
+    const vtkIdType pieces = count > 0 ? ChunkCount(count, MinimumPiece) : 0;
+    for (vtkIdType p = 0; p < pieces; ++p)
+    {
+      this->PieceSlot.push_back(this->SlabBegin(s) + count * p / pieces);
+    }
+    this->PieceFirst.push_back(this->PieceFirst.back() + pieces);
+  }
+  this->PieceSlot.push_back(n);
+  const size_t pieces = static_cast<size_t>(this->PieceFirst.back());
+  LocatorPieces parts;
+  parts.Morton = this->Morton;
+  parts.Locators.assign(pieces, nullptr);
+  parts.First.assign(this->PieceSlot.begin(), this->PieceSlot.end() - 1);
+  parts.CodeLo.assign(pieces, 0);
+  parts.CodeHi.assign(pieces, 0);
+  this->Locators.resize(pieces);
+  this->DataSets.resize(pieces);
+  this->Loaded.assign(slabs, 0);
+  this->Searcher = std::unique_ptr<NeighborSearch>(
+    new NeighborSearch(parts, this->XYZ.data(), nullptr, this->Order.data(), radius, k));
+}
+
+SlabCloud::~SlabCloud() = default;
+
+void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkIdType slabPoints)
+{
+  const double* xyz = coordinates.data();
+  const vtkIdType n = static_cast<vtkIdType>(coordinates.size() / 3);
+  this->Order.resize(n);
+  double lo[3], hi[3];
+  CloudBounds(xyz, n, lo, hi);
+  this->Morton = MortonFrame::Of(lo, hi);
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    axis = hi[a] - lo[a] > hi[axis] - lo[axis] ? a : axis;
+  }
+  const double extent = hi[axis] - lo[axis];
+  const vtkIdType wanted =
+    std::max<vtkIdType>(1, std::min(MaximumSlabs, n / std::max<vtkIdType>(1, slabPoints)));
+  // Cells across the axis at least the radius thick (a hair more, so that rounding
+  // never brings two points of slabs that are not neighbours within the radius), at
+  // most 64 a slab wanted; the slabs are runs of whole cells, so two points with a
+  // slab between them are farther apart than the radius.
+  const double thick =
+    radius * (1.0 + 1e-6) + 1e-12 * std::max(std::abs(lo[axis]), std::abs(hi[axis]));
+  const double fit = extent / thick; // NaN when both are 0
+  const vtkIdType cells = wanted < 2 || !(fit >= 2.0)
+    ? 1
+    : static_cast<vtkIdType>(std::min(fit, 64.0 * static_cast<double>(wanted)));
+  const double perCell = cells > 1 ? static_cast<double>(cells) / extent : 0.0;
+  const double base = lo[axis];
+  auto cellOf = [=](vtkIdType i)
+  {
+    const auto c = static_cast<vtkIdType>((xyz[3 * i + axis] - base) * perCell);
+    return std::min(c, cells - 1);
+  };
+
+  // The points of each cell, by chunk of points.
+  const vtkIdType chunks = PointChunks(n);
+  std::vector<vtkIdType> counts(static_cast<size_t>(chunks * cells), 0);
+  vtkSMPTools::For(0, chunks, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        vtkIdType* row = &counts[c * cells];
+        for (vtkIdType i = n * c / chunks; i < n * (c + 1) / chunks; ++i)
+        {
+          ++row[cellOf(i)];
+        }
+      }
+    });
+  // Slabs of whole cells, each closed once the points so far reach its share of n.
+  std::vector<vtkIdType> slabOfCell(cells);
+  vtkIdType slab = 0, sum = 0;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    slabOfCell[c] = slab;
+    for (vtkIdType chunk = 0; chunk < chunks; ++chunk)
+    {
+      sum += counts[chunk * cells + c];
+    }
+    if (slab + 1 < wanted && c + 1 < cells && sum >= n * (slab + 1) / wanted)
+    {
+      ++slab;
+    }
+  }
+  const vtkIdType slabs = slab + 1;
+  // Where each chunk writes its first point of each slab: slab by slab, chunk by
+  // chunk, so that a slab holds its points in index order before the sort.
+  std::vector<vtkIdType> offsets(static_cast<size_t>(chunks * slabs), 0);
+  for (vtkIdType chunk = 0; chunk < chunks; ++chunk)
+  {
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      offsets[chunk * slabs + slabOfCell[c]] += counts[chunk * cells + c];
+    }
+  }
+  this->SlabFirst.resize(slabs + 1);
+  vtkIdType slot = 0;
+  for (vtkIdType s = 0; s < slabs; ++s)
+  {
+    this->SlabFirst[s] = slot;
+    for (vtkIdType chunk = 0; chunk < chunks; ++chunk)
+    {
+      const vtkIdType count = offsets[chunk * slabs + s];
+      offsets[chunk * slabs + s] = slot;
+      slot += count;
+    }
+  }
+  this->SlabFirst[slabs] = n;
+  vtkSMPTools::For(0, chunks, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        vtkIdType* row = &offsets[c * slabs];
+        for (vtkIdType i = n * c / chunks; i < n * (c + 1) / chunks; ++i)
+        {
+          this->Order[row[slabOfCell[cellOf(i)]]++] = i;
+        }
+      }
+    });
+
+  // Each slab in Morton order, on the thread that takes it; exact duplicates, which
+  // share a cell, end up next to each other.
+  std::vector<unsigned char> duplicates(slabs, 0);
+  vtkSMPTools::For(0, slabs, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType s = b; s < e; ++s)
+      {
+        vtkIdType* ids = this->Order.data() + this->SlabFirst[s];
+        const vtkIdType count = this->SlabFirst[s + 1] - this->SlabFirst[s];
+        SortSpatially(xyz, this->Morton, ids, count, ids);
+        for (vtkIdType j = 1; j < count && !duplicates[s]; ++j)
+        {
+          const double* p = xyz + 3 * ids[j];
+          const double* q = xyz + 3 * ids[j - 1];
+          duplicates[s] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2] ? 1 : 0;
+        }
+      }
+    });
+  this->Duplicates = std::find(duplicates.begin(), duplicates.end(), 1) != duplicates.end();
+}
+
+vtkIdType SlabCloud::LoadedBegin() const
+{
+  for (size_t s = 0; s < this->Loaded.size(); ++s)
+  {
+    if (this->Loaded[s])
+    {
+      return this->SlabFirst[s];
+    }
+  }
+  return 0;
+}
+
+vtkIdType SlabCloud::LoadedEnd() const
+{
+  for (size_t s = this->Loaded.size(); s-- > 0;)
+  {
+    if (this->Loaded[s])
+    {
+      return this->SlabFirst[s + 1];
+    }
+  }
+  return 0;
+}
+
+void SlabCloud::Load(vtkIdType s)
+{
+  if (s < 0 || s >= this->NumberOfSlabs() || this->Loaded[s])
+  {
+    return;
+  }
+  this->Loaded[s] = 1;
+  const vtkIdType first = this->PieceFirst[s], last = this->PieceFirst[s + 1];
+  std::vector<std::uint64_t> lo(last - first), hi(last - first);
+  // Each piece's points copied and its locator built on the thread that takes it.
+  vtkSMPTools::For(first, last, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType p = b; p < e; ++p)
+      {
+        const vtkIdType begin = this->PieceSlot[p], end = this->PieceSlot[p + 1];
+        for (vtkIdType j = begin; j < end; ++j)
+        {
+          std::copy_n(this->Source + 3 * this->Order[j], 3, &this->XYZ[3 * j]);
+        }
+        this->Locators[p] = NewLocatorLike(this->Prototype);
+        this->DataSets[p] = BuildLocator(this->Locators[p], &this->XYZ[3 * begin], end - begin);
+        lo[p - first] = this->Morton.Code(&this->XYZ[3 * begin]);
+        hi[p - first] = this->Morton.Code(&this->XYZ[3 * (end - 1)]);
+      }
+    });
+  for (vtkIdType p = first; p < last; ++p)
+  {
+    this->Searcher->SetPiece(p, this->Locators[p], lo[p - first], hi[p - first]);
+  }
+}
+
+void SlabCloud::Unload(vtkIdType s)
+{
+  if (s < 0 || s >= this->NumberOfSlabs() || !this->Loaded[s])
+  {
+    return;
+  }
+  this->Loaded[s] = 0;
+  for (vtkIdType p = this->PieceFirst[s]; p < this->PieceFirst[s + 1]; ++p)
+  {
+    this->Searcher->SetPiece(p, nullptr, 0, 0);
+    this->Locators[p] = nullptr;
+    this->DataSets[p] = nullptr;
+  }
+  const vtkIdType begin = this->SlabBegin(s), end = this->SlabEnd(s);
+  if (end > begin)
+  {
+    ReleasePages(this->XYZ.data() + 3 * begin, 3 * sizeof(double) * (end - begin));
+  }
+  TrimHeaps();
+}
+
+} // namespace detail
+} // namespace rbfknn

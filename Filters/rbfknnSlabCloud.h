@@ -1,0 +1,171 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file rbfknnSlabCloud.h
+ * @brief A pass's search structure streamed by slabs: the cloud cut across its longest
+ * axis into slabs at least the search radius thick, and only the slabs a pass is
+ * reading held in memory.
+ */
+#ifndef rbfknnSlabCloud_h
+#define rbfknnSlabCloud_h
+
+#include "rbfknnBuffer.h"
+#include "rbfknnNeighborhood.h"
+#include "rbfknnProgress.h"
+#include "rbfknnSpatialOrder.h"
+
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+class vtkAbstractPointLocator;
+class vtkPolyData;
+
+namespace rbfknn
+{
+namespace detail
+{
+
+/**
+ * The search structure of one pass over a cloud, streamed (Documentation/Performance.md,
+ * "Memory of the smoothing"). The points are ordered by slab, the slabs cut across the
+ * longest side of the cloud's box, each at least `radius` thick, and in Morton order
+ * within a slab; so every point within the radius of a point of slab s lies in slab
+ * s - 1, s or s + 1. A pass over slab s needs those three loaded (Load(): their
+ * coordinates copied into their slots and their locators built); once it is done
+ * with slab s it unloads slab s - 1 (Unload(): its locators freed and its slots' pages
+ * given back to the system). The slots span the whole cloud, as in a SortedCloud,
+ * but only the loaded slabs' pages are resident, with their locators: about 3 / S of
+ * what a whole-cloud SearchCloud holds for S slabs.
+ *
+ * The NeighborSearch answers a query at a point of a slab whose neighbour slabs are
+ * loaded as it would on the whole cloud: it skips the unloaded slabs' pieces, whose
+ * points all lie farther than the radius from the query. A cloud with exact duplicates
+ * is not streamed (HasDuplicates(): the caller takes a SearchCloud), nor is one too
+ * small or too thin for two slabs (NumberOfSlabs() is then 1, and loading it loads
+ * the whole cloud).
+ */
+class SlabCloud
+{
+public:
+  /// At most this many slabs: 3 loaded of 32 hold under a tenth of the cloud.
+  static constexpr vtkIdType MaximumSlabs = 32;
+  /// At least this many points a slab, where the cloud has that many.
+  static constexpr vtkIdType MinimumSlabPoints = 131072;
+  /// Whether streaming a pass over n points saves memory: from 4 slabs on (with 3
+  /// of 4 loaded, little); below, the pass searches the whole cloud, which costs less
+  /// time (the slabs' boundaries split more query groups: at 4M points in 30 slabs,
+  /// 5% more candidates).
+  static bool Pays(vtkIdType n) { return n / MinimumSlabPoints >= 4; }
+  /// A slab's locators: one a thread, each on at least this many points.
+  static constexpr vtkIdType MinimumPiece = 4096;
+
+  /**
+   * The slabs of the points `xyz` (3 doubles each), which must stay in place and keep
+   * their values until each slab is loaded; a NeighborSearch of NNSearch(p, k, radius)
+   * on them, locators like `prototype` (NewLocatorLike). No slab is loaded yet.
+   * `slabPoints`: the least number of points a slab (tests take fewer).
+   */
+  SlabCloud(const Coordinates& xyz, double radius, int k, vtkAbstractPointLocator* prototype,
+    vtkIdType slabPoints = MinimumSlabPoints);
+  ~SlabCloud();
+  SlabCloud(const SlabCloud&) = delete;
+  SlabCloud& operator=(const SlabCloud&) = delete;
+
+  /// True when two points share their coordinates (their slots are then next to each other).
+  bool HasDuplicates() const { return this->Duplicates; }
+
+  vtkIdType NumberOfSlabs() const { return static_cast<vtkIdType>(this->SlabFirst.size()) - 1; }
+  /// The slots of slab s: SlabBegin(s) .. SlabEnd(s) - 1.
+  vtkIdType SlabBegin(vtkIdType s) const { return this->SlabFirst[s]; }
+  vtkIdType SlabEnd(vtkIdType s) const { return this->SlabFirst[s + 1]; }
+
+  /// Copy slab s's points into its slots and build its locators (threaded); nothing
+  /// when it is loaded.
+  void Load(vtkIdType s);
+  /// Free slab s's locators and its slots' pages; nothing when it is not loaded.
+  void Unload(vtkIdType s);
+  /// The slots of the loaded slabs (which must be consecutive): LoadedBegin() ..
+  /// LoadedEnd() - 1; only these may be read.
+  vtkIdType LoadedBegin() const;
+  vtkIdType LoadedEnd() const;
+
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Order.size()); }
+  /// The coordinates by slot (only the loaded slots hold theirs).
+  const double* Sorted() const { return this->XYZ.data(); }
+  /// The point of each slot.
+  const vtkIdType* SlotOrder() const { return this->Order.data(); }
+  const NeighborSearch& Search() const { return *this->Searcher; }
+
+private:
+  void OrderBySlab(const Coordinates& xyz, double radius, vtkIdType slabPoints);
+
+  const double* Source;
+  vtkSmartPointer<vtkAbstractPointLocator> Prototype;
+  MortonFrame Morton;
+  Buffer<vtkIdType> Order;
+  Coordinates XYZ;                   ///< allocated whole, written and resident slab by slab
+  std::vector<vtkIdType> SlabFirst;  ///< the first slot of each slab, and Size()
+  std::vector<vtkIdType> PieceFirst; ///< the first piece of each slab, and the count
+  std::vector<vtkIdType> PieceSlot;  ///< the first slot of each piece, and Size()
+  std::vector<vtkSmartPointer<vtkAbstractPointLocator>> Locators; ///< by piece
+  std::vector<vtkSmartPointer<vtkPolyData>> DataSets;             ///< by piece
+  std::vector<unsigned char> Loaded;                              ///< by slab
+  std::unique_ptr<NeighborSearch> Searcher;
+  bool Duplicates = false;
+};
+
+/**
+ * A streamed pass: `work(b, e)` over the slots of `slabs`, slab by slab, with
+ * ForRangesWithProgress() (each slab cut into ranges for a progress bar of about 32
+ * steps). Before the first range of slab s, s and s + 1 are loaded (s - 1 already is);
+ * after its last, `finished(s)` runs (while the slab is still loaded) and slab s - 1,
+ * which no later slab reads, is unloaded. False when aborted.
+ */
+template <typename Work, typename Finished>
+bool ForSlabsWithProgress(vtkAlgorithm* algorithm, SlabCloud& slabs, double begin, double span,
+  Work& work, Finished&& finished)
+{
+  const vtkIdType count = slabs.NumberOfSlabs();
+  const vtkIdType steps = std::max<vtkIdType>(1, std::min<vtkIdType>(32, slabs.Size() / 4096));
+  const vtkIdType cuts = std::max<vtkIdType>(1, steps / count);
+  std::vector<vtkIdType> bounds, slabOf;
+  for (vtkIdType s = 0; s < count; ++s)
+  {
+    const vtkIdType first = slabs.SlabBegin(s), size = slabs.SlabEnd(s) - first;
+    for (vtkIdType c = 0; c < cuts; ++c)
+    {
+      bounds.push_back(first + size * c / cuts);
+      slabOf.push_back(s);
+    }
+  }
+  bounds.push_back(slabs.Size());
+  slabOf.push_back(count);
+  return ForRangesWithProgress(
+    algorithm, bounds, begin, span,
+    [&](vtkIdType r)
+    {
+      if (r == 0 || slabOf[r - 1] != slabOf[r])
+      {
+        slabs.Load(slabOf[r]);
+        slabs.Load(slabOf[r] + 1);
+      }
+    },
+    work,
+    [&](vtkIdType r)
+    {
+      const vtkIdType s = slabOf[r];
+      if (slabOf[r + 1] != s)
+      {
+        finished(s);
+        slabs.Unload(s - 1);
+      }
+    });
+}
+
+} // namespace detail
+} // namespace rbfknn
+
+#endif
