@@ -12,6 +12,7 @@
 #include "rbfknnOutput.h"
 #include "rbfknnProgress.h"
 #include "rbfknnSearchCloud.h"
+#include "rbfknnSlabCloud.h"
 #include "rbfknnSpiralKernel.h"
 #include "rbfknnTangentFrame.h"
 #include "rbfknnTangentMask.h"
@@ -48,21 +49,21 @@ using rbfknn::detail::SpiralKernel;
 
 /// visit(o, neighbors) for the slots o in [begin, end) of a sorted cloud, with
 /// neighbors = NNSearch of slot o; groups of consecutive slots (close in space) share
-/// one locator query.
+/// one locator query. Only the slots `lo` .. `hi` - 1 around them are read.
 template <typename Visit>
-void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkIdType size,
-  vtkIdType begin, vtkIdType end, NeighborScratch& scratch, Visit&& visit)
+void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkIdType lo,
+  vtkIdType hi, vtkIdType begin, vtkIdType end, NeighborScratch& scratch, Visit&& visit)
 {
-  // The slots around a group (of `size` in all) bound its k-th distance
-  // (NeighborSearch::BoundGuess). Groups of 32 take about 10% less time than groups
-  // of 8 (fewer locator queries; FindGroup splits a group spread too wide), 64 no less.
+  // The slots around a group bound its k-th distance (NeighborSearch::BoundGuess).
+  // Groups of 32 take about 10% less time than groups of 8 (fewer locator queries;
+  // FindGroup splits a group spread too wide), 64 no less.
   constexpr vtkIdType group = 32;
   const vtkIdType k = search.GetNumberOfNeighbors();
   for (vtkIdType o = begin; o < end; o += group)
   {
     const int count = static_cast<int>(std::min(group, end - o));
-    const vtkIdType first = std::max<vtkIdType>(0, o - k);
-    const vtkIdType last = std::min(size, o + count + k);
+    const vtkIdType first = std::max(lo, o - k);
+    const vtkIdType last = std::min(hi, o + count + k);
     search.BoundGuess(sorted + 3 * o, sorted + 3 * first, last - first, scratch);
     search.FindGroup(sorted + 3 * o, count, scratch,
       [&](int j, const std::vector<rbfknn::detail::Neighbor>& neighbors)
@@ -70,23 +71,62 @@ void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkI
   }
 }
 
-/// A pass's search structure on the working set's points: a copy sorted for locality,
-/// a locator of the prototype's class on it, and NNSearch(p, k, r).
-struct PassSearch
+/**
+ * A pass's search structure on the working set's points, and NNSearch(p, k, r) on it:
+ * a whole-cloud SearchCloud (a copy sorted for locality, locators of the prototype's
+ * class on it), or, for a streamed pass, a SlabCloud, which holds only the slabs the
+ * pass is reading (when the points have no exact duplicate; else the whole cloud).
+ */
+class PassSearch
 {
+public:
   PassSearch(const rbfknn::detail::Coordinates& xyz, double radius, int k,
-    vtkAbstractPointLocator* prototype)
-    : Cloud(rbfknn::detail::MakeSearchCloud(xyz, prototype))
-    , Search(Cloud.Pieces, Cloud.LocationXYZ(), Cloud.LocationStart(), Cloud.Sorted.Order.data(),
-        radius, k)
+    vtkAbstractPointLocator* prototype, bool streamed = false)
   {
+    if (streamed && rbfknn::detail::SlabCloud::Pays(static_cast<vtkIdType>(xyz.size() / 3)))
+    {
+      this->Slabs.reset(new rbfknn::detail::SlabCloud(xyz, radius, k, prototype));
+      if (this->Slabs->HasDuplicates())
+      {
+        this->Slabs.reset();
+      }
+    }
+    if (!this->Slabs)
+    {
+      this->Cloud.reset(
+        new rbfknn::detail::SearchCloud(rbfknn::detail::MakeSearchCloud(xyz, prototype)));
+      const rbfknn::detail::SearchCloud& cloud = *this->Cloud;
+      this->Whole.reset(new NeighborSearch(cloud.Pieces, cloud.LocationXYZ(), cloud.LocationStart(),
+        cloud.Sorted.Order.data(), radius, k));
+    }
   }
-  vtkIdType Size() const { return static_cast<vtkIdType>(this->Cloud.Sorted.Order.size()); }
-  const double* Sorted() const { return this->Cloud.Sorted.XYZ.data(); }
-  const vtkIdType* Order() const { return this->Cloud.Sorted.Order.data(); }
+  vtkIdType Size() const
+  {
+    return this->Slabs ? this->Slabs->Size()
+                       : static_cast<vtkIdType>(this->Cloud->Sorted.Order.size());
+  }
+  const double* Sorted() const
+  {
+    return this->Slabs ? this->Slabs->Sorted() : this->Cloud->Sorted.XYZ.data();
+  }
+  const vtkIdType* Order() const
+  {
+    return this->Slabs ? this->Slabs->SlotOrder() : this->Cloud->Sorted.Order.data();
+  }
+  const NeighborSearch& Search() const
+  {
+    return this->Slabs ? this->Slabs->Search() : *this->Whole;
+  }
+  /// The SlabCloud of a streamed pass, or null.
+  rbfknn::detail::SlabCloud* Streamed() const { return this->Slabs.get(); }
+  /// The slots whose coordinates may be read now: all, or the loaded slabs'.
+  vtkIdType ReadableBegin() const { return this->Slabs ? this->Slabs->LoadedBegin() : 0; }
+  vtkIdType ReadableEnd() const { return this->Slabs ? this->Slabs->LoadedEnd() : this->Size(); }
 
-  rbfknn::detail::SearchCloud Cloud;
-  NeighborSearch Search;
+private:
+  std::unique_ptr<rbfknn::detail::SearchCloud> Cloud;
+  std::unique_ptr<NeighborSearch> Whole;
+  std::unique_ptr<rbfknn::detail::SlabCloud> Slabs;
 };
 
 /// What SmoothPass reads besides the points: the settings of one pass.
@@ -143,8 +183,8 @@ public:
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    VisitNeighborhoods(this->Input->Search, this->Sorted, this->Input->Size(), begin, end,
-      scratch.Neighbors,
+    VisitNeighborhoods(this->Input->Search(), this->Sorted, this->Input->ReadableBegin(),
+      this->Input->ReadableEnd(), begin, end, scratch.Neighbors,
       [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       { this->Smooth(o, neighbors, scratch); });
   }
@@ -360,8 +400,8 @@ public:
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
-    VisitNeighborhoods(this->Input->Search, this->Sorted, this->Input->Size(), begin, end,
-      scratch.Neighbors,
+    VisitNeighborhoods(this->Input->Search(), this->Sorted, this->Input->ReadableBegin(),
+      this->Input->ReadableEnd(), begin, end, scratch.Neighbors,
       [&](vtkIdType o, const std::vector<rbfknn::detail::Neighbor>& neighbors)
       {
         const vtkIdType i = this->Input->Order()[o];
@@ -592,12 +632,13 @@ void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints
   }
 }
 /// Outliers stay where they were: their slots of `out` get back the positions the
-/// pass read.
-void KeepOutliers(const PassSearch& search, const std::vector<unsigned char>& outlier, double* out)
+/// pass read, for the search's slots `first` .. `last` - 1.
+void KeepOutliers(const PassSearch& search, const std::vector<unsigned char>& outlier, double* out,
+  vtkIdType first, vtkIdType last)
 {
   const double* sorted = search.Sorted();
   const vtkIdType* order = search.Order();
-  vtkSMPTools::For(0, search.Size(), rbfknn::detail::Grain(search.Size(), 3),
+  vtkSMPTools::For(first, last, rbfknn::detail::Grain(last - first, 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -668,7 +709,9 @@ private:
   double StageBegin(int s) const { return static_cast<double>(s) / this->Stages; }
   double StageSpan() const { return 1.0 / this->Stages; }
   bool Aborted() const { return this->Ranks.Sum(this->Filter->GetAbortOutput() ? 1 : 0) > 0; }
-  vtkSmartPointer<vtkPoints> OutputPoints(vtkPointSet* input) const;
+  /// The output points; the cloud's coordinates are given back to the system as
+  /// they are copied (unreadable afterwards: free them next).
+  vtkSmartPointer<vtkPoints> OutputPoints(vtkPointSet* input);
   void CopyCellsAndData(vtkPointSet* input, vtkIdType kept, vtkPolyData* output) const;
 
   vtkRBFKNNSmoothFilter* Filter;
@@ -797,9 +840,11 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
     this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), margin);
   // The pass writes every count anew (TakeOwn): the old ones are dead.
   std::vector<int>().swap(this->Counts);
-  auto search =
-    std::make_unique<const PassSearch>(set.Points(), this->R, this->K, self->GetLocator());
   const bool statistical = self->GetOutlierMode() == vtkRBFKNNSmoothFilter::STATISTICAL;
+  // Streamed by slabs unless the outliers or the moves are decided after the whole
+  // pass (STATISTICAL, FeaturePreserving), which then reads every old position.
+  auto search = std::make_unique<const PassSearch>(
+    set.Points(), this->R, this->K, self->GetLocator(), !statistical && !features);
   // STATISTICAL decides once, on the input: the first pass.
   const bool testStatistical = statistical && pass == 0;
   PassSettings settings;
@@ -820,8 +865,22 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   }
   // Reads the sorted copy, writes the new positions over the working set's points.
   SmoothPass work(*search, settings, set.Points().data(), result);
-  rbfknn::detail::ForWithProgress(
-    self, search->Size(), this->StageBegin(pass), this->StageSpan(), work);
+  if (rbfknn::detail::SlabCloud* slabs = search->Streamed())
+  {
+    // Each slab's outliers get back their positions from its copy, the last to hold them.
+    rbfknn::detail::ForSlabsWithProgress(self, *slabs, this->StageBegin(pass), this->StageSpan(),
+      work,
+      [&](vtkIdType s)
+      {
+        KeepOutliers(
+          *search, result.Outlier, set.Points().data(), slabs->SlabBegin(s), slabs->SlabEnd(s));
+      });
+  }
+  else
+  {
+    rbfknn::detail::ForWithProgress(
+      self, search->Size(), this->StageBegin(pass), this->StageSpan(), work);
+  }
   this->CandidatesExamined += work.CandidatesExamined();
   if (this->Aborted()) // every rank stops when one does
   {
@@ -856,7 +915,10 @@ void SmoothRun::Outliers(rbfknn::detail::WorkingSet& set, std::unique_ptr<const 
       }
     }
   }
-  KeepOutliers(*search, result.Outlier, set.Points().data());
+  if (!search->Streamed()) // a streamed pass kept each slab's outliers as it went
+  {
+    KeepOutliers(*search, result.Outlier, set.Points().data(), 0, search->Size());
+  }
   search.reset();
   // This rank's share of the working set (in a serial run, the pass wrote it in place).
   set.TakeOwn(set.Points(), 3, this->Cloud.XYZ);
@@ -886,10 +948,11 @@ bool SmoothRun::Normals()
   std::vector<vtkIdType> ids;
   rbfknn::detail::WorkingSet set(
     this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), this->R);
-  const PassSearch search(set.Points(), this->R, this->K, self->GetLocator());
-  const vtkIdType size = search.Size();
   // Frame() refuses CONSISTENT under MPI: here, the working set is the cloud itself.
   const bool consistent = self->GetNormalOrientationMode() == vtkRBFKNNSmoothFilter::CONSISTENT;
+  // Streamed by slabs unless the orientation walks the whole neighbour graph after.
+  const PassSearch search(set.Points(), this->R, this->K, self->GetLocator(), !consistent);
+  const vtkIdType size = search.Size();
   std::vector<double> normals(3 * size), curvature(size);
   // The orientation graph: the first OrientationGraphDegree members of each
   // neighbourhood (the point itself first); a k-graph costs about k / 10 times more.
@@ -898,8 +961,16 @@ bool SmoothRun::Normals()
   std::vector<int> degree(consistent ? size : 0);
   NormalPass work(search, normals.data(), curvature.data(), consistent ? graph.data() : nullptr,
     degree.data(), stride);
-  rbfknn::detail::ForWithProgress(
-    self, size, this->StageBegin(this->NumberOfPasses), this->StageSpan(), work);
+  if (rbfknn::detail::SlabCloud* slabs = search.Streamed())
+  {
+    rbfknn::detail::ForSlabsWithProgress(self, *slabs, this->StageBegin(this->NumberOfPasses),
+      this->StageSpan(), work, [](vtkIdType) {});
+  }
+  else
+  {
+    rbfknn::detail::ForWithProgress(
+      self, size, this->StageBegin(this->NumberOfPasses), this->StageSpan(), work);
+  }
   if (this->Aborted())
   {
     return false;
@@ -913,7 +984,7 @@ bool SmoothRun::Normals()
   return true;
 }
 
-vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input) const
+vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input)
 {
   const vtkIdType kept = this->Cloud.Size();
   vtkSmartPointer<vtkPoints> points = rbfknn::detail::NewOutputPoints(
@@ -937,6 +1008,8 @@ vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input) const
           pointData->SetTuple(i, x);
         }
       }
+      // So the output's coordinates take the place of the cloud's, not twice it.
+      rbfknn::detail::ReleasePages(&this->Cloud.XYZ[3 * b], 3 * sizeof(double) * (e - b));
     });
   return points;
 }
@@ -1006,6 +1079,7 @@ void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
   countArray->SetNumberOfValues(kept);
   std::copy(this->Counts.begin(), this->Counts.begin() + kept, countArray->GetPointer(0));
   outPD->AddArray(countArray);
+  std::vector<int>().swap(this->Counts);
   if (points->GetDataType() == VTK_FLOAT)
   {
     AddPointArrays<float, vtkFloatArray>(self, points, input->GetPoints(), this->Cloud, this->Moved,

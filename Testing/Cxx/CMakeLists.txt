@@ -20,6 +20,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothDiagnostics.cxx
   TestRBFKNNSmoothFeatures.cxx
   TestRBFKNNSmoothStatisticalKept.cxx
+  TestRBFKNNSmoothStreamed.cxx
   TestGridDecimateReference.cxx
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
