@@ -167,6 +167,13 @@ public:
     this->Pieces.CodeLo[p] = lo;
     this->Pieces.CodeHi[p] = hi;
   }
+  /// Only the pieces begin .. end - 1 hold a locator: a query looks at no other (all
+  /// of them until this is called). Between threaded loops only.
+  void SetPiecesInUse(size_t begin, size_t end)
+  {
+    this->FirstInUse = begin;
+    this->EndInUse = end;
+  }
 
   /**
    * The radius to ask the locator for, so that it returns every point within g of x
@@ -625,7 +632,7 @@ private:
     const std::uint64_t low = pieces.Morton.Code(lo);
     const std::uint64_t high = pieces.Morton.Code(hi);
     candidates->Reset();
-    for (size_t p = 0; p < count; ++p)
+    for (size_t p = this->FirstInUse; p < std::min(count, this->EndInUse); ++p)
     {
       if (!pieces.Locators[p] || pieces.CodeHi[p] < low || pieces.CodeLo[p] > high)
       {
@@ -645,7 +652,8 @@ private:
   }
 
   LocatorPieces Pieces;
-  const double* Points;   ///< by location
+  size_t FirstInUse = 0, EndInUse = static_cast<size_t>(-1); ///< SetPiecesInUse()
+  const double* Points;                                      ///< by location
   const vtkIdType* Start; ///< the slots of each location; null: one slot each
   const vtkIdType* SlotIds;
   double Radius;

@@ -244,6 +244,17 @@ void SlabCloud::Load(vtkIdType s)
   {
     this->Searcher->SetPiece(p, this->Locators[p], lo[p - first], hi[p - first]);
   }
+  this->SetPiecesInUse();
+}
+
+void SlabCloud::SetPiecesInUse()
+{
+  // The loaded slabs are consecutive: their pieces too.
+  const auto first = std::find(this->Loaded.begin(), this->Loaded.end(), 1);
+  const auto end = std::find(first, this->Loaded.end(), 0);
+  this->Searcher->SetPiecesInUse(
+    static_cast<size_t>(this->PieceFirst[first - this->Loaded.begin()]),
+    static_cast<size_t>(this->PieceFirst[end - this->Loaded.begin()]));
 }
 
 void SlabCloud::Unload(vtkIdType s)
@@ -259,6 +270,7 @@ void SlabCloud::Unload(vtkIdType s)
     this->Locators[p] = nullptr;
     this->DataSets[p] = nullptr;
   }
+  this->SetPiecesInUse();
   const vtkIdType begin = this->SlabBegin(s), end = this->SlabEnd(s);
   if (end > begin)
   {

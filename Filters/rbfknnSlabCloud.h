@@ -101,6 +101,8 @@ public:
 
 private:
   void OrderBySlab(const Coordinates& xyz, double radius, vtkIdType slabPoints);
+  /// Tell the search which pieces the loaded slabs hold, so a query scans only those.
+  void SetPiecesInUse();
 
   const double* Source;
   vtkSmartPointer<vtkAbstractPointLocator> Prototype;
