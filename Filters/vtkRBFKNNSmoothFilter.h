@@ -49,6 +49,11 @@
  * Neighbour search goes through a locator of the class of the one set with
  * SetLocator (vtkKdTreePointLocator by default), built on the filter's own copy: the
  * one set is a prototype, never reconfigured. The result does not depend on its class.
+ * From about half a million points on, a pass holds that copy and its locators only
+ * for the few slabs of the cloud it is reading (Documentation/Performance.md, "Memory
+ * of the smoothing"), about 2x the cloud's own size in all at tens of millions of
+ * points; the STATISTICAL mode, FeaturePreserving and the CONSISTENT orientation
+ * search the whole cloud at once, about 4x.
  *
  * Under MPI (SetController; the global controller by default) each rank's output is
  * exactly its piece's share of the serial result (Documentation/Parallel.md).
