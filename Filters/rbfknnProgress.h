@@ -42,6 +42,14 @@ inline vtkIdType ChunkCount(vtkIdType n, vtkIdType least)
   return std::max<vtkIdType>(1, std::min(threads, n / least));
 }
 
+/// The chunks of a threaded pass over n cheap items (a radix sort's digits, a
+/// histogram): one a thread, each of at least 2^17 items (a millisecond of work and
+/// more); one for small inputs.
+inline vtkIdType PassChunks(vtkIdType n)
+{
+  return ChunkCount(n, vtkIdType(1) << 17);
+}
+
 /**
  * Run `work(b, e)` over the consecutive ranges bounds[s] .. bounds[s + 1] - 1, one
  * vtkSMPTools::For each, with before(s) and after(s) on the thread that called the

@@ -17,16 +17,6 @@ namespace rbfknn
 namespace detail
 {
 
-namespace
-{
-/// The chunks of the threaded passes over all points: one a thread, each of at least
-/// 2^17 points; one for small clouds.
-vtkIdType PointChunks(vtkIdType n)
-{
-  return ChunkCount(n, vtkIdType(1) << 17);
-}
-} // namespace
-
 SlabCloud::SlabCloud(const Coordinates& xyz, double radius, int k,
   vtkAbstractPointLocator* prototype, vtkIdType slabPoints)
   : Source(xyz.data())
@@ -102,7 +92,7 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
   };
 
   // The points of each cell, by chunk of points.
-  const vtkIdType chunks = PointChunks(n);
+  const vtkIdType chunks = PassChunks(n);
   std::vector<vtkIdType> counts(static_cast<size_t>(chunks * cells), 0);
   vtkSMPTools::For(0, chunks, 1,
     [&](vtkIdType b, vtkIdType e)
@@ -190,30 +180,6 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
   this->Duplicates = std::find(duplicates.begin(), duplicates.end(), 1) != duplicates.end();
 }
 
-vtkIdType SlabCloud::LoadedBegin() const
-{
-  for (size_t s = 0; s < this->Loaded.size(); ++s)
-  {
-    if (this->Loaded[s])
-    {
-      return this->SlabFirst[s];
-    }
-  }
-  return 0;
-}
-
-vtkIdType SlabCloud::LoadedEnd() const
-{
-  for (size_t s = this->Loaded.size(); s-- > 0;)
-  {
-    if (this->Loaded[s])
-    {
-      return this->SlabFirst[s + 1];
-    }
-  }
-  return 0;
-}
-
 void SlabCloud::Load(vtkIdType s)
 {
   if (s < 0 || s >= this->NumberOfSlabs() || this->Loaded[s])
@@ -244,17 +210,18 @@ void SlabCloud::Load(vtkIdType s)
   {
     this->Searcher->SetPiece(p, this->Locators[p], lo[p - first], hi[p - first]);
   }
-  this->SetPiecesInUse();
+  this->LoadedChanged();
 }
 
-void SlabCloud::SetPiecesInUse()
+void SlabCloud::LoadedChanged()
 {
-  // The loaded slabs are consecutive: their pieces too.
+  // The loaded slabs are consecutive: their slots and pieces too.
   const auto first = std::find(this->Loaded.begin(), this->Loaded.end(), 1);
   const auto end = std::find(first, this->Loaded.end(), 0);
-  this->Searcher->SetPiecesInUse(
-    static_cast<size_t>(this->PieceFirst[first - this->Loaded.begin()]),
-    static_cast<size_t>(this->PieceFirst[end - this->Loaded.begin()]));
+  this->FirstLoaded = first == end ? 0 : first - this->Loaded.begin();
+  this->EndLoaded = first == end ? 0 : end - this->Loaded.begin();
+  this->Searcher->SetPiecesInUse(static_cast<size_t>(this->PieceFirst[this->FirstLoaded]),
+    static_cast<size_t>(this->PieceFirst[this->EndLoaded]));
 }
 
 void SlabCloud::Unload(vtkIdType s)
@@ -270,7 +237,7 @@ void SlabCloud::Unload(vtkIdType s)
     this->Locators[p] = nullptr;
     this->DataSets[p] = nullptr;
   }
-  this->SetPiecesInUse();
+  this->LoadedChanged();
   const vtkIdType begin = this->SlabBegin(s), end = this->SlabEnd(s);
   if (end > begin)
   {

@@ -89,8 +89,8 @@ public:
   void Unload(vtkIdType s);
   /// The slots of the loaded slabs (which must be consecutive): LoadedBegin() ..
   /// LoadedEnd() - 1; only these may be read.
-  vtkIdType LoadedBegin() const;
-  vtkIdType LoadedEnd() const;
+  vtkIdType LoadedBegin() const { return this->SlabFirst[this->FirstLoaded]; }
+  vtkIdType LoadedEnd() const { return this->SlabFirst[this->EndLoaded]; }
 
   vtkIdType Size() const { return static_cast<vtkIdType>(this->Order.size()); }
   /// The coordinates by slot (only the loaded slots hold theirs).
@@ -101,8 +101,9 @@ public:
 
 private:
   void OrderBySlab(const Coordinates& xyz, double radius, vtkIdType slabPoints);
-  /// Tell the search which pieces the loaded slabs hold, so a query scans only those.
-  void SetPiecesInUse();
+  /// After a Load() or Unload(): the loaded slabs' range, and the pieces they hold
+  /// for the search (a query scans only those).
+  void LoadedChanged();
 
   const double* Source;
   vtkSmartPointer<vtkAbstractPointLocator> Prototype;
@@ -115,6 +116,7 @@ private:
   std::vector<vtkSmartPointer<vtkAbstractPointLocator>> Locators; ///< by piece
   std::vector<vtkSmartPointer<vtkPolyData>> DataSets;             ///< by piece
   std::vector<unsigned char> Loaded;                              ///< by slab
+  vtkIdType FirstLoaded = 0, EndLoaded = 0;                       ///< the loaded slabs (none: 0, 0)
   std::unique_ptr<NeighborSearch> Searcher;
   bool Duplicates = false;
 };

@@ -50,13 +50,6 @@ struct Keyed
   vtkIdType Index;
 };
 
-/// The chunks of the sort's threaded loops over n items: one a thread, each of at
-/// least 2^17 items (a millisecond of work and more); one for small inputs.
-vtkIdType Chunks(vtkIdType n)
-{
-  return ChunkCount(n, vtkIdType(1) << 17);
-}
-
 /// The first item of chunk c of `chunks` over n items.
 vtkIdType ChunkBegin(vtkIdType n, vtkIdType chunks, vtkIdType c)
 {
@@ -76,7 +69,7 @@ void SortByCode(Buffer<Keyed>& items)
   constexpr vtkIdType Buckets = vtkIdType(1) << Bits;
   constexpr std::uint64_t Mask = Buckets - 1;
   const vtkIdType n = static_cast<vtkIdType>(items.size());
-  const vtkIdType chunks = Chunks(n);
+  const vtkIdType chunks = PassChunks(n);
   std::uint64_t varying = 0;
   for (vtkIdType i = 1; i < n; ++i)
   {
@@ -188,7 +181,7 @@ void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType
   // other, in index order (CollapseDuplicates). Codes rarely tie except at
   // duplicates. First the runs of one code (each found by the chunk it starts in),
   // then each run sorted.
-  const vtkIdType chunks = Chunks(n);
+  const vtkIdType chunks = PassChunks(n);
   std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> runs(chunks);
   vtkSMPTools::For(0, chunks, 1,
     [&](vtkIdType b, vtkIdType e)
