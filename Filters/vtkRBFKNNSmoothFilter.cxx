@@ -47,6 +47,15 @@ using rbfknn::detail::NeighborScratch;
 using rbfknn::detail::NeighborSearch;
 using rbfknn::detail::SpiralKernel;
 
+// The run's arrays by point or slot, in huge pages when large (rbfknnBuffer.h): a pass
+// writes them in the input's order as it walks the slots in spatial order, so at
+// random in a large cloud, where small pages cost a TLB miss a write (at 50M points,
+// this pass took 1.15x as long with them in small pages).
+using IntArray = rbfknn::detail::Buffer<int>;
+using FlagArray = rbfknn::detail::Buffer<unsigned char>;
+using DoubleArray = rbfknn::detail::Buffer<double>;
+using IdArray = rbfknn::detail::Buffer<vtkIdType>;
+
 /// visit(o, neighbors) for the slots o in [begin, end) of a sorted cloud, with
 /// neighbors = NNSearch of slot o; groups of consecutive slots (close in space) share
 /// one locator query. Only the slots `lo` .. `hi` - 1 around them are read.
@@ -149,16 +158,16 @@ struct PassResult
 {
   /// `statistical`: also d_i, for the STATISTICAL outlier mode.
   PassResult(vtkIdType size, bool statistical)
-    : Counts(size)
+    : Counts(size, 0)
     , Outlier(size, 0)
     , MovedNow(size, 0)
     , MeanDistance(statistical ? size : 0, 0.0)
   {
   }
-  std::vector<int> Counts;             ///< k'_i
-  std::vector<unsigned char> Outlier;  ///< an outlier in this pass
-  std::vector<unsigned char> MovedNow; ///< moved by this pass
-  std::vector<double> MeanDistance;    ///< d_i, STATISTICAL only (empty otherwise)
+  IntArray Counts;          ///< k'_i
+  FlagArray Outlier;        ///< an outlier in this pass
+  FlagArray MovedNow;       ///< moved by this pass
+  DoubleArray MeanDistance; ///< d_i, STATISTICAL only (empty otherwise)
 };
 
 /// One smoothing pass (Documentation/Algorithm.md steps 3-5, and the class header's options) over
@@ -442,9 +451,9 @@ private:
 
 /// The STATISTICAL rule: d_i > mean(d) + deviations * sd(d), over the entries `own`
 /// lists (all of them when null) summed over all ranks, serially in point order.
-void FlagStatisticalOutliers(const std::vector<double>& meanDistance, double deviations,
+void FlagStatisticalOutliers(const DoubleArray& meanDistance, double deviations,
   const std::vector<vtkIdType>* own, const rbfknn::detail::Distributed& distributed,
-  std::vector<unsigned char>& outlier)
+  FlagArray& outlier)
 {
   const size_t n = own ? own->size() : meanDistance.size();
   auto entry = [&](size_t j) { return meanDistance[own ? (*own)[j] : j]; };
@@ -473,8 +482,8 @@ void FlagStatisticalOutliers(const std::vector<double>& meanDistance, double dev
 }
 
 /// Drop the points whose flag is set from the arrays that follow the points.
-void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer& cloud,
-  std::vector<int>& counts, std::vector<unsigned char>& moved, std::vector<unsigned char>& flagged)
+void Compact(const FlagArray& drop, rbfknn::detail::PointBuffer& cloud, IntArray& counts,
+  FlagArray& moved, FlagArray& flagged)
 {
   if (std::find(drop.begin(), drop.end(), 1) == drop.end())
   {
@@ -505,12 +514,12 @@ void Compact(const std::vector<unsigned char>& drop, rbfknn::detail::PointBuffer
 }
 /// The CONSISTENT orientation of `normals` (by working-set slot, 3 a slot) over the
 /// neighbour graph, in slot (spatial) order with the point ids breaking the ties.
-void OrientNormals(const PassSearch& search, const std::vector<vtkIdType>& graph, int stride,
-  const std::vector<int>& degree, std::vector<double>& normals)
+void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
+  const IntArray& degree, DoubleArray& normals)
 {
   const vtkIdType size = search.Size();
   const vtkIdType* order = search.Order();
-  std::vector<double> bySlot(3 * size);
+  DoubleArray bySlot(3 * size);
   vtkSMPTools::For(0, size, rbfknn::detail::Grain(size, 3),
     [&](vtkIdType b, vtkIdType e)
     {
@@ -534,8 +543,8 @@ void OrientNormals(const PassSearch& search, const std::vector<vtkIdType>& graph
 /// The output's "Normals" (T like the output points, signed as the orientation mode
 /// says, on the stored values) and "Curvature".
 template <typename T, typename ArrayT>
-void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const std::vector<double>& normals,
-  const std::vector<double>& curvature, const T* points, vtkIdType n, vtkPointData* outPD)
+void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const DoubleArray& normals,
+  const DoubleArray& curvature, const T* points, vtkIdType n, vtkPointData* outPD)
 {
   vtkNew<ArrayT> normalArray;
   normalArray->SetName("Normals");
@@ -588,8 +597,7 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const std::vector<double>& nor
 /// The output's "RBFKNNDisplacement": output minus input position (0 where unmoved).
 template <typename T, typename ArrayT>
 void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints,
-  const rbfknn::detail::PointBuffer& cloud, const std::vector<unsigned char>& moved,
-  vtkPointData* outPD)
+  const rbfknn::detail::PointBuffer& cloud, const FlagArray& moved, vtkPointData* outPD)
 {
   vtkNew<ArrayT> displacement;
   displacement->SetName("RBFKNNDisplacement");
@@ -617,8 +625,8 @@ void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints,
 /// input ids, its coordinates already freed).
 template <typename T, typename ArrayT>
 void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints* inPoints,
-  const rbfknn::detail::PointBuffer& cloud, const std::vector<unsigned char>& moved,
-  const std::vector<double>& normals, const std::vector<double>& curvature, vtkPointData* outPD)
+  const rbfknn::detail::PointBuffer& cloud, const FlagArray& moved, const DoubleArray& normals,
+  const DoubleArray& curvature, vtkPointData* outPD)
 {
   const T* points = ArrayT::SafeDownCast(outPoints->GetData())->GetPointer(0);
   const vtkIdType n = outPoints->GetNumberOfPoints();
@@ -633,8 +641,8 @@ void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints
 }
 /// Outliers stay where they were: their slots of `out` get back the positions the
 /// pass read, for the search's slots `first` .. `last` - 1.
-void KeepOutliers(const PassSearch& search, const std::vector<unsigned char>& outlier, double* out,
-  vtkIdType first, vtkIdType last)
+void KeepOutliers(
+  const PassSearch& search, const FlagArray& outlier, double* out, vtkIdType first, vtkIdType last)
 {
   const double* sorted = search.Sorted();
   const vtkIdType* order = search.Order();
@@ -729,12 +737,12 @@ private:
   double R = 0.0; // the radius, normalized
   vtkTypeInt64 CandidatesExamined = 0;
   // What follows each point of Cloud (compacted with it).
-  std::vector<int> Counts;
+  IntArray Counts;
   // Points that no pass moved (outliers kept, zero iterations, all points equal) are
   // written back from the input, bit for bit.
-  std::vector<unsigned char> Moved;
-  std::vector<unsigned char> Flagged;          // an outlier in some pass
-  std::vector<double> NormalValues, Curvature; // ComputeNormals
+  FlagArray Moved;
+  FlagArray Flagged;                   // an outlier in some pass
+  DoubleArray NormalValues, Curvature; // ComputeNormals
 };
 
 int SmoothRun::CheckedKernelSize() const
@@ -839,7 +847,7 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   rbfknn::detail::WorkingSet set(
     this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids), margin);
   // The pass writes every count anew (TakeOwn): the old ones are dead.
-  std::vector<int>().swap(this->Counts);
+  IntArray().swap(this->Counts);
   const bool statistical = self->GetOutlierMode() == vtkRBFKNNSmoothFilter::STATISTICAL;
   // Streamed by slabs unless the outliers or the moves are decided after the whole
   // pass (STATISTICAL, FeaturePreserving), which then reads every old position.
@@ -923,7 +931,7 @@ void SmoothRun::Outliers(rbfknn::detail::WorkingSet& set, std::unique_ptr<const 
   // This rank's share of the working set (in a serial run, the pass wrote it in place).
   set.TakeOwn(set.Points(), 3, this->Cloud.XYZ);
   set.TakeOwn(result.Counts, 1, this->Counts);
-  std::vector<unsigned char> outlier, movedNow;
+  FlagArray outlier, movedNow;
   set.TakeOwn(result.Outlier, 1, outlier);
   set.TakeOwn(result.MovedNow, 1, movedNow);
   for (size_t i = 0; i < outlier.size(); ++i)
@@ -953,12 +961,12 @@ bool SmoothRun::Normals()
   // Streamed by slabs unless the orientation walks the whole neighbour graph after.
   const PassSearch search(set.Points(), this->R, this->K, self->GetLocator(), !consistent);
   const vtkIdType size = search.Size();
-  std::vector<double> normals(3 * size), curvature(size);
+  DoubleArray normals(3 * size, 0.0), curvature(size, 0.0);
   // The orientation graph: the first OrientationGraphDegree members of each
   // neighbourhood (the point itself first); a k-graph costs about k / 10 times more.
   const int stride = std::min(this->K, rbfknn::detail::OrientationGraphDegree);
-  std::vector<vtkIdType> graph(consistent ? static_cast<size_t>(stride) * size : 0);
-  std::vector<int> degree(consistent ? size : 0);
+  IdArray graph(consistent ? static_cast<size_t>(stride) * size : 0, 0);
+  IntArray degree(consistent ? size : 0, 0);
   NormalPass work(search, normals.data(), curvature.data(), consistent ? graph.data() : nullptr,
     degree.data(), stride);
   if (rbfknn::detail::SlabCloud* slabs = search.Streamed())
@@ -1079,7 +1087,7 @@ void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
   countArray->SetNumberOfValues(kept);
   std::copy(this->Counts.begin(), this->Counts.begin() + kept, countArray->GetPointer(0));
   outPD->AddArray(countArray);
-  std::vector<int>().swap(this->Counts);
+  IntArray().swap(this->Counts);
   if (points->GetDataType() == VTK_FLOAT)
   {
     AddPointArrays<float, vtkFloatArray>(self, points, input->GetPoints(), this->Cloud, this->Moved,
