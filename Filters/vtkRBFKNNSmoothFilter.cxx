@@ -50,7 +50,7 @@ using rbfknn::detail::SpiralKernel;
 // The run's arrays by point or slot, in huge pages when large (rbfknnBuffer.h): a pass
 // writes them in the input's order as it walks the slots in spatial order, so at
 // random in a large cloud, where small pages cost a TLB miss a write (at 50M points,
-// this pass took 1.15x as long with them in small pages).
+// one Distance pass drew 1.10x the profile samples with them in small pages).
 using IntArray = rbfknn::detail::Buffer<int>;
 using FlagArray = rbfknn::detail::Buffer<unsigned char>;
 using DoubleArray = rbfknn::detail::Buffer<double>;
