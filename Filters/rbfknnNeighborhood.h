@@ -494,11 +494,6 @@ private:
     return split;
   }
 
-  static bool SamePosition(const double* a, const double* b)
-  {
-    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-  }
-
   /// The neighbour in `slot`, with the point id that breaks ties.
   Neighbor MakeNeighbor(double d2, vtkIdType slot) const
   {

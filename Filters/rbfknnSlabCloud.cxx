@@ -171,9 +171,7 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
         SortSpatially(xyz, this->Morton, ids, count, ids);
         for (vtkIdType j = 1; j < count && !duplicates[s]; ++j)
         {
-          const double* p = xyz + 3 * ids[j];
-          const double* q = xyz + 3 * ids[j - 1];
-          duplicates[s] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2] ? 1 : 0;
+          duplicates[s] = SamePosition(xyz + 3 * ids[j], xyz + 3 * ids[j - 1]) ? 1 : 0;
         }
       }
     });

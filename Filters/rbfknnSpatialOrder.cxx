@@ -293,11 +293,7 @@ Locations CollapseDuplicates(const Coordinates& xyz)
 {
   Locations locations;
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  auto same = [&](vtkIdType a, vtkIdType b)
-  {
-    return xyz[3 * a] == xyz[3 * b] && xyz[3 * a + 1] == xyz[3 * b + 1] &&
-      xyz[3 * a + 2] == xyz[3 * b + 2];
-  };
+  auto same = [&](vtkIdType a, vtkIdType b) { return SamePosition(&xyz[3 * a], &xyz[3 * b]); };
   vtkIdType count = n > 0 ? 1 : 0;
   for (vtkIdType j = 1; j < n; ++j)
   {

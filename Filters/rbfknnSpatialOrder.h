@@ -28,6 +28,13 @@ struct MortonFrame
   static MortonFrame Of(const double lo[3], const double hi[3]);
 };
 
+/// Whether two points (3 doubles each) share their coordinates exactly: the
+/// duplicates that a sort by position brings next to each other.
+inline bool SamePosition(const double* a, const double* b)
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
 /// The bounding box of the n points at xyz (3 doubles each); lo = hi = 0 when n = 0.
 void CloudBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3]);
 
