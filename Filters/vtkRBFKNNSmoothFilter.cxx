@@ -132,6 +132,23 @@ public:
   vtkIdType ReadableBegin() const { return this->Slabs ? this->Slabs->LoadedBegin() : 0; }
   vtkIdType ReadableEnd() const { return this->Slabs ? this->Slabs->LoadedEnd() : this->Size(); }
 
+  /// `work(b, e)` over every slot, with progress over [begin, begin + span]: slab by
+  /// slab when streamed (ForSlabsWithProgress, `finished(s)` after slab s), else over
+  /// the whole cloud at once (ForWithProgress; `finished` is not called).
+  template <typename Work, typename Finished>
+  void ForEachSlot(
+    vtkAlgorithm* algorithm, double begin, double span, Work& work, Finished&& finished) const
+  {
+    if (this->Slabs)
+    {
+      rbfknn::detail::ForSlabsWithProgress(algorithm, *this->Slabs, begin, span, work, finished);
+    }
+    else
+    {
+      rbfknn::detail::ForWithProgress(algorithm, this->Size(), begin, span, work);
+    }
+  }
+
 private:
   std::unique_ptr<rbfknn::detail::SearchCloud> Cloud;
   std::unique_ptr<NeighborSearch> Whole;
@@ -873,22 +890,15 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   }
   // Reads the sorted copy, writes the new positions over the working set's points.
   SmoothPass work(*search, settings, set.Points().data(), result);
-  if (rbfknn::detail::SlabCloud* slabs = search->Streamed())
-  {
-    // Each slab's outliers get back their positions from its copy, the last to hold them.
-    rbfknn::detail::ForSlabsWithProgress(self, *slabs, this->StageBegin(pass), this->StageSpan(),
-      work,
-      [&](vtkIdType s)
-      {
-        KeepOutliers(
-          *search, result.Outlier, set.Points().data(), slabs->SlabBegin(s), slabs->SlabEnd(s));
-      });
-  }
-  else
-  {
-    rbfknn::detail::ForWithProgress(
-      self, search->Size(), this->StageBegin(pass), this->StageSpan(), work);
-  }
+  // Streamed, each slab's outliers get back their positions from its copy, the last to
+  // hold them (Outliers() does it for the whole cloud otherwise).
+  search->ForEachSlot(self, this->StageBegin(pass), this->StageSpan(), work,
+    [&](vtkIdType s)
+    {
+      const rbfknn::detail::SlabCloud* slabs = search->Streamed();
+      KeepOutliers(
+        *search, result.Outlier, set.Points().data(), slabs->SlabBegin(s), slabs->SlabEnd(s));
+    });
   this->CandidatesExamined += work.CandidatesExamined();
   if (this->Aborted()) // every rank stops when one does
   {
@@ -969,16 +979,8 @@ bool SmoothRun::Normals()
   IntArray degree(consistent ? size : 0, 0);
   NormalPass work(search, normals.data(), curvature.data(), consistent ? graph.data() : nullptr,
     degree.data(), stride);
-  if (rbfknn::detail::SlabCloud* slabs = search.Streamed())
-  {
-    rbfknn::detail::ForSlabsWithProgress(self, *slabs, this->StageBegin(this->NumberOfPasses),
-      this->StageSpan(), work, [](vtkIdType) {});
-  }
-  else
-  {
-    rbfknn::detail::ForWithProgress(
-      self, size, this->StageBegin(this->NumberOfPasses), this->StageSpan(), work);
-  }
+  search.ForEachSlot(
+    self, this->StageBegin(this->NumberOfPasses), this->StageSpan(), work, [](vtkIdType) {});
   if (this->Aborted())
   {
     return false;
