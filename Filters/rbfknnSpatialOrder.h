@@ -35,7 +35,14 @@ inline bool SamePosition(const double* a, const double* b)
   return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
 }
 
-/// The bounding box of the n points at xyz (3 doubles each); lo = hi = 0 when n = 0.
+/// The per-axis minimum and maximum of the n points `xyz` (3 values each; threaded,
+/// exact, so the same for any thread count); lo = +inf and hi = -inf when n = 0, so
+/// that an empty piece takes no part in a reduction over ranks. False when a
+/// coordinate is NaN or infinite.
+bool PointBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3]);
+bool PointBounds(const float* xyz, vtkIdType n, double lo[3], double hi[3]);
+
+/// The bounding box of the n points at xyz (PointBounds()); lo = hi = 0 when n = 0.
 void CloudBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3]);
 
 /**

@@ -1572,51 +1572,6 @@ private:
   vtkSMPThreadLocal<NeighborScratch> Scratch;
 };
 
-/// The per-axis minimum and maximum of the n points `xyz` (threaded; exact, so the
-/// same for any thread count). False when a coordinate is NaN or infinite. The loop
-/// waits on memory (2 ns a point, the first read of the cloud): one chunk a thread
-/// from 262,144 points on (400,000 points on 2 threads: 0.56-0.61 against 0.77 ms).
-template <typename T>
-bool Bounds(const T* xyz, vtkIdType n, double lo[3], double hi[3])
-{
-  const vtkIdType chunks = rbfknn::detail::ChunkCount(n, 131072);
-  struct Box
-  {
-    double Value[6] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-    bool Finite = true;
-  };
-  vtkSMPThreadLocal<Box> boxes;
-  vtkSMPTools::For(0, n, std::max<vtkIdType>(1, (n + chunks - 1) / chunks),
-    [&](vtkIdType b, vtkIdType e)
-    {
-      Box& box = boxes.Local();
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        for (int a = 0; a < 3; ++a)
-        {
-          const double v = static_cast<double>(xyz[3 * i + a]);
-          box.Value[a] = std::min(box.Value[a], v);
-          box.Value[3 + a] = std::max(box.Value[3 + a], v);
-          box.Finite = box.Finite && std::isfinite(v);
-        }
-      }
-    });
-  const Box empty;
-  std::copy_n(empty.Value, 3, lo);
-  std::copy_n(empty.Value + 3, 3, hi);
-  bool finite = true;
-  for (const Box& box : boxes)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = std::min(lo[a], box.Value[a]);
-      hi[a] = std::max(hi[a], box.Value[3 + a]);
-    }
-    finite = finite && box.Finite;
-  }
-  return finite;
-}
-
 /**
  * The input points as the filter reads them: in place where it can (a serial run with
  * the Binning strategy and a radius that needs no density estimate, on finite float or
@@ -1644,17 +1599,21 @@ struct InputCloud
     const vtkIdType n = data ? data->GetNumberOfTuples() : 0;
     if (auto* d = eligible ? vtkDoubleArray::FastDownCast(data) : nullptr)
     {
-      this->Double = Bounds(d->GetPointer(0), n, this->Lo, this->Hi) ? d->GetPointer(0) : nullptr;
+      this->Double = rbfknn::detail::PointBounds(d->GetPointer(0), n, this->Lo, this->Hi)
+        ? d->GetPointer(0)
+        : nullptr;
     }
     else if (auto* f = eligible ? vtkFloatArray::FastDownCast(data) : nullptr)
     {
-      this->Single = Bounds(f->GetPointer(0), n, this->Lo, this->Hi) ? f->GetPointer(0) : nullptr;
+      this->Single = rbfknn::detail::PointBounds(f->GetPointer(0), n, this->Lo, this->Hi)
+        ? f->GetPointer(0)
+        : nullptr;
     }
     this->InPlaceSize = this->InPlace() ? n : 0;
     if (!this->InPlace())
     {
       rbfknn::detail::GatherInputPoints(self, input, this->Copy);
-      Bounds(this->Copy.XYZ.data(), this->Copy.Size(), this->Lo, this->Hi);
+      rbfknn::detail::PointBounds(this->Copy.XYZ.data(), this->Copy.Size(), this->Lo, this->Hi);
     }
   }
 };
