@@ -875,9 +875,14 @@ private:
   /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by its
   /// sub-buckets of 2^FineShift node ids, at most 16384 a bucket (their counts fit
   /// the L1 and L2 caches; at 40K points and 50^3, one node a sub-bucket and no sort by
-  /// node took 0.66x the time of 4096 and a sort of 4 nodes each); one chunk of points
-  /// per thread, of at least 32768 points (a millisecond of work: one chunk, on the
-  /// calling thread, for a small cloud; see Grain() in rbfknnProgress.h).
+  /// node took 0.66x the time of 4096 and a sort of 4 nodes each). Chunks of points of
+  /// at least 32768 (a millisecond of work: one chunk, on the calling thread, for a
+  /// small cloud; see Grain() in rbfknnProgress.h), up to 8 a thread, which the threads
+  /// take as they come free (one on one thread). With one chunk a thread, the count of
+  /// a 4M-point decimation at 400^3 took 55 ms on one of this project's two cores and
+  /// 70 on the other (which one varied from run to run, on a cloud in random order:
+  /// the cores differed, not the halves); with 16 chunks, 61-63 ms. A bucket holds its
+  /// chunks' pairs chunk after chunk, in point order whatever the chunks: same output.
   void ChooseBuckets()
   {
     const vtkIdType n = this->Points.Size();
@@ -885,7 +890,9 @@ private:
     this->FineShift = std::max(0, this->Shift - 14);
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
-    this->Chunks = rbfknn::detail::ChunkCount(n, 32768);
+    const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    this->Chunks =
+      threads == 1 ? 1 : std::max<vtkIdType>(1, std::min<vtkIdType>(8 * threads, n / 32768));
   }
 
   /// The distance between two chunks' rows of Counts: a cache line more than a row, so
