@@ -3,8 +3,8 @@
 /**
  * @file rbfknnBuffer.h
  * @brief Large buffers that threaded loops fill without first zeroing them (in huge
- * pages from 16 MiB on), and the prefetch hints for reading or writing such buffers at
- * random.
+ * pages from 16 MiB on, output arrays from 1 MiB on), and the prefetch hints for
+ * reading or writing such buffers at random.
  */
 #ifndef rbfknnBuffer_h
 #define rbfknnBuffer_h
@@ -45,6 +45,8 @@ inline void PrefetchWrite(void* address)
 
 /// The size from which AllocateLarge() maps memory of its own.
 constexpr std::size_t LargeArrayBytes = std::size_t(16) << 20;
+/// The size from which AllocateLargeArray() gives an output array memory of its own.
+constexpr std::size_t LargeOutputBytes = std::size_t(1) << 20;
 
 /// `bytes` of memory: from 16 MiB on (Linux), a mapping of its own that starts on a
 /// 2 MiB boundary, its whole 2 MiB pages marked for transparent huge pages, so that a
@@ -99,20 +101,30 @@ void ReleasePages(void* p, std::size_t bytes) noexcept;
  */
 void TrimHeaps() noexcept;
 
-/// AllocateLarge(bytes), its size recorded so that FreeLargeArray(p) can free it.
+/// `bytes` of memory for an output array, its size recorded so that FreeLargeArray(p)
+/// can free it: on Linux a mapping of its own, as AllocateLarge() makes, but in whole
+/// huge pages, all marked (up to one huge page more resident than the array); the
+/// memory of an array of the same length freed before when there is one.
 void* AllocateLargeArrayMemory(std::size_t bytes);
 /// Free what AllocateLargeArrayMemory() returned (the free function of the VTK arrays
-/// AllocateLargeArray() gives that memory to).
+/// AllocateLargeArray() gives that memory to). On Linux the memory is kept, up to
+/// 64 MiB of it (the oldest given back to the system first; a larger array's at once),
+/// for the next array of its length: a filter that executes again then writes its
+/// output into pages that are resident already, as the C library's heap would give
+/// them, with neither a fault nor a new huge page to clear.
 void FreeLargeArray(void* p);
 /// The blocks AllocateLargeArrayMemory() handed out that are not freed yet.
 std::size_t LargeArraysInUse();
 
 /**
  * Give `array` (a vtkAOSDataArrayTemplate) `tuples` tuples of `components` values,
- * uninitialized; from 16 MiB on, in memory of AllocateLarge() (huge pages) that the
- * array frees through FreeLargeArray(). The filters write their output arrays once, in
- * full: on this project's VM a first touch costs 14 us a 4 KiB page, and a 4M-point
- * decimation at 400^3 took 1.3x as long with its output in small pages.
+ * uninitialized; from LargeOutputBytes on, in memory of AllocateLargeArrayMemory()
+ * (huge pages) that the array frees through FreeLargeArray(). The filters write their
+ * output arrays once, in full, into new memory at every execution: on this project's
+ * VM a first touch costs 10-14 us a 4 KiB page. A 4M-point decimation at 400^3 took
+ * 1.3x as long with its output points in small pages; with them in huge pages and its
+ * counts and vertex cells (10 MB each) in the C library's small ones, 1.25x as long on
+ * one thread and 1.3-1.5x on two (7,400 faults an execution, against none).
  */
 template <typename ArrayT>
 void AllocateLargeArray(ArrayT* array, int components, vtkIdType tuples)
@@ -121,7 +133,7 @@ void AllocateLargeArray(ArrayT* array, int components, vtkIdType tuples)
   array->SetNumberOfComponents(components);
   const vtkIdType values = static_cast<vtkIdType>(components) * tuples;
   const std::size_t bytes = static_cast<std::size_t>(values) * sizeof(ValueT);
-  if (bytes < LargeArrayBytes)
+  if (bytes < LargeOutputBytes)
   {
     array->SetNumberOfTuples(tuples);
     return;

@@ -1,9 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The output arrays of 16 MiB and more live in memory of the filters' own (huge pages,
+// The output arrays of 1 MiB and more live in memory of the filters' own (huge pages,
 // AllocateLargeArray()) that VTK frees through a free function: such an array must
-// behave as any VTK array when it is copied, shared, grown and freed, and a decimation
-// whose output is that large must give what the locator strategy gives, bit for bit.
+// behave as any VTK array when it is copied, shared, grown and freed, the next array of
+// its size must reuse its memory, and a decimation whose output is that large must give
+// what the locator strategy gives, bit for bit.
 #include "rbfknnBuffer.h"
 
 #include "rbfknnTestHelpers.h"
@@ -86,6 +87,35 @@ bool LargeArrayLifetime()
   return true;
 }
 
+/// The memory of a freed large array goes to the next one of its size (Linux), and
+/// the new array works as any other.
+bool LargeArrayReuse()
+{
+  const vtkIdType tuples = 300000; // 1.2 MB of ints: one huge page
+  vtkNew<vtkIntArray> first;
+  AllocateLargeArray(first.GetPointer(), 1, tuples);
+  const void* memory = first->GetVoidPointer(0);
+  first->Initialize(); // frees it
+  vtkNew<vtkIntArray> second;
+  AllocateLargeArray(second.GetPointer(), 1, tuples);
+#if defined(__linux__)
+  if (second->GetVoidPointer(0) != memory)
+  {
+    return Fail("a large array did not reuse the memory of one of its size");
+  }
+#else
+  (void)memory;
+#endif
+  for (vtkIdType i = 0; i < tuples; ++i)
+  {
+    second->SetValue(i, static_cast<int>(i));
+  }
+  vtkNew<vtkIntArray> copied;
+  copied->DeepCopy(second);
+  return copied->GetValue(tuples - 1) == static_cast<int>(tuples - 1) &&
+    rbfknn::detail::LargeArraysInUse() >= 1;
+}
+
 /// 1.1M points in a cube on a 200^3 grid keep about 840,000 nodes: 20 MB of double
 /// points, 3 MB of counts, 7 MB of vertex cells. Binning (beyond 2^20 points: its two
 /// visits of the boxes, no staging) and locator strategies agree.
@@ -150,6 +180,6 @@ bool LargeDecimation()
 
 int TestRBFKNNLargeArrays(int, char*[])
 {
-  const bool ok = LargeArrayLifetime() && LargeDecimation();
+  const bool ok = LargeArrayLifetime() && LargeArrayReuse() && LargeDecimation();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
