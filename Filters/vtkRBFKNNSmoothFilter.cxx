@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNSmoothFilter.h"
 
+#include "rbfknnBuffer.h"
 #include "rbfknnDensityRadius.h"
 #include "rbfknnDistributed.h"
 #include "rbfknnFeatureFit.h"
@@ -565,11 +566,10 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const DoubleArray& normals,
 {
   vtkNew<ArrayT> normalArray;
   normalArray->SetName("Normals");
-  normalArray->SetNumberOfComponents(3);
-  normalArray->SetNumberOfTuples(n);
+  rbfknn::detail::AllocateLargeArray(normalArray.GetPointer(), 3, n);
   vtkNew<vtkFloatArray> curvatureArray;
   curvatureArray->SetName("Curvature");
-  curvatureArray->SetNumberOfValues(n);
+  rbfknn::detail::AllocateLargeArray(curvatureArray.GetPointer(), 1, n);
   T* out = normalArray->GetPointer(0);
   float* c = curvatureArray->GetPointer(0);
   const int mode = self->GetNormalOrientationMode();
@@ -618,8 +618,7 @@ void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints,
 {
   vtkNew<ArrayT> displacement;
   displacement->SetName("RBFKNNDisplacement");
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(n);
+  rbfknn::detail::AllocateLargeArray(displacement.GetPointer(), 3, n);
   T* out = displacement->GetPointer(0);
   vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 20),
     [&](vtkIdType b, vtkIdType e)
@@ -1086,7 +1085,7 @@ void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
   vtkPointData* outPD = output->GetPointData();
   vtkNew<vtkIntArray> countArray;
   countArray->SetName("RBFKNNNeighborCount");
-  countArray->SetNumberOfValues(kept);
+  rbfknn::detail::AllocateLargeArray(countArray.GetPointer(), 1, kept);
   std::copy(this->Counts.begin(), this->Counts.begin() + kept, countArray->GetPointer(0));
   outPD->AddArray(countArray);
   IntArray().swap(this->Counts);
@@ -1104,7 +1103,7 @@ void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
   {
     vtkNew<vtkUnsignedCharArray> flags;
     flags->SetName("RBFKNNOutlier");
-    flags->SetNumberOfValues(kept);
+    rbfknn::detail::AllocateLargeArray(flags.GetPointer(), 1, kept);
     std::copy(this->Flagged.begin(), this->Flagged.begin() + kept, flags->GetPointer(0));
     outPD->AddArray(flags);
   }
