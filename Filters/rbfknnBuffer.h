@@ -124,7 +124,7 @@ std::size_t LargeArraysInUse();
  * VM a first touch costs 10-14 us a 4 KiB page. A 4M-point decimation at 400^3 took
  * 1.3x as long with its output points in small pages; with them in huge pages and its
  * counts and vertex cells (10 MB each) in the C library's small ones, 1.25x as long on
- * one thread and 1.3-1.5x on two (7,400 faults an execution, against none).
+ * one thread and 1.3-1.5x on two (7,400 faults an execution, against 200).
  */
 template <typename ArrayT>
 void AllocateLargeArray(ArrayT* array, int components, vtkIdType tuples)
