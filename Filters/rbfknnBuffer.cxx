@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <mutex>
 #include <new>
 #include <unordered_map>
@@ -146,16 +147,17 @@ std::vector<KeptMapping>& KeptMappings()
   return *kept;
 }
 
-/// A kept mapping of exactly `length` bytes, taken out of the kept ones; else null.
+/// The kept mapping of exactly `length` bytes freed last, taken out of the kept ones;
+/// else null.
 void* TakeKeptMapping(std::size_t length)
 {
   std::vector<KeptMapping>& kept = KeptMappings();
-  for (auto m = kept.begin(); m != kept.end(); ++m)
+  for (auto m = kept.rbegin(); m != kept.rend(); ++m)
   {
     if (m->Length == length)
     {
       void* p = m->Address;
-      kept.erase(m);
+      kept.erase(std::next(m).base());
       return p;
     }
   }
