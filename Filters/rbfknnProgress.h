@@ -34,12 +34,13 @@ inline vtkIdType Grain(vtkIdType n, double nsPerItem)
   return std::max(least, n / (8 * threads));
 }
 
-/// The number of chunks, one a thread, that n items split into when each chunk must
-/// hold at least `least` of them: 1 for fewer than 2 * least.
-inline vtkIdType ChunkCount(vtkIdType n, vtkIdType least)
+/// The number of chunks, up to `perThread` a thread (one on one thread), that n items
+/// split into when each chunk must hold at least `least` of them: 1 for fewer than
+/// 2 * least.
+inline vtkIdType ChunkCount(vtkIdType n, vtkIdType least, vtkIdType perThread = 1)
 {
   const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  return std::max<vtkIdType>(1, std::min(threads, n / least));
+  return threads == 1 ? 1 : std::max<vtkIdType>(1, std::min(perThread * threads, n / least));
 }
 
 /// The chunks of a threaded pass over n cheap items (a radix sort's digits, a

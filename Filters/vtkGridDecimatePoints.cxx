@@ -890,9 +890,7 @@ private:
     this->FineShift = std::max(0, this->Shift - 14);
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
-    const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    this->Chunks =
-      threads == 1 ? 1 : std::max<vtkIdType>(1, std::min<vtkIdType>(8 * threads, n / 32768));
+    this->Chunks = rbfknn::detail::ChunkCount(n, 32768, 8);
   }
 
   /// The distance between two chunks' rows of Counts: a cache line more than a row, so
