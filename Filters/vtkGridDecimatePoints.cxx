@@ -872,10 +872,8 @@ private:
     }
   }
 
-  /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by its
-  /// sub-buckets of 2^FineShift node ids, at most 16384 a bucket (their counts fit
-  /// the L1 and L2 caches; at 40K points and 50^3, one node a sub-bucket and no sort by
-  /// node took 0.66x the time of 4096 and a sort of 4 nodes each). Chunks of points of
+  /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by node in
+  /// OrderByNode(). Chunks of points of
   /// at least 32768 (a millisecond of work: one chunk, on the calling thread, for a
   /// small cloud; see Grain() in rbfknnProgress.h), up to 8 a thread, which the threads
   /// take as they come free (one on one thread). With one chunk a thread, the count of
@@ -887,7 +885,6 @@ private:
   {
     const vtkIdType n = this->Points.Size();
     this->Shift = BucketShift(this->Grid, n);
-    this->FineShift = std::max(0, this->Shift - 14);
     this->NumberOfBuckets = ((this->Grid.GetNumberOfNodes() - 1) >> this->Shift) + 1;
     this->Mask = (std::int64_t(1) << this->Shift) - 1;
     this->Chunks = rbfknn::detail::ChunkCount(n, 32768, 8);
@@ -1114,15 +1111,49 @@ private:
       this->Points.Mine(this->Pairs[first].Id);
   }
 
-  /// The scratch of OrderByNode(): a copy of the bucket and its sub-bucket counts.
+  /// The scratch of OrderByNode(): the bucket by part, the part and sub-bucket counts.
   struct OrderScratch
   {
     std::vector<Pair> Copy;
+    std::vector<std::uint32_t> PartCounts;
     std::vector<std::uint32_t> Counts;
   };
 
-  /// Order the pairs of bucket b by node: a counting sort by sub-bucket (from a copy
-  /// into place), then a sort of each sub-bucket that holds more than one pair.
+  /// Sort the pairs [first, last) by node: an insertion sort for the few of a typical
+  /// sub-bucket (std::sort's call and set-up cost more), std::sort beyond.
+  static void SortByNode(Pair* first, Pair* last)
+  {
+    if (last - first > 32)
+    {
+      std::sort(first, last, [](const Pair& x, const Pair& y) { return x.Node < y.Node; });
+      return;
+    }
+    for (Pair* p = first + 1; p < last; ++p)
+    {
+      const Pair pair = *p;
+      Pair* q = p;
+      for (; q > first && pair.Node < (q - 1)->Node; --q)
+      {
+        *q = *(q - 1);
+      }
+      *q = pair;
+    }
+  }
+
+  /// The bits of a sub-bucket's counts in a part of a bucket (see OrderByNode()).
+  static constexpr int PartSubBits = 14;
+
+  /**
+   * Order the pairs of bucket b by node: a counting sort by sub-bucket, then a sort of
+   * each sub-bucket that holds more than one pair. The bucket has about as many
+   * sub-buckets as pairs (one node each at most): with a fixed 2^14 of them, a bucket of
+   * 75,000 pairs (50M points at 400^3) held 4.6 pairs a sub-bucket, nearly every one a
+   * sort, and the selection took 1.5x its time a point at 4M; with one node a
+   * sub-bucket, 0.6x that. Up to 2^PartSubBits sub-buckets, one counting sort from a
+   * copy into place; beyond, first by part of 2^PartSubBits sub-buckets into the copy,
+   * then each part into place, its counts and its pairs within a core's second-level
+   * cache. Any order of a node's pairs gives the same output (SelectSupports()).
+   */
   void OrderByNode(std::int64_t b, OrderScratch& scratch)
   {
     Pair* first = this->Pairs.data() + this->BucketStart[b];
@@ -1131,29 +1162,70 @@ private:
     {
       return;
     }
-    const int fine = this->FineShift;
-    const std::uint32_t subBuckets = std::uint32_t(1) << (this->Shift - fine);
-    scratch.Copy.assign(first, first + size);
-    scratch.Counts.assign(subBuckets + 1, 0);
-    for (const Pair& pair : scratch.Copy)
+    int subBits = std::min(this->Shift, PartSubBits);
+    while (subBits < this->Shift && (std::uint32_t(1) << subBits) < size)
     {
-      ++scratch.Counts[(pair.Node >> fine) + 1];
+      ++subBits;
     }
-    for (std::uint32_t s = 0; s < subBuckets; ++s)
+    const int fine = this->Shift - subBits;         // the bits of a node in its sub-bucket
+    const int low = std::min(subBits, PartSubBits); // the bits of a sub-bucket in its part
+    const std::uint32_t parts = std::uint32_t(1) << (subBits - low);
+    scratch.Copy.resize(size);
+    scratch.PartCounts.assign(parts + 1, 0);
+    if (parts == 1)
     {
-      scratch.Counts[s + 1] += scratch.Counts[s];
+      std::copy(first, first + size, scratch.Copy.data());
+      scratch.PartCounts[0] = size;
     }
-    for (const Pair& pair : scratch.Copy)
+    else
     {
-      first[scratch.Counts[pair.Node >> fine]++] = pair;
-    }
-    // Counts[s] is now the end of sub-bucket s.
-    for (std::uint32_t s = 0, begin = 0; fine > 0 && s < subBuckets; begin = scratch.Counts[s++])
-    {
-      if (scratch.Counts[s] - begin > 1)
+      const int partShift = fine + low;
+      for (std::uint32_t p = 0; p < size; ++p)
       {
-        std::sort(first + begin, first + scratch.Counts[s],
-          [](const Pair& x, const Pair& y) { return x.Node < y.Node; });
+        ++scratch.PartCounts[(first[p].Node >> partShift) + 1];
+      }
+      for (std::uint32_t q = 0; q < parts; ++q)
+      {
+        scratch.PartCounts[q + 1] += scratch.PartCounts[q];
+      }
+      for (std::uint32_t p = 0; p < size; ++p)
+      {
+        scratch.Copy[scratch.PartCounts[first[p].Node >> partShift]++] = first[p];
+      }
+    }
+    // PartCounts[q] is now the end of part q in the copy.
+    const std::uint32_t subBuckets = std::uint32_t(1) << low;
+    const std::uint32_t subMask = subBuckets - 1;
+    for (std::uint32_t q = 0, begin = 0; q < parts; begin = scratch.PartCounts[q++])
+    {
+      const std::uint32_t end = scratch.PartCounts[q];
+      if (end - begin < 2)
+      {
+        std::copy(scratch.Copy.data() + begin, scratch.Copy.data() + end, first + begin);
+        continue;
+      }
+      scratch.Counts.assign(subBuckets + 1, 0);
+      for (std::uint32_t p = begin; p < end; ++p)
+      {
+        ++scratch.Counts[((scratch.Copy[p].Node >> fine) & subMask) + 1];
+      }
+      scratch.Counts[0] = begin;
+      for (std::uint32_t s = 0; s < subBuckets; ++s)
+      {
+        scratch.Counts[s + 1] += scratch.Counts[s];
+      }
+      for (std::uint32_t p = begin; p < end; ++p)
+      {
+        const Pair& pair = scratch.Copy[p];
+        first[scratch.Counts[(pair.Node >> fine) & subMask]++] = pair;
+      }
+      // Counts[s] is now the end of sub-bucket s of the part.
+      for (std::uint32_t s = 0, at = begin; fine > 0 && s < subBuckets; at = scratch.Counts[s++])
+      {
+        if (scratch.Counts[s] - at > 1)
+        {
+          SortByNode(first + at, first + scratch.Counts[s]);
+        }
       }
     }
   }
@@ -1417,7 +1489,6 @@ private:
   int MinimumSupport;
   vtkTypeInt64 Examined = 0;
   int Shift = 0;
-  int FineShift = 0;
   std::int64_t Mask = 0; ///< 2^Shift - 1
   std::int64_t NumberOfBuckets = 1;
   vtkIdType Chunks = 1;

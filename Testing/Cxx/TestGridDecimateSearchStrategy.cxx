@@ -4,8 +4,9 @@
 // clamp), the locator it uses (GetLocator() is the default vtkKdTreePointLocator until
 // one is set), and the output: Binning and Locator give the same bits, point data
 // included, over grids from 1^3 to 400^3, fixed radii, minimum supports, thread
-// counts, and a dense cluster that sends the binning to its locator fallback. Setting a
-// locator does not change the strategy; choosing Locator does change the search.
+// counts, buckets of pairs sorted in parts, and a dense cluster that sends the binning
+// to its locator fallback. Setting a locator does not change the strategy; choosing
+// Locator does change the search.
 #include "vtkGridDecimatePoints.h"
 
 #include "rbfknnTestHelpers.h"
@@ -109,6 +110,10 @@ int TestGridDecimateSearchStrategy(int, char*[])
       RBFKNN_CHECK(CheckSame(cloud, resolution, radius, radius > 0 ? 4 : 1) == EXIT_SUCCESS);
     }
   }
+  // A bucket of more pairs than 2^14 is ordered by node in parts: at 50^3 and radius
+  // 0.05 (above), 59,809 pairs in 4 parts of sub-buckets of 4 nodes; here 53,654 in 2
+  // parts of sub-buckets of one node.
+  RBFKNN_CHECK(CheckSame(cloud, 30, 0.08, 4) == EXIT_SUCCESS);
   // The same bits on 1 and 2 threads, on both strategies.
   vtkNew<vtkGridDecimatePoints> decimate;
   decimate->SetGridResolution(40, 40, 40);
