@@ -40,12 +40,13 @@ namespace detail
 
 /**
  * The covariance c of `count` points (3 doubles each, read as points + 3 * slot(j)),
- * taken about their mean, with the offsets from x into d (3 * count doubles). The
- * same arithmetic for the smoothing and the normals.
+ * taken about their mean, from their offsets from x (p_j - x, computed again where
+ * read: storing them cost a store a coordinate, and a Tangent Plane step makes few
+ * others). The same arithmetic for the smoothing and the normals.
  */
 template <typename SlotOf>
 inline void CenteredCovariance(
-  const double* points, int count, SlotOf&& slotOf, const double x[3], double* d, double cov[3][3])
+  const double* points, int count, SlotOf&& slotOf, const double x[3], double cov[3][3])
 {
   double c[3] = { 0.0, 0.0, 0.0 };
   for (int j = 0; j < count; ++j)
@@ -53,8 +54,7 @@ inline void CenteredCovariance(
     const double* p = points + 3 * slotOf(j);
     for (int a = 0; a < 3; ++a)
     {
-      d[3 * j + a] = p[a] - x[a];
-      c[a] += d[3 * j + a];
+      c[a] += p[a] - x[a];
     }
   }
   for (double& ca : c)
@@ -66,9 +66,10 @@ inline void CenteredCovariance(
   double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
   for (int j = 0; j < count; ++j)
   {
-    const double ex = d[3 * j] - c[0];
-    const double ey = d[3 * j + 1] - c[1];
-    const double ez = d[3 * j + 2] - c[2];
+    const double* p = points + 3 * slotOf(j);
+    const double ex = (p[0] - x[0]) - c[0];
+    const double ey = (p[1] - x[1]) - c[1];
+    const double ez = (p[2] - x[2]) - c[2];
     xx += ex * ex;
     xy += ex * ey;
     xz += ex * ez;

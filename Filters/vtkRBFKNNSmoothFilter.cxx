@@ -232,7 +232,6 @@ private:
   {
     NeighborScratch Neighbors;
     rbfknn::detail::RankWeights Weights;
-    std::vector<double> Offsets; // n_j - p_i
     std::vector<double> CellSum; // the heights in each mask cell
     std::vector<int> CellCount;
   };
@@ -343,12 +342,10 @@ private:
     {
       return false;
     }
-    // Offsets from x, their mean c and covariance C.
-    scratch.Offsets.resize(3 * static_cast<size_t>(kPrime));
-    double* d = scratch.Offsets.data();
+    // The covariance C of the offsets from x, about their mean.
     double cov[3][3];
     rbfknn::detail::CenteredCovariance(
-      this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; }, x, d, cov);
+      this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; }, x, cov);
     double lambda[3], t1[3], t2[3], n[3];
     if (!rbfknn::detail::TangentFrame(cov, lambda, t1, t2, n))
     {
@@ -366,7 +363,8 @@ private:
     double meanHeight = 0.0;
     for (int j = 0; j < kPrime; ++j)
     {
-      const double* dj = d + 3 * j;
+      const double* p = this->Sorted + 3 * neighbors[j].Slot;
+      const double dj[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
       const double h = vtkMath::Dot(dj, n);
       meanHeight += h;
       const int col = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
@@ -433,11 +431,9 @@ public:
       {
         const vtkIdType i = this->Input->Order()[o];
         const int count = static_cast<int>(neighbors.size());
-        scratch.Offsets.resize(3 * static_cast<size_t>(count));
         double cov[3][3];
         rbfknn::detail::CenteredCovariance(
-          this->Sorted, count, [&](int j) { return neighbors[j].Slot; }, this->Sorted + 3 * o,
-          scratch.Offsets.data(), cov);
+          this->Sorted, count, [&](int j) { return neighbors[j].Slot; }, this->Sorted + 3 * o, cov);
         rbfknn::detail::PlaneNormal(cov, count, this->Normals + 3 * i, this->Curvature[i]);
         if (this->Graph) // by slot: Prim's walk then reads nearby memory
         {
@@ -454,7 +450,6 @@ private:
   struct Scratch
   {
     NeighborScratch Neighbors;
-    std::vector<double> Offsets;
   };
 
   const PassSearch* Input;
