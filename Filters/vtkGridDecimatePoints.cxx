@@ -850,37 +850,40 @@ private:
     return a.Dist2 < b.Dist2 || (a.Dist2 == b.Dist2 && a.Id < b.Id);
   }
 
-  /// Sort the k pairs at `run` by Nearer(): an insertion sort in place for the few of a
-  /// typical node (at most k = 25 by default; std::sort's call and set-up cost more than
-  /// the sort), std::sort beyond. Nearer() is a total order: the same result.
-  static void SortNearest(Pair* run, std::int64_t k)
+  static bool ByNode(const Pair& a, const Pair& b) { return a.Node < b.Node; }
+
+  /// Sort the pairs [first, last) by `less`: an insertion sort in place for the few of
+  /// a node or a sub-bucket (at most k = 25 nearest by default; std::sort's call and
+  /// set-up cost more than the sort), std::sort beyond.
+  template <typename Less>
+  static void SortPairs(Pair* first, Pair* last, Less less)
   {
-    if (k > 32)
+    if (last - first > 32)
     {
-      std::sort(run, run + k, Nearer);
+      std::sort(first, last, less);
       return;
     }
-    for (std::int64_t i = 1; i < k; ++i)
+    for (Pair* p = first + 1; p < last; ++p)
     {
-      const Pair pair = run[i];
-      std::int64_t j = i;
-      for (; j > 0 && Nearer(pair, run[j - 1]); --j)
+      const Pair pair = *p;
+      Pair* q = p;
+      for (; q > first && less(pair, *(q - 1)); --q)
       {
-        run[j] = run[j - 1];
+        *q = *(q - 1);
       }
-      run[j] = pair;
+      *q = pair;
     }
   }
 
   /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by node in
-  /// OrderByNode(). Chunks of points of
-  /// at least 32768 (a millisecond of work: one chunk, on the calling thread, for a
-  /// small cloud; see Grain() in rbfknnProgress.h), up to 8 a thread, which the threads
-  /// take as they come free (one on one thread). With one chunk a thread, the count of
-  /// a 4M-point decimation at 400^3 took 55 ms on one of this project's two cores and
-  /// 70 on the other (which one varied from run to run, on a cloud in random order:
-  /// the cores differed, not the halves); with 16 chunks, 61-63 ms. A bucket holds its
-  /// chunks' pairs chunk after chunk, in point order whatever the chunks: same output.
+  /// OrderByNode(). Chunks of points of at least 32768 (a millisecond of work: one
+  /// chunk, on the calling thread, for a small cloud; see Grain() in rbfknnProgress.h),
+  /// up to 8 a thread, which the threads take as they come free (one on one thread).
+  /// With one chunk a thread, the count of a 4M-point decimation at 400^3 took 55 ms on
+  /// one of this project's two cores and 70 on the other (which one varied from run to
+  /// run, on a cloud in random order: the cores differed, not the halves); with 16
+  /// chunks, 61-63 ms. A bucket holds its chunks' pairs chunk after chunk, in point
+  /// order whatever the chunks: same output.
   void ChooseBuckets()
   {
     const vtkIdType n = this->Points.Size();
@@ -1119,27 +1122,6 @@ private:
     std::vector<std::uint32_t> Counts;
   };
 
-  /// Sort the pairs [first, last) by node: an insertion sort for the few of a typical
-  /// sub-bucket (std::sort's call and set-up cost more), std::sort beyond.
-  static void SortByNode(Pair* first, Pair* last)
-  {
-    if (last - first > 32)
-    {
-      std::sort(first, last, [](const Pair& x, const Pair& y) { return x.Node < y.Node; });
-      return;
-    }
-    for (Pair* p = first + 1; p < last; ++p)
-    {
-      const Pair pair = *p;
-      Pair* q = p;
-      for (; q > first && pair.Node < (q - 1)->Node; --q)
-      {
-        *q = *(q - 1);
-      }
-      *q = pair;
-    }
-  }
-
   /// The bits of a sub-bucket's counts in a part of a bucket (see OrderByNode()).
   static constexpr int PartSubBits = 14;
 
@@ -1224,7 +1206,7 @@ private:
       {
         if (scratch.Counts[s] - at > 1)
         {
-          SortByNode(first + at, first + scratch.Counts[s]);
+          SortPairs(first + at, first + scratch.Counts[s], ByNode);
         }
       }
     }
@@ -1262,7 +1244,7 @@ private:
               {
                 std::nth_element(run, run + k - 1, run + size, Nearer);
               }
-              SortNearest(run, k);
+              SortPairs(run, run + k, Nearer); // a total order: one result
               kept += this->Kept(p, size) ? 1 : 0;
               // The node is no longer needed, the run's size is (ForEachSelectedRun()).
               run[0].Node = static_cast<std::uint32_t>(size);
