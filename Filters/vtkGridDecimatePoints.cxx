@@ -1122,6 +1122,27 @@ private:
     std::vector<std::uint32_t> Counts;
   };
 
+  /// A counting sort of the `size` pairs at `from` into `to` by key(pair), in
+  /// [0, keys): `counts` ends as the end of each key's run in `to`.
+  template <typename Key>
+  static void CountingSort(const Pair* from, std::uint32_t size, Pair* to, std::uint32_t keys,
+    Key&& key, std::vector<std::uint32_t>& counts)
+  {
+    counts.assign(keys + 1, 0);
+    for (std::uint32_t p = 0; p < size; ++p)
+    {
+      ++counts[key(from[p]) + 1];
+    }
+    for (std::uint32_t s = 0; s < keys; ++s)
+    {
+      counts[s + 1] += counts[s];
+    }
+    for (std::uint32_t p = 0; p < size; ++p)
+    {
+      to[counts[key(from[p])]++] = from[p];
+    }
+  }
+
   /// The bits of a sub-bucket's counts in a part of a bucket (see OrderByNode()).
   static constexpr int PartSubBits = 14;
 
@@ -1153,27 +1174,17 @@ private:
     const int low = std::min(subBits, PartSubBits); // the bits of a sub-bucket in its part
     const std::uint32_t parts = std::uint32_t(1) << (subBits - low);
     scratch.Copy.resize(size);
-    scratch.PartCounts.assign(parts + 1, 0);
     if (parts == 1)
     {
       std::copy(first, first + size, scratch.Copy.data());
-      scratch.PartCounts[0] = size;
+      scratch.PartCounts.assign(1, size);
     }
     else
     {
       const int partShift = fine + low;
-      for (std::uint32_t p = 0; p < size; ++p)
-      {
-        ++scratch.PartCounts[(first[p].Node >> partShift) + 1];
-      }
-      for (std::uint32_t q = 0; q < parts; ++q)
-      {
-        scratch.PartCounts[q + 1] += scratch.PartCounts[q];
-      }
-      for (std::uint32_t p = 0; p < size; ++p)
-      {
-        scratch.Copy[scratch.PartCounts[first[p].Node >> partShift]++] = first[p];
-      }
+      CountingSort(
+        first, size, scratch.Copy.data(), parts,
+        [&](const Pair& pair) { return pair.Node >> partShift; }, scratch.PartCounts);
     }
     // PartCounts[q] is now the end of part q in the copy.
     const std::uint32_t subBuckets = std::uint32_t(1) << low;
@@ -1181,32 +1192,21 @@ private:
     for (std::uint32_t q = 0, begin = 0; q < parts; begin = scratch.PartCounts[q++])
     {
       const std::uint32_t end = scratch.PartCounts[q];
+      Pair* part = first + begin;
       if (end - begin < 2)
       {
-        std::copy(scratch.Copy.data() + begin, scratch.Copy.data() + end, first + begin);
+        std::copy(scratch.Copy.data() + begin, scratch.Copy.data() + end, part);
         continue;
       }
-      scratch.Counts.assign(subBuckets + 1, 0);
-      for (std::uint32_t p = begin; p < end; ++p)
-      {
-        ++scratch.Counts[((scratch.Copy[p].Node >> fine) & subMask) + 1];
-      }
-      scratch.Counts[0] = begin;
-      for (std::uint32_t s = 0; s < subBuckets; ++s)
-      {
-        scratch.Counts[s + 1] += scratch.Counts[s];
-      }
-      for (std::uint32_t p = begin; p < end; ++p)
-      {
-        const Pair& pair = scratch.Copy[p];
-        first[scratch.Counts[(pair.Node >> fine) & subMask]++] = pair;
-      }
-      // Counts[s] is now the end of sub-bucket s of the part.
-      for (std::uint32_t s = 0, at = begin; fine > 0 && s < subBuckets; at = scratch.Counts[s++])
+      CountingSort(
+        scratch.Copy.data() + begin, end - begin, part, subBuckets,
+        [&](const Pair& pair) { return (pair.Node >> fine) & subMask; }, scratch.Counts);
+      // Counts[s] is now the end of sub-bucket s in the part.
+      for (std::uint32_t s = 0, at = 0; fine > 0 && s < subBuckets; at = scratch.Counts[s++])
       {
         if (scratch.Counts[s] - at > 1)
         {
-          SortPairs(first + at, first + scratch.Counts[s], ByNode);
+          SortPairs(part + at, part + scratch.Counts[s], ByNode);
         }
       }
     }
