@@ -24,35 +24,26 @@ SlabCloud::SlabCloud(const Coordinates& xyz, double radius, int k,
 {
   this->OrderBySlab(xyz, radius, slabPoints);
   const vtkIdType n = this->Size();
-  // Uninitialized: no page of it is resident before its slab is loaded.
+  // Uninitialized: no page of them is resident before its slab is loaded.
   this->XYZ.resize(3 * static_cast<size_t>(n));
-
-  // The pieces: one a thread in each slab, of consecutive slots; none in an empty cloud.
-  const vtkIdType slabs = this->NumberOfSlabs();
-  this->PieceFirst.assign(1, 0);
-  for (vtkIdType s = 0; s < slabs; ++s)
+  if (this->Duplicates)
   {
-    const vtkIdType count = this->SlabEnd(s) - this->SlabBegin(s);
-    const vtkIdType pieces = count > 0 ? ChunkCount(count, MinimumPiece) : 0;
-    for (vtkIdType p = 0; p < pieces; ++p)
-    {
-      this->PieceSlot.push_back(this->SlabBegin(s) + count * p / pieces);
-    }
-    this->PieceFirst.push_back(this->PieceFirst.back() + pieces);
+    const vtkIdType locations = this->LocationFirst.back();
+    this->Distinct.resize(3 * static_cast<size_t>(locations));
+    this->Start.resize(static_cast<size_t>(locations) + 1);
   }
-  this->PieceSlot.push_back(n);
   const size_t pieces = static_cast<size_t>(this->PieceFirst.back());
   LocatorPieces parts;
   parts.Morton = this->Morton;
   parts.Locators.assign(pieces, nullptr);
-  parts.First.assign(this->PieceSlot.begin(), this->PieceSlot.end() - 1);
+  parts.First.assign(this->PieceLocation.begin(), this->PieceLocation.end() - 1);
   parts.CodeLo.assign(pieces, 0);
   parts.CodeHi.assign(pieces, 0);
   this->Locators.resize(pieces);
   this->DataSets.resize(pieces);
-  this->Loaded.assign(slabs, 0);
-  this->Searcher = std::unique_ptr<NeighborSearch>(
-    new NeighborSearch(parts, this->XYZ.data(), nullptr, this->Order.data(), radius, k));
+  this->Loaded.assign(this->NumberOfSlabs(), 0);
+  this->Searcher = std::unique_ptr<NeighborSearch>(new NeighborSearch(parts, this->LocationXYZ(),
+    this->Duplicates ? this->Start.data() : nullptr, this->Order.data(), radius, k));
 }
 
 SlabCloud::~SlabCloud() = default;
@@ -158,24 +149,65 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
       }
     });
 
-  // Each slab in Morton order, on the thread that takes it; exact duplicates, which
-  // share a cell, end up next to each other.
-  std::vector<unsigned char> duplicates(slabs, 0);
+  // Each slab in Morton order, on the thread that takes it (exact duplicates, which
+  // share a cell, end up next to each other, in id order), then cut into pieces: one a
+  // thread, of consecutive slots, each cut moved on to the first slot of a location
+  // (so a location lies in one piece); none in an empty slab. `slots`: the pieces'
+  // first slots; `locations`: the distinct positions of each.
+  std::vector<std::vector<vtkIdType>> slots(slabs), locations(slabs);
   vtkSMPTools::For(0, slabs, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType s = b; s < e; ++s)
       {
-        vtkIdType* ids = this->Order.data() + this->SlabFirst[s];
-        const vtkIdType count = this->SlabFirst[s + 1] - this->SlabFirst[s];
-        SortSpatially(xyz, this->Morton, ids, count, ids);
-        for (vtkIdType j = 1; j < count && !duplicates[s]; ++j)
+        const vtkIdType begin = this->SlabFirst[s], end = this->SlabFirst[s + 1];
+        vtkIdType* ids = this->Order.data() + begin;
+        SortSpatially(xyz, this->Morton, ids, end - begin, ids);
+        auto fresh = [&](vtkIdType o) // slot o is the first of its location
         {
-          duplicates[s] = SamePosition(xyz + 3 * ids[j], xyz + 3 * ids[j - 1]) ? 1 : 0;
+          return o == begin ||
+            !SamePosition(xyz + 3 * this->Order[o], xyz + 3 * this->Order[o - 1]);
+        };
+        const vtkIdType pieces = end > begin ? ChunkCount(end - begin, MinimumPiece) : 0;
+        vtkIdType cut = begin;
+        for (vtkIdType p = 0; p < pieces; ++p)
+        {
+          cut = std::max(cut, begin + (end - begin) * p / pieces);
+          while (cut < end && !fresh(cut))
+          {
+            ++cut;
+          }
+          slots[s].push_back(cut);
+        }
+        slots[s].push_back(end);
+        for (vtkIdType p = 0; p < pieces; ++p)
+        {
+          vtkIdType count = 0;
+          for (vtkIdType o = slots[s][p]; o < slots[s][p + 1]; ++o)
+          {
+            count += fresh(o) ? 1 : 0;
+          }
+          locations[s].push_back(count);
         }
       }
     });
-  this->Duplicates = std::find(duplicates.begin(), duplicates.end(), 1) != duplicates.end();
+  this->PieceFirst.assign(1, 0);
+  this->LocationFirst.assign(1, 0);
+  vtkIdType location = 0;
+  for (vtkIdType s = 0; s < slabs; ++s)
+  {
+    for (size_t p = 0; p < locations[s].size(); ++p)
+    {
+      this->PieceSlot.push_back(slots[s][p]);
+      this->PieceLocation.push_back(location);
+      location += locations[s][p];
+    }
+    this->PieceFirst.push_back(static_cast<vtkIdType>(this->PieceSlot.size()));
+    this->LocationFirst.push_back(location);
+  }
+  this->PieceSlot.push_back(n);
+  this->PieceLocation.push_back(location);
+  this->Duplicates = location < n;
 }
 
 void SlabCloud::Load(vtkIdType s)
@@ -187,7 +219,9 @@ void SlabCloud::Load(vtkIdType s)
   this->Loaded[s] = 1;
   const vtkIdType first = this->PieceFirst[s], last = this->PieceFirst[s + 1];
   std::vector<std::uint64_t> lo(last - first), hi(last - first);
-  // Each piece's points copied and its locator built on the thread that takes it.
+  // Each piece's points copied (and, with duplicates, its locations: the first slot
+  // of each position) and its locator built, on the thread that takes it. A piece
+  // that a long run of copies left without a slot gets no locator.
   vtkSMPTools::For(first, last, 1,
     [&](vtkIdType b, vtkIdType e)
     {
@@ -198,12 +232,34 @@ void SlabCloud::Load(vtkIdType s)
         {
           std::copy_n(this->Source + 3 * this->Order[j], 3, &this->XYZ[3 * j]);
         }
-        this->Locators[p] = NewLocatorLike(this->Prototype);
-        this->DataSets[p] = BuildLocator(this->Locators[p], &this->XYZ[3 * begin], end - begin);
-        lo[p - first] = this->Morton.Code(&this->XYZ[3 * begin]);
-        hi[p - first] = this->Morton.Code(&this->XYZ[3 * (end - 1)]);
+        const vtkIdType u0 = this->PieceLocation[p], u1 = this->PieceLocation[p + 1];
+        if (this->Duplicates)
+        {
+          vtkIdType u = u0;
+          for (vtkIdType j = begin; j < end; ++j)
+          {
+            if (j == begin || !SamePosition(&this->XYZ[3 * j], &this->XYZ[3 * (j - 1)]))
+            {
+              std::copy_n(&this->XYZ[3 * j], 3, &this->Distinct[3 * u]);
+              this->Start[u++] = j;
+            }
+          }
+        }
+        if (u1 > u0)
+        {
+          const double* at = this->LocationXYZ();
+          this->Locators[p] = NewLocatorLike(this->Prototype);
+          this->DataSets[p] = BuildLocator(this->Locators[p], at + 3 * u0, u1 - u0);
+          lo[p - first] = this->Morton.Code(at + 3 * u0);
+          hi[p - first] = this->Morton.Code(at + 3 * (u1 - 1));
+        }
       }
     });
+  if (this->Duplicates)
+  {
+    // The end of the slab's last location: the next slab's first slot.
+    this->Start[this->LocationFirst[s + 1]] = this->SlabFirst[s + 1];
+  }
   for (vtkIdType p = first; p < last; ++p)
   {
     this->Searcher->SetPiece(p, this->Locators[p], lo[p - first], hi[p - first]);
@@ -240,6 +296,13 @@ void SlabCloud::Unload(vtkIdType s)
   if (end > begin)
   {
     ReleasePages(this->XYZ.data() + 3 * begin, 3 * sizeof(double) * (end - begin));
+  }
+  const vtkIdType u0 = this->LocationFirst[s], u1 = this->LocationFirst[s + 1];
+  if (this->Duplicates && u1 > u0)
+  {
+    ReleasePages(this->Distinct.data() + 3 * u0, 3 * sizeof(double) * (u1 - u0));
+    // Start[u0] stays: it ends the previous slab's last location, which may be loaded.
+    ReleasePages(this->Start.data() + u0 + 1, sizeof(vtkIdType) * (u1 - u0 - 1));
   }
   TrimHeaps();
 }

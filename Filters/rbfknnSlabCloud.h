@@ -42,10 +42,12 @@ namespace detail
  *
  * The NeighborSearch answers a query at a point of a slab whose neighbour slabs are
  * loaded as it would on the whole cloud: it skips the unloaded slabs' pieces, whose
- * points all lie farther than the radius from the query. A cloud with exact duplicates
- * is not streamed (HasDuplicates(): the caller takes a SearchCloud), nor is one too
- * small or too thin for two slabs (NumberOfSlabs() is then 1, and loading it loads
- * the whole cloud).
+ * points all lie farther than the radius from the query. Exact duplicates share a
+ * slab and are next to each other in it, in id order; when there are any
+ * (HasDuplicates()), the locators hold each distinct position once, as a SearchCloud's
+ * do: a loaded slab also holds its locations (LocationXYZ(), and the first slot of
+ * each), streamed like its slots. A cloud too small or too thin for two slabs has one
+ * (NumberOfSlabs() is then 1, and loading it loads the whole cloud).
  */
 class SlabCloud
 {
@@ -74,7 +76,8 @@ public:
   SlabCloud(const SlabCloud&) = delete;
   SlabCloud& operator=(const SlabCloud&) = delete;
 
-  /// True when two points share their coordinates (their slots are then next to each other).
+  /// True when two points share their coordinates (their slots are then next to each
+  /// other, and they are one location).
   bool HasDuplicates() const { return this->Duplicates; }
 
   vtkIdType NumberOfSlabs() const { return static_cast<vtkIdType>(this->SlabFirst.size()) - 1; }
@@ -97,6 +100,14 @@ public:
   const double* Sorted() const { return this->XYZ.data(); }
   /// The point of each slot.
   const vtkIdType* SlotOrder() const { return this->Order.data(); }
+  /// The distinct positions the locators hold, 3 doubles each, by location: Sorted()
+  /// when there is no duplicate (each slot its own location); only the loaded slabs'
+  /// locations hold theirs. Slab s has the locations LocationBegin(s) .. LocationBegin(s + 1) - 1.
+  const double* LocationXYZ() const
+  {
+    return this->Duplicates ? this->Distinct.data() : this->XYZ.data();
+  }
+  vtkIdType LocationBegin(vtkIdType s) const { return this->LocationFirst[s]; }
   const NeighborSearch& Search() const { return *this->Searcher; }
 
 private:
@@ -109,10 +120,14 @@ private:
   vtkSmartPointer<vtkAbstractPointLocator> Prototype;
   MortonFrame Morton;
   Buffer<vtkIdType> Order;
-  Coordinates XYZ;                   ///< allocated whole, written and resident slab by slab
-  std::vector<vtkIdType> SlabFirst;  ///< the first slot of each slab, and Size()
-  std::vector<vtkIdType> PieceFirst; ///< the first piece of each slab, and the count
-  std::vector<vtkIdType> PieceSlot;  ///< the first slot of each piece, and Size()
+  Coordinates XYZ;                  ///< allocated whole, written and resident slab by slab
+  Coordinates Distinct;             ///< by location, as XYZ (duplicates only)
+  Buffer<vtkIdType> Start;          ///< the first slot of each location, as XYZ (duplicates only)
+  std::vector<vtkIdType> SlabFirst; ///< the first slot of each slab, and Size()
+  std::vector<vtkIdType> LocationFirst; ///< the first location of each slab, and their count
+  std::vector<vtkIdType> PieceFirst;    ///< the first piece of each slab, and the count
+  std::vector<vtkIdType> PieceSlot;     ///< the first slot of each piece, and Size()
+  std::vector<vtkIdType> PieceLocation; ///< the first location of each piece, and their count
   std::vector<vtkSmartPointer<vtkAbstractPointLocator>> Locators; ///< by piece
   std::vector<vtkSmartPointer<vtkPolyData>> DataSets;             ///< by piece
   std::vector<unsigned char> Loaded;                              ///< by slab

@@ -85,7 +85,7 @@ void VisitNeighborhoods(const NeighborSearch& search, const double* sorted, vtkI
  * A pass's search structure on the working set's points, and NNSearch(p, k, r) on it:
  * a whole-cloud SearchCloud (a copy sorted for locality, locators of the prototype's
  * class on it), or, for a streamed pass, a SlabCloud, which holds only the slabs the
- * pass is reading (when the points have no exact duplicate; else the whole cloud).
+ * pass is reading.
  */
 class PassSearch
 {
@@ -96,10 +96,6 @@ public:
     if (streamed && rbfknn::detail::SlabCloud::Pays(static_cast<vtkIdType>(xyz.size() / 3)))
     {
       this->Slabs.reset(new rbfknn::detail::SlabCloud(xyz, radius, k, prototype));
-      if (this->Slabs->HasDuplicates())
-      {
-        this->Slabs.reset();
-      }
     }
     if (!this->Slabs)
     {

@@ -8,7 +8,10 @@
 // squared distances) as Find on a SearchCloud of the whole cloud; the unloaded slabs'
 // pages are no longer resident. On a sphere, a long thin strip (many slabs), a dense
 // cluster in a sparse cloud (uneven slabs), a cloud too small to cut and an empty one;
-// a cloud with an exact duplicate says so.
+// then with exact duplicates (each distinct position one location of the locators): a
+// copy of every 37th point of the sphere; 20,000 copies of one of its points, a run
+// across the cut between two pieces; 20,000 copies of a point far from the sphere, a
+// slab of one location (its second piece then holds no slot).
 #include "rbfknnNeighborhood.h"
 #include "rbfknnSearchCloud.h"
 #include "rbfknnSlabCloud.h"
@@ -195,12 +198,18 @@ int Walk(const char* name, const Coordinates& xyz, SlabCloud& slabs,
     slabs.Unload(s - 1);
   }
   failures += mismatches;
-  // Every slab but the last two is unloaded: no whole page of theirs is resident.
+  // Every slab but the last two is unloaded: no whole page of theirs (slots and
+  // locations) is resident.
   size_t resident = 0;
   for (vtkIdType s = 0; s + 2 < count; ++s)
   {
     resident += ResidentPages(slabs.Sorted() + 3 * slabs.SlabBegin(s),
       3 * sizeof(double) * (slabs.SlabEnd(s) - slabs.SlabBegin(s)));
+    if (slabs.HasDuplicates())
+    {
+      resident += ResidentPages(slabs.LocationXYZ() + 3 * slabs.LocationBegin(s),
+        3 * sizeof(double) * (slabs.LocationBegin(s + 1) - slabs.LocationBegin(s)));
+    }
   }
   failures += resident == 0 ? 0 : 1;
   const bool enough = static_cast<size_t>(count) >= minimumSlabs;
@@ -249,12 +258,31 @@ int TestRBFKNNSlabCloud(int, char*[])
   empty.Load(0);
   empty.Unload(0);
 
-  // An exact duplicate anywhere is reported (the filter then searches the whole cloud).
+  // Exact duplicates: the same neighbourhoods as the whole cloud's, whose locators also
+  // hold each position once.
   Coordinates copied = cases[0].XYZ;
-  copied.insert(copied.end(), copied.begin() + 3 * 777, copied.begin() + 3 * 778);
-  const SlabCloud duplicated(copied, 0.1, k, nullptr, 1000);
-  std::printf("a copy of one point among %zu: HasDuplicates %d\n", copied.size() / 3,
-    duplicated.HasDuplicates() ? 1 : 0);
-  RBFKNN_CHECK(duplicated.HasDuplicates());
+  for (size_t i = 0; i < cases[0].XYZ.size() / 3; i += 37)
+  {
+    copied.insert(copied.end(), cases[0].XYZ.begin() + 3 * i, cases[0].XYZ.begin() + 3 * i + 3);
+  }
+  Coordinates run = cases[0].XYZ, far = cases[0].XYZ;
+  for (int c = 0; c < 20000; ++c)
+  {
+    run.insert(run.end(), cases[0].XYZ.begin() + 3 * 777, cases[0].XYZ.begin() + 3 * 778);
+    far.insert(far.end(), { 3.0, 0.0, 0.0 });
+  }
+  for (const Case& c : { Case{ "copies", copied, 0.1, 8 }, Case{ "run", run, 0.1, 8 },
+         Case{ "far run", far, 0.1, 8 } })
+  {
+    const auto reference = Reference(c.XYZ, c.Radius, k);
+    for (int threads : { 1, 2, 4 })
+    {
+      vtkSMPTools::Initialize(threads);
+      SlabCloud slabs(c.XYZ, c.Radius, k, nullptr, 1000);
+      RBFKNN_CHECK(slabs.HasDuplicates());
+      RBFKNN_CHECK(Walk(c.Name, c.XYZ, slabs, reference, c.Radius, c.MinimumSlabs) == 0);
+    }
+  }
+  vtkSMPTools::Initialize(0);
   return EXIT_SUCCESS;
 }

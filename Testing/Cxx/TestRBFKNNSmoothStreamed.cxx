@@ -7,9 +7,10 @@
 // 0) streams, the STATISTICAL mode with a bound no point exceeds searches the whole
 // cloud, and both must give the same points and arrays bit for bit: DISTANCE with 1
 // and 3 iterations and TANGENT_PLANE with normals (streamed too), on 1, 2 and 4
-// threads. Then, with far points that have too few neighbours, the streamed pass
-// keeps each outlier exactly where it was and moves the others as the whole-cloud
-// pass does.
+// threads. With exact duplicates (a copy of every 50th point, 3,000 copies of one),
+// the pass streams too and gives the same bits, DISTANCE and TANGENT_PLANE with normals. Then, with
+// far points that have too few neighbours, the streamed pass keeps each outlier exactly where it
+// was and moves the others as the whole-cloud pass does.
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnTestHelpers.h"
@@ -83,6 +84,36 @@ int TestRBFKNNSmoothStreamed(int, char*[])
       std::printf("%s, %d iteration(s), normals %d, %d thread(s): streamed %s the whole-cloud "
                   "pass\n",
         streamed->GetMappingModeAsString(), c.Iterations, c.Normals ? 1 : 0, threads,
+        same ? "equals" : "DIFFERS FROM");
+      RBFKNN_CHECK(same);
+    }
+  }
+
+  // Exact duplicates: each distinct position one location, in the slabs as in the
+  // whole cloud.
+  {
+    auto copied = pts;
+    for (size_t i = 0; i < pts.size(); i += 50)
+    {
+      copied.push_back(pts[i]);
+    }
+    copied.insert(copied.end(), 3000, pts[12345]);
+    auto duplicated = rbfknn_test::MakeCloud(copied);
+    vtkSMPTools::Initialize(2);
+    for (int mode : { vtkRBFKNNSmoothFilter::DISTANCE, vtkRBFKNNSmoothFilter::TANGENT_PLANE })
+    {
+      const bool normals = mode == vtkRBFKNNSmoothFilter::TANGENT_PLANE;
+      for (vtkRBFKNNSmoothFilter* filter : { streamed.GetPointer(), whole.GetPointer() })
+      {
+        filter->SetMappingMode(mode);
+        filter->SetComputeNormals(normals);
+        filter->SetNumberOfIterations(1);
+      }
+      const bool same = rbfknn_test::SameBits(UnsignedBits(rbfknn_test::Run(streamed, duplicated)),
+        UnsignedBits(rbfknn_test::Run(whole, duplicated)));
+      std::printf("%zu points with exact duplicates, %s, normals %d, 2 threads: streamed %s the "
+                  "whole-cloud pass\n",
+        copied.size(), streamed->GetMappingModeAsString(), normals ? 1 : 0,
         same ? "equals" : "DIFFERS FROM");
       RBFKNN_CHECK(same);
     }
