@@ -4,15 +4,17 @@
  * RBFKNN's speed benchmark: both filters against VTK's own point filters in the same
  * run, on generated noisy surface samples and on any PLY given on the command line.
  *
- *   RBFKNNBenchmark [--sizes 40000,400000,4000000] [--repeats 5] [--rounds 3] [--full]
- *                   [--only smooth|decimate] [--ours-only] [file.ply ...]
+ *   RBFKNNBenchmark [--sizes 40000,400000,4000000] [--repeats 5] [--rounds 3] [--warmup 1]
+ *                   [--min-time 0.5] [--full] [--only smooth|decimate] [--ours-only]
+ *                   [file.ply ...]
  *   RBFKNNBenchmark --adversarial [--sizes 200000] [--repeats 3] [--timeout 600]
  *
- * For each cloud it times (median of --repeats runs; one run when a run takes over
- * 10 s) our smoothing (k = 25, 1 iteration) and vtkPointSmoothingFilter (k = 25, 1
- * iteration), our decimation and vtkVoxelGrid on 50^3, 400^3 and 1000^3, all with the
- * same thread count (vtkSMPTools' STDThread backend, every core; our filters also on 1
- * thread), and, when nanoflann is available, a pure k-nearest-neighbour pass (k = 25,
+ * For each cloud it times (the median of --repeats runs, and more until the timed runs
+ * add up to --min-time seconds, after --warmup untimed ones; one run, the first, when
+ * a run takes over 10 s) our smoothing (k = 25, 1 iteration) and
+ * vtkPointSmoothingFilter (k = 25, 1 iteration), our decimation and vtkVoxelGrid on 50^3, 400^3 and
+ * 1000^3, all with the same thread count (vtkSMPTools' STDThread backend, every core; our filters
+ * also on 1 thread), and, when nanoflann is available, a pure k-nearest-neighbour pass (k = 25,
  * spatially sorted queries, index build included): the floor of any k-NN method.
  * Each case runs in a process of its own (the program calls itself with --case), and
  * its peak memory is the growth of its resident high-water mark over the loaded cloud.
@@ -85,6 +87,27 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
+/**
+ * The untimed executions before the timed ones in every case (--warmup; passed on to
+ * the case's process). In a fresh process the first execution faults in every buffer
+ * (a 400K-point decimation at 50^3: 3,300 faults, 40-66 ms against 12-20), and on two
+ * threads the next one or two are slow too: glibc's malloc adapts its mapping
+ * threshold (200 faults in the second), and this VM's second core, idle while the
+ * cloud was made, takes tens of milliseconds to run at full speed
+ * (Documentation/Performance.md, "Decimation"). The median of five would then be a
+ * warming run on two threads and a settled one on one.
+ */
+int WarmupRuns = 1;
+
+/**
+ * The least time the timed runs of a case add up to (--min-time; passed on too): runs
+ * are added, up to 1,000, until they do. On this VM the second core is sometimes
+ * taken away for a spell of tens of milliseconds (a 400K-point decimation on two
+ * threads: four runs in a row at 18.4-19.2 ms, its one-thread time, then 10.6 ms); five
+ * runs of 12 ms fit in such a spell, and their median with them.
+ */
+double MinimumSeconds = 0.5;
+
 /// Resident set size of this process in MiB.
 double ResidentMiB()
 {
@@ -110,15 +133,33 @@ struct Timing
   vtkIdType Output = 0;
 };
 
-/// Median time of up to `repeats` runs of `work` (one run when it takes over 10 s);
-/// `prepare`, when given, runs untimed before each run (a peer that edits its input).
+/// Median time of `repeats` runs of `work` or more (MinimumSeconds) after WarmupRuns
+/// untimed ones (one run, the first, when it takes over 10 s); `prepare`, when given,
+/// runs untimed before each run (a peer that edits its input).
 Timing Measure(int repeats, const std::function<vtkIdType()>& work,
   const std::function<void()>& prepare = nullptr)
 {
   Timing timing;
   std::vector<double> times;
   const double before = ResidentMiB();
-  for (int r = 0; r < repeats; ++r)
+  for (int w = 0; w < WarmupRuns && times.empty(); ++w)
+  {
+    if (prepare)
+    {
+      prepare();
+    }
+    const auto start = Clock::now();
+    timing.Output = work();
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (seconds > 10.0)
+    {
+      times.push_back(seconds); // the one run
+    }
+  }
+  double timed = 0.0;
+  for (int r = 0; (r < repeats || timed < MinimumSeconds) && r < 1000 &&
+       (times.empty() || times.back() <= 10.0);
+       ++r)
   {
     if (prepare)
     {
@@ -127,10 +168,7 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work,
     const auto start = Clock::now();
     timing.Output = work();
     times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    if (times.back() > 10.0)
-    {
-      break;
-    }
+    timed += times.back();
   }
   std::sort(times.begin(), times.end());
   timing.Seconds = times[times.size() / 2];
@@ -553,7 +591,8 @@ Timing Spawn(const std::string& self, const std::string& work, const std::string
 {
   std::string command = (timeout > 0 ? "timeout " + std::to_string(timeout) + " " : "") + "'" +
     self + "' --case " + work + " --cloud '" + spec + "' --threads " + std::to_string(threads) +
-    " --repeats " + std::to_string(repeats) + " --grid " + std::to_string(d);
+    " --repeats " + std::to_string(repeats) + " --warmup " + std::to_string(WarmupRuns) +
+    " --min-time " + std::to_string(MinimumSeconds) + " --grid " + std::to_string(d);
   Timing timing;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   char line[512];
@@ -810,11 +849,13 @@ void PrintDecimation(const std::string& self, const CloudList& clouds, int repea
 int RunAdversarial(const std::string& self, const std::vector<vtkIdType>& sizes, int repeats,
   int timeout, int threads)
 {
-  std::printf("RBFKNN adversarial benchmark, %d thread(s) (vtkSMPTools STDThread), VTK %s; median "
-              "of %d runs (1 when a run takes over 10 s), each case in its own process, stopped "
-              "after %d s; peak memory = resident-set growth over the loaded cloud; ratios against "
-              "the noisy surface of the same size\n\n",
-    threads, vtkVersion::GetVTKVersion(), repeats, timeout);
+  std::printf(
+    "RBFKNN adversarial benchmark, %d thread(s) (vtkSMPTools STDThread), VTK %s; median "
+    "of %d runs or more (adding up to %.1f s) after %d untimed (1 run when one takes over "
+    "10 s), each case in its own "
+    "process, stopped after %d s; peak memory = resident-set growth over the loaded "
+    "cloud; ratios against the noisy surface of the same size\n\n",
+    threads, vtkVersion::GetVTKVersion(), repeats, MinimumSeconds, WarmupRuns, timeout);
   std::printf("| cloud | points | work | time | vs surface | peak memory | vs surface | output | "
               "candidates / point |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
@@ -923,6 +964,14 @@ int main(int argc, char* argv[])
     {
       timeout = std::max(0, std::atoi(argv[++a]));
     }
+    else if (arg == "--min-time" && a + 1 < argc)
+    {
+      MinimumSeconds = std::max(0.0, std::atof(argv[++a]));
+    }
+    else if (arg == "--warmup" && a + 1 < argc)
+    {
+      WarmupRuns = std::max(0, std::atoi(argv[++a]));
+    }
     else if (arg == "--rounds" && a + 1 < argc)
     {
       rounds = std::max(1, std::atoi(argv[++a]));
@@ -957,7 +1006,8 @@ int main(int argc, char* argv[])
     }
     else if (arg == "-h" || arg == "--help")
     {
-      std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--rounds R] [--full] "
+      std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--rounds R] [--warmup W] [--min-time "
+                  "S] [--full] "
                   "[--only smooth|decimate] [--ours-only] [file.ply ...]\n       %s --adversarial "
                   "[--sizes N,...] "
                   "[--repeats R] [--timeout seconds]\n",
@@ -1004,12 +1054,14 @@ int main(int argc, char* argv[])
       }
     }
   }
-  std::printf("RBFKNN benchmark on %s, vtkSMPTools STDThread, VTK %s; median of %d rounds, each "
-              "the median of %d runs (1 when a run takes over 10 s) in a process of its own, the "
-              "cases of a row taking turns round by round; time per point in ns/pt; "
-              "peak memory = the resident-set growth over the loaded cloud, per point in B/pt; "
-              "every peer on 1 thread, RBFKNN on 1 and %d threads\n",
-    cpu.c_str(), vtkVersion::GetVTKVersion(), rounds, repeats, threads);
+  std::printf(
+    "RBFKNN benchmark on %s, vtkSMPTools STDThread, VTK %s; median of %d rounds, each "
+    "the median of %d runs or more (adding up to %.1f s) after %d untimed (1 run when one "
+    "takes over 10 s) in a process of its own, the "
+    "cases of a row taking turns round by round; time per point in ns/pt; "
+    "peak memory = the resident-set growth over the loaded cloud, per point in B/pt; "
+    "every peer on 1 thread, RBFKNN on 1 and %d threads\n",
+    cpu.c_str(), vtkVersion::GetVTKVersion(), rounds, repeats, MinimumSeconds, WarmupRuns, threads);
   std::printf("Peers (\"skipped\" when not built in or not run, never estimated): k-NN floor %s, "
               "PCL VoxelGrid %s, CGAL grid_simplify_point_set %s\n\n",
     RBFKNN_HAVE_NANOFLANN ? "nanoflann" : "not found",
