@@ -102,7 +102,8 @@ public:
   const vtkIdType* SlotOrder() const { return this->Order.data(); }
   /// The distinct positions the locators hold, 3 doubles each, by location: Sorted()
   /// when there is no duplicate (each slot its own location); only the loaded slabs'
-  /// locations hold theirs. Slab s has the locations LocationBegin(s) .. LocationBegin(s + 1) - 1.
+  /// locations hold theirs. Slab s has the locations LocationBegin(s) ..
+  /// LocationBegin(s + 1) - 1.
   const double* LocationXYZ() const
   {
     return this->Duplicates ? this->Distinct.data() : this->XYZ.data();

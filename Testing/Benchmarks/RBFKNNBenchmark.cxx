@@ -9,13 +9,14 @@
  *                   [file.ply ...]
  *   RBFKNNBenchmark --adversarial [--sizes 200000] [--repeats 3] [--timeout 600]
  *
- * For each cloud it times (the median of --repeats runs, and more until the timed runs
- * add up to --min-time seconds, after --warmup untimed ones; one run, the first, when
- * a run takes over 10 s) our smoothing (k = 25, 1 iteration) and
- * vtkPointSmoothingFilter (k = 25, 1 iteration), our decimation and vtkVoxelGrid on 50^3, 400^3 and
- * 1000^3, all with the same thread count (vtkSMPTools' STDThread backend, every core; our filters
- * also on 1 thread), and, when nanoflann is available, a pure k-nearest-neighbour pass (k = 25,
- * spatially sorted queries, index build included): the floor of any k-NN method.
+ * For each cloud it times (the median of --repeats runs, and more until the timed
+ * runs add up to --min-time seconds, after --warmup untimed ones; one run, the first,
+ * when a run takes over 10 s) our smoothing (k = 25, 1 iteration) and
+ * vtkPointSmoothingFilter (k = 25, 1 iteration), our decimation and vtkVoxelGrid on
+ * 50^3, 400^3 and 1000^3, all with the same thread count (vtkSMPTools' STDThread
+ * backend, every core; our filters also on 1 thread), and, when nanoflann is
+ * available, a pure k-nearest-neighbour pass (k = 25, spatially sorted queries, index
+ * build included): the floor of any k-NN method.
  * Each case runs in a process of its own (the program calls itself with --case), and
  * its peak memory is the growth of its resident high-water mark over the loaded cloud.
  * The cases of a table row (ours and the peers on one cloud) take turns, --rounds
@@ -1006,8 +1007,8 @@ int main(int argc, char* argv[])
     }
     else if (arg == "-h" || arg == "--help")
     {
-      std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--rounds R] [--warmup W] [--min-time "
-                  "S] [--full] "
+      std::printf("usage: %s [--sizes N,N,...] [--repeats R] [--rounds R] [--warmup W] "
+                  "[--min-time S] [--full] "
                   "[--only smooth|decimate] [--ours-only] [file.ply ...]\n       %s --adversarial "
                   "[--sizes N,...] "
                   "[--repeats R] [--timeout seconds]\n",

@@ -8,9 +8,9 @@
 // cloud, and both must give the same points and arrays bit for bit: DISTANCE with 1
 // and 3 iterations and TANGENT_PLANE with normals (streamed too), on 1, 2 and 4
 // threads. With exact duplicates (a copy of every 50th point, 3,000 copies of one),
-// the pass streams too and gives the same bits, DISTANCE and TANGENT_PLANE with normals. Then, with
-// far points that have too few neighbours, the streamed pass keeps each outlier exactly where it
-// was and moves the others as the whole-cloud pass does.
+// the pass streams too and gives the same bits, DISTANCE and TANGENT_PLANE with
+// normals. Then, with far points that have too few neighbours, the streamed pass keeps
+// each outlier exactly where it was and moves the others as the whole-cloud pass does.
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnTestHelpers.h"
