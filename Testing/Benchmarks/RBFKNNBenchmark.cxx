@@ -143,7 +143,7 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work,
   Timing timing;
   std::vector<double> times;
   const double before = ResidentMiB();
-  for (int w = 0; w < WarmupRuns && times.empty(); ++w)
+  const auto run = [&]()
   {
     if (prepare)
     {
@@ -151,7 +151,11 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work,
     }
     const auto start = Clock::now();
     timing.Output = work();
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  for (int w = 0; w < WarmupRuns && times.empty(); ++w)
+  {
+    const double seconds = run();
     if (seconds > 10.0)
     {
       times.push_back(seconds); // the one run
@@ -162,13 +166,7 @@ Timing Measure(int repeats, const std::function<vtkIdType()>& work,
        (times.empty() || times.back() <= 10.0);
        ++r)
   {
-    if (prepare)
-    {
-      prepare();
-    }
-    const auto start = Clock::now();
-    timing.Output = work();
-    times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    times.push_back(run());
     timed += times.back();
   }
   std::sort(times.begin(), times.end());
