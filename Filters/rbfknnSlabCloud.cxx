@@ -235,15 +235,8 @@ void SlabCloud::Load(vtkIdType s)
         const vtkIdType u0 = this->PieceLocation[p], u1 = this->PieceLocation[p + 1];
         if (this->Duplicates)
         {
-          vtkIdType u = u0;
-          for (vtkIdType j = begin; j < end; ++j)
-          {
-            if (j == begin || !SamePosition(&this->XYZ[3 * j], &this->XYZ[3 * (j - 1)]))
-            {
-              std::copy_n(&this->XYZ[3 * j], 3, &this->Distinct[3 * u]);
-              this->Start[u++] = j;
-            }
-          }
+          WriteLocations(
+            this->XYZ.data(), begin, end, this->Distinct.data() + 3 * u0, this->Start.data() + u0);
         }
         if (u1 > u0)
         {

@@ -354,17 +354,24 @@ Locations CollapseDuplicates(const Coordinates& xyz)
   }
   locations.XYZ.resize(3 * count);
   locations.Start.resize(count + 1);
-  vtkIdType u = 0;
-  for (vtkIdType j = 0; j < n; ++j)
-  {
-    if (j == 0 || !same(j, j - 1))
-    {
-      std::copy_n(&xyz[3 * j], 3, &locations.XYZ[3 * u]);
-      locations.Start[u++] = j;
-    }
-  }
+  WriteLocations(xyz.data(), 0, n, locations.XYZ.data(), locations.Start.data());
   locations.Start[count] = n;
   return locations;
+}
+
+vtkIdType WriteLocations(
+  const double* xyz, vtkIdType begin, vtkIdType end, double* locationXYZ, vtkIdType* start)
+{
+  vtkIdType u = 0;
+  for (vtkIdType j = begin; j < end; ++j)
+  {
+    if (j == begin || !SamePosition(xyz + 3 * j, xyz + 3 * (j - 1)))
+    {
+      std::copy_n(xyz + 3 * j, 3, locationXYZ + 3 * u);
+      start[u++] = j;
+    }
+  }
+  return u;
 }
 
 } // namespace detail

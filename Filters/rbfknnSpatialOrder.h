@@ -93,6 +93,15 @@ struct Locations
 };
 Locations CollapseDuplicates(const Coordinates& sortedXYZ);
 
+/**
+ * The locations of the sorted slots begin .. end - 1 of `xyz` (3 doubles a slot, exact
+ * duplicates consecutive): each distinct position into `locationXYZ` (3 doubles) and
+ * its first slot into `start`, the first of them at index 0 of both; returns how many.
+ * CollapseDuplicates() on a whole cloud, SlabCloud on a slab's piece.
+ */
+vtkIdType WriteLocations(
+  const double* xyz, vtkIdType begin, vtkIdType end, double* locationXYZ, vtkIdType* start);
+
 } // namespace detail
 } // namespace rbfknn
 
