@@ -53,6 +53,8 @@ option(RBFKNN_WRAP_PYTHON "Build the rbfknn Python package" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything this project builds
 # (Scripts/run-sanitizers.sh: the C++ tests; VTK itself is not instrumented).
 option(RBFKNN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# ThreadSanitizer on the same (Scripts/run-sanitizers.sh: the threading tests).
+option(RBFKNN_SANITIZE_THREAD "Build with -fsanitize=thread" OFF)
 # libFuzzer (clang): coverage on the module, the fuzz target in Testing/Fuzz.
 option(RBFKNN_FUZZ "Build the libFuzzer target (clang only)" OFF)
 if (RBFKNN_FUZZ)
@@ -62,6 +64,9 @@ elseif (RBFKNN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+elseif (RBFKNN_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
 endif ()
 include(CMakeDependentOption)
 cmake_dependent_option(RBFKNN_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" ON

@@ -14,6 +14,7 @@ set(sources
   rbfknnNormals.cxx
   rbfknnOutput.cxx
   rbfknnPointDataReduction.cxx
+  rbfknnSMPScope.cxx
   rbfknnSearchCloud.cxx
   rbfknnSlabCloud.cxx
   rbfknnSpatialOrder.cxx)

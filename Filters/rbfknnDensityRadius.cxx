@@ -3,8 +3,7 @@
 #include "rbfknnDensityRadius.h"
 
 #include "rbfknnProgress.h"
-
-#include "vtkSMPTools.h"
+#include "rbfknnSMPScope.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +34,7 @@ double EstimateDensityRadius(
   constexpr size_t chunk = 8192;
   const size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::pair<double, size_t>> nearest(chunks);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks),
+  rbfknn::detail::For(0, static_cast<vtkIdType>(chunks),
     Grain(static_cast<vtkIdType>(chunks), 2.0 * chunk),
     [&](vtkIdType b, vtkIdType e)
     {
@@ -64,7 +63,7 @@ double EstimateDensityRadius(
     }
   }
   std::vector<double> d2s(n);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), Grain(static_cast<vtkIdType>(n), 2),
+  rbfknn::detail::For(0, static_cast<vtkIdType>(n), Grain(static_cast<vtkIdType>(n), 2),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)

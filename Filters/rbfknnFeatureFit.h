@@ -28,9 +28,9 @@
 
 #include "rbfknnNeighborhood.h"
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 
 #include "vtkMath.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,7 +89,7 @@ public:
     std::vector<double> next(this->Normals.size());
     for (int round = 0; round < Rounds; ++round)
     {
-      vtkSMPTools::For(0, slots, Grain(slots, 500),
+      rbfknn::detail::For(0, slots, Grain(slots, 500),
         [&](vtkIdType begin, vtkIdType end)
         {
           for (vtkIdType o = begin; o < end; ++o)
@@ -100,7 +100,7 @@ public:
       this->Normals.swap(next);
     }
     const double cone = std::cos(vtkMath::RadiansFromDegrees(this->AngleDegrees));
-    vtkSMPTools::For(0, slots, Grain(slots, 500),
+    rbfknn::detail::For(0, slots, Grain(slots, 500),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType o = begin; o < end; ++o)

@@ -3,8 +3,7 @@
 #include "rbfknnFrame.h"
 
 #include "rbfknnProgress.h"
-
-#include "vtkSMPTools.h"
+#include "rbfknnSMPScope.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +24,7 @@ void ChunkedSum(vtkIdType n, F&& f, double sum[3])
   constexpr vtkIdType chunk = 8192;
   const vtkIdType chunks = (n + chunk - 1) / chunk;
   std::vector<double> partial(3 * chunks, 0.0);
-  vtkSMPTools::For(0, chunks, Grain(chunks, 2.0 * chunk),
+  rbfknn::detail::For(0, chunks, Grain(chunks, 2.0 * chunk),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
@@ -104,7 +103,7 @@ void TransformCoordinates(Coordinates& xyz, F&& f)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   double* q = xyz.data();
-  vtkSMPTools::For(0, n, Grain(n, 2),
+  rbfknn::detail::For(0, n, Grain(n, 2),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)

@@ -3,13 +3,13 @@
 #include "rbfknnInputPoints.h"
 
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkArrayDispatch.h"
 #include "vtkDataArrayRange.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <atomic>
@@ -32,7 +32,7 @@ struct GatherWorker
     buffer.XYZ.resize(3 * n);
     // Copy in parallel; the (rare) non-finite points are dropped afterwards.
     std::atomic<vtkIdType> nonFinite{ 0 };
-    vtkSMPTools::For(0, n, Grain(n, 5),
+    rbfknn::detail::For(0, n, Grain(n, 5),
       [&](vtkIdType b, vtkIdType e)
       {
         vtkIdType bad = 0;

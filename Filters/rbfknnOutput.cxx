@@ -4,6 +4,7 @@
 
 #include "rbfknnBuffer.h"
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
@@ -13,7 +14,6 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 
@@ -43,7 +43,7 @@ vtkSmartPointer<vtkCellArray> VertexCells(vtkIdType n)
   rbfknn::detail::AllocateLargeArray(connectivity.GetPointer(), 1, n);
   ValueT* o = offsets->GetPointer(0);
   ValueT* c = connectivity->GetPointer(0);
-  vtkSMPTools::For(0, n + 1, rbfknn::detail::Grain(n + 1, 1),
+  rbfknn::detail::For(0, n + 1, rbfknn::detail::Grain(n + 1, 1),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)

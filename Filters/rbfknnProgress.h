@@ -8,8 +8,9 @@
 #ifndef rbfknnProgress_h
 #define rbfknnProgress_h
 
+#include "rbfknnSMPScope.h"
+
 #include "vtkAlgorithm.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <vector>
@@ -20,16 +21,14 @@ namespace detail
 {
 
 /**
- * The grain of a vtkSMPTools::For over `n` items that take about `nsPerItem`
- * nanoseconds each: about 8 chunks a thread, but none under a millisecond of work.
- * A parallel loop costs VTK 9.2's STDThread backend 0.1-0.3 ms on this project's
- * 2-core machine (it starts its threads for every loop), so a loop of less than a
- * millisecond runs on the calling thread (a grain of at least n is run in one call,
- * by every backend), where it takes less time than on two.
+ * The grain of a For() over `n` items that take about `nsPerItem` nanoseconds each:
+ * about 8 chunks a thread, but none under a millisecond of work. VTK 9.2's STDThread
+ * backend starts its threads for every loop, so a loop of less than a millisecond runs
+ * on the calling thread (a grain of at least n is one call), where it is faster.
  */
 inline vtkIdType Grain(vtkIdType n, double nsPerItem)
 {
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const vtkIdType threads = Threads();
   const vtkIdType least = std::max<vtkIdType>(1, static_cast<vtkIdType>(1e6 / nsPerItem));
   return std::max(least, n / (8 * threads));
 }
@@ -39,7 +38,7 @@ inline vtkIdType Grain(vtkIdType n, double nsPerItem)
 /// 2 * least.
 inline vtkIdType ChunkCount(vtkIdType n, vtkIdType least, vtkIdType perThread = 1)
 {
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const vtkIdType threads = Threads();
   return threads == 1 ? 1 : std::max<vtkIdType>(1, std::min(perThread * threads, n / least));
 }
 
@@ -53,7 +52,7 @@ inline vtkIdType PassChunks(vtkIdType n)
 
 /**
  * Run `work(b, e)` over the consecutive ranges bounds[s] .. bounds[s + 1] - 1, one
- * vtkSMPTools::For each, with before(s) and after(s) on the thread that called the
+ * For() each, with before(s) and after(s) on the thread that called the
  * filter around range s; between the ranges, on that thread too, report progress over
  * [begin, begin + span] of the algorithm's range and check for an abort request
  * (vtkAlgorithm::CheckAbort). Returns false when the work was aborted, with the ranges
@@ -68,7 +67,7 @@ template <typename Before, typename Work, typename After>
 bool ForRangesWithProgress(vtkAlgorithm* algorithm, const std::vector<vtkIdType>& bounds,
   double begin, double span, Before&& before, Work&& work, After&& after, vtkIdType minGrain = 256)
 {
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const vtkIdType threads = Threads();
   const vtkIdType n = std::max<vtkIdType>(bounds.back() - bounds.front(), 1);
   for (size_t s = 0; s + 1 < bounds.size(); ++s)
   {
@@ -81,7 +80,7 @@ bool ForRangesWithProgress(vtkAlgorithm* algorithm, const std::vector<vtkIdType>
     algorithm->UpdateProgress(begin + span * static_cast<double>(b - bounds.front()) / n);
     before(static_cast<vtkIdType>(s));
     const vtkIdType grain = std::max<vtkIdType>(minGrain, (e - b) / (8 * threads));
-    vtkSMPTools::For(b, e, grain, work);
+    rbfknn::detail::For(b, e, grain, work);
     after(static_cast<vtkIdType>(s));
   }
   return !algorithm->CheckAbort();

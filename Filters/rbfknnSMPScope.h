@@ -2,118 +2,120 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file rbfknnSMPScope.h
- * @brief Run a filter's threaded work on a parallel vtkSMPTools backend (the ALL_CORES
- * threading policy of vtkRBFKNNPointCloudAlgorithm).
+ * @brief The threading policy of vtkRBFKNNPointCloudAlgorithm: the vtkSMPTools backend
+ * an execution runs on, the threads it may use, and the parallel loop that keeps to them.
  *
- * Debian's VTK 9.2 is built with Sequential as its default vtkSMPTools backend
- * (STDThread is compiled in). A filter that used vtkSMPTools as it comes would run
- * on one core unless the user set VTK_SMP_BACKEND_IN_USE. RunOnParallelBackend()
- * runs the given work inside vtkSMPTools::LocalScope with a parallel backend when,
- * and only when, the active backend is Sequential and nobody chose it:
+ * vtkSMPTools' backend and thread count are process-wide, and its loops and thread-local
+ * storage read them at every call: changing them while another thread executes breaks
+ * that thread's loops. So an execution changes nothing global, with one exception made
+ * under a lock: where the active backend is Sequential and VTK_SMP_BACKEND_IN_USE is
+ * unset (Debian's VTK as it comes), the first ALL_CORES execution switches the process to
+ * the first parallel backend VTK has, and leaves it switched (ParallelBackendToUse()).
+ * Every execution holds ExecutionScope for its whole run, so that switch waits for the
+ * executions still running on Sequential.
  *
- * - VTK_SMP_BACKEND_IN_USE set in the environment: the user's choice, kept as is;
- * - an active backend other than Sequential (set by the build or by
- *   vtkSMPTools::SetBackend()): kept as is, with its thread count;
- * - otherwise the first of TBB, OpenMP, STDThread that this VTK has, with the
- *   thread count of vtkSMPTools::Initialize(0), which honours VTK_SMP_MAX_THREADS.
- *
- * Everything the work creates with vtkSMPThreadLocal must be created inside the
- * work, since thread-local storage belongs to the backend active at its creation.
+ * The threads an execution may use (under MPI its rank's share of the node's cores; one
+ * where VTK_SMP_MAX_THREADS says so) are its own: a budget on the calling thread that
+ * rbfknn::detail::For() keeps to, instead of vtkSMPTools::Initialize().
  */
 #ifndef rbfknnSMPScope_h
 #define rbfknnSMPScope_h
 
-#include "vtkSMP.h" // for VTK_SMP_ENABLE_*
 #include "vtkSMPTools.h"
 
-#include <cstdlib>
-#include <cstring>
-#include <utility>
+#include <algorithm>
+#include <atomic>
+#include <memory>
 
 namespace rbfknn
 {
 namespace detail
 {
 
-/// The parallel backend RunOnParallelBackend() switches to, or nullptr when it keeps the
-/// active one (see the file documentation).
-inline const char* ParallelBackendToUse()
-{
-  if (std::getenv("VTK_SMP_BACKEND_IN_USE") != nullptr || vtkSMPTools::IsParallelScope())
-  {
-    return nullptr;
-  }
-  if (std::strcmp(vtkSMPTools::GetBackend(), "Sequential") != 0)
-  {
-    return nullptr;
-  }
-#if VTK_SMP_ENABLE_TBB
-  return "TBB";
-#elif VTK_SMP_ENABLE_OPENMP
-  return "OpenMP";
-#elif VTK_SMP_ENABLE_STDTHREAD
-  return "STDThread";
-#else
-  return nullptr;
-#endif
-}
+/// The parallel backend an ALL_CORES execution switches the process to, or nullptr
+/// when it keeps the active one: VTK_SMP_BACKEND_IN_USE set, a parallel backend active,
+/// or no parallel backend compiled in.
+const char* ParallelBackendToUse();
 
-/// Run `work()` on a parallel backend where the active one is an unchosen Sequential.
-template <typename Work>
-void RunOnParallelBackend(Work&& work)
-{
-  const char* backend = ParallelBackendToUse();
-  if (!backend)
-  {
-    work();
-    return;
-  }
-  vtkSMPTools::Config config;
-  config.Backend = backend;
-  config.MaxNumberOfThreads = 0; // all cores, or VTK_SMP_MAX_THREADS
-  vtkSMPTools::LocalScope(config, std::forward<Work>(work));
-}
+/// Whether `backend` is vtkSMPTools' Sequential backend.
+bool IsSequential(const char* backend);
 
 /**
- * Run `work()` as the ALL_CORES threading policy says: on a parallel backend where
- * the active one is an unchosen Sequential (ParallelBackendToUse()), and on at most
- * `share` threads (0: no limit; under MPI, this rank's share of its node's cores,
- * CoreShare() in rbfknnDistributed.h). Where that leaves one thread, the work runs
- * on the Sequential backend: VTK 9.2's STDThread backend starts a worker thread for
- * every parallel loop even with one thread, which costs more than the loop on small
- * clouds.
+ * Held by an execution for its whole run, on the thread that called the filter: the
+ * backend cannot change under it (the switch of ALL_CORES waits for it), and the
+ * execution's thread budget is set for rbfknn::detail::For(). `allCores`: first make
+ * the switch where ParallelBackendToUse() names a backend. `share`: at most this many
+ * threads (0: no limit). An execution nested in another on the same thread (from an
+ * observer) neither switches nor waits.
+ */
+class ExecutionScope
+{
+public:
+  ExecutionScope(bool allCores, int share);
+  ~ExecutionScope();
+  ExecutionScope(const ExecutionScope&) = delete;
+  ExecutionScope& operator=(const ExecutionScope&) = delete;
+
+  /// The threads this execution uses: its budget.
+  int Threads() const { return this->Budget; }
+
+private:
+  struct Lock;
+  std::unique_ptr<Lock> Held;
+  int Budget = 1;
+  int PreviousBudget = 0;
+};
+
+/// The threads the execution running on this thread may use (vtkSMPTools' estimate
+/// outside an execution, and on the worker threads).
+int Threads();
+
+/// The budget of the execution on this thread (0 outside one); for tests.
+int ThreadBudget();
+
+/**
+ * vtkSMPTools::For(first, last, grain, work) on at most Threads() threads, for a
+ * callable work(b, e) over [b, e). One thread runs [first, last) in one call on the
+ * calling thread; fewer threads than the backend's run as that many workers that take
+ * the chunks of `grain` items as they come free.
  */
 template <typename Work>
-void RunOnAllCores(int share, Work&& work)
+void For(vtkIdType first, vtkIdType last, vtkIdType grain, Work&& work)
 {
-  auto limited = [&]()
+  const vtkIdType n = last - first;
+  if (n <= 0)
   {
-    const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
-    const bool parallel = std::strcmp(vtkSMPTools::GetBackend(), "Sequential") != 0;
-    if (parallel && (threads == 1 || share == 1))
-    {
-      const vtkSMPTools::Config config(1, "Sequential", false);
-      vtkSMPTools::LocalScope(config, work);
-    }
-    else if (share > 0 && threads > share)
-    {
-      const vtkSMPTools::Config config(
-        share, vtkSMPTools::GetBackend(), vtkSMPTools::GetNestedParallelism());
-      vtkSMPTools::LocalScope(config, work);
-    }
-    else
-    {
-      work();
-    }
-  };
-  if (ParallelBackendToUse())
-  {
-    RunOnParallelBackend(limited);
+    return;
   }
-  else
+  const int threads = Threads();
+  if (threads <= 1 || grain >= n)
   {
-    limited();
+    work(first, last);
+    return;
   }
+  if (threads >= vtkSMPTools::GetEstimatedNumberOfThreads())
+  {
+    vtkSMPTools::For(first, last, grain, work);
+    return;
+  }
+  if (grain <= 0)
+  {
+    grain = std::max<vtkIdType>(1, n / (4 * threads));
+  }
+  const vtkIdType chunks = (n + grain - 1) / grain;
+  std::atomic<vtkIdType> next{ 0 };
+  vtkSMPTools::For(0, threads, 1,
+    [&](vtkIdType w0, vtkIdType w1)
+    {
+      for (vtkIdType w = w0; w < w1; ++w)
+      {
+        for (vtkIdType c = next++; c < chunks; c = next++)
+        {
+          const vtkIdType b = first + c * grain;
+          work(b, std::min(b + grain, last));
+        }
+      }
+    });
 }
 
 } // namespace detail

@@ -3,6 +3,7 @@
 #include "rbfknnSearchCloud.h"
 
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkDoubleArray.h"
@@ -10,7 +11,6 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 namespace rbfknn
 {
@@ -44,7 +44,7 @@ SearchCloud MakeSearchCloud(
   }
   const double* locations = cloud.LocationXYZ();
   // One piece a thread: each locator builds on the thread that takes its piece.
-  vtkSMPTools::For(0, pieces, 1,
+  rbfknn::detail::For(0, pieces, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType p = b; p < e; ++p)

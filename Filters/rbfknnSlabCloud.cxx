@@ -3,11 +3,11 @@
 #include "rbfknnSlabCloud.h"
 
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 #include "rbfknnSearchCloud.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,7 +85,7 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
   // The points of each cell, by chunk of points.
   const vtkIdType chunks = PassChunks(n);
   std::vector<vtkIdType> counts(static_cast<size_t>(chunks * cells), 0);
-  vtkSMPTools::For(0, chunks, 1,
+  rbfknn::detail::For(0, chunks, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
@@ -136,7 +136,7 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
     }
   }
   this->SlabFirst[slabs] = n;
-  vtkSMPTools::For(0, chunks, 1,
+  rbfknn::detail::For(0, chunks, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
@@ -155,7 +155,7 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
   // (so a location lies in one piece); none in an empty slab. `slots`: the pieces'
   // first slots; `locations`: the distinct positions of each.
   std::vector<std::vector<vtkIdType>> slots(slabs), locations(slabs);
-  vtkSMPTools::For(0, slabs, 1,
+  rbfknn::detail::For(0, slabs, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType s = b; s < e; ++s)
@@ -222,7 +222,7 @@ void SlabCloud::Load(vtkIdType s)
   // Each piece's points copied (and, with duplicates, its locations: the first slot
   // of each position) and its locator built, on the thread that takes it. A piece
   // that a long run of copies left without a slot gets no locator.
-  vtkSMPTools::For(first, last, 1,
+  rbfknn::detail::For(first, last, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType p = b; p < e; ++p)

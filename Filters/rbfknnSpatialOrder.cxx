@@ -3,9 +3,9 @@
 #include "rbfknnSpatialOrder.h"
 
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -87,7 +87,7 @@ void SortByCode(Buffer<Keyed>& items)
     {
       continue; // every code has this digit
     }
-    vtkSMPTools::For(0, chunks, 1,
+    rbfknn::detail::For(0, chunks, 1,
       [&](vtkIdType b, vtkIdType e)
       {
         for (vtkIdType c = b; c < e; ++c)
@@ -112,7 +112,7 @@ void SortByCode(Buffer<Keyed>& items)
         sum += count;
       }
     }
-    vtkSMPTools::For(0, chunks, 1,
+    rbfknn::detail::For(0, chunks, 1,
       [&](vtkIdType b, vtkIdType e)
       {
         for (vtkIdType c = b; c < e; ++c)
@@ -145,7 +145,7 @@ bool Bounds(const T* xyz, vtkIdType n, double lo[3], double hi[3])
     bool Finite = true;
   };
   vtkSMPThreadLocal<Box> boxes;
-  vtkSMPTools::For(0, n, std::max<vtkIdType>(1, (n + chunks - 1) / chunks),
+  rbfknn::detail::For(0, n, std::max<vtkIdType>(1, (n + chunks - 1) / chunks),
     [&](vtkIdType b, vtkIdType e)
     {
       Box& box = boxes.Local();
@@ -216,7 +216,7 @@ void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType
     return;
   }
   Buffer<Keyed> items(n);
-  vtkSMPTools::For(0, n, Grain(n, 10),
+  rbfknn::detail::For(0, n, Grain(n, 10),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType j = b; j < e; ++j)
@@ -232,7 +232,7 @@ void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType
   // then each run sorted.
   const vtkIdType chunks = PassChunks(n);
   std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> runs(chunks);
-  vtkSMPTools::For(0, chunks, 1,
+  rbfknn::detail::For(0, chunks, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
@@ -260,7 +260,7 @@ void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType
   }
   // A run is a few points as a rule (about 200 ns to sort): grains of many runs.
   const vtkIdType numberOfTies = static_cast<vtkIdType>(ties.size());
-  vtkSMPTools::For(0, numberOfTies, Grain(numberOfTies, 200),
+  rbfknn::detail::For(0, numberOfTies, Grain(numberOfTies, 200),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType t = b; t < e; ++t)
@@ -279,7 +279,7 @@ void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType
           });
       }
     });
-  vtkSMPTools::For(0, n, Grain(n, 2),
+  rbfknn::detail::For(0, n, Grain(n, 2),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType j = b; j < e; ++j)
@@ -327,7 +327,7 @@ SortedCloud SortedCopy(const Coordinates& xyz, bool withCodes)
   sorted.Order = SpatialOrder(xyz, &sorted.Morton, withCodes ? &sorted.Codes : nullptr);
   const vtkIdType n = static_cast<vtkIdType>(sorted.Order.size());
   sorted.XYZ.resize(3 * n);
-  vtkSMPTools::For(0, n, Grain(n, 5),
+  rbfknn::detail::For(0, n, Grain(n, 5),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType j = b; j < e; ++j)

@@ -9,6 +9,7 @@
 #include "rbfknnOutput.h"
 #include "rbfknnPointDataReduction.h"
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 #include "rbfknnSearchCloud.h"
 
 #include "vtkAbstractPointLocator.h"
@@ -376,7 +377,7 @@ public:
   {
     const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
     std::atomic<std::int64_t> boxes{ 0 };
-    vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 10),
+    rbfknn::detail::For(0, n, rbfknn::detail::Grain(n, 10),
       [&](vtkIdType b, vtkIdType e)
       {
         std::int64_t local = 0;
@@ -437,7 +438,7 @@ bool DecimationGrid::BoxNodes(const Coordinates& q, Buffer<std::int64_t>& nodes)
     }
   }
   nodes.resize(offsets[n]);
-  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 20),
+  rbfknn::detail::For(0, n, rbfknn::detail::Grain(n, 20),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -454,7 +455,7 @@ std::vector<DecimationGrid::Cell> DecimationGrid::OccupiedCells(const Coordinate
 {
   const vtkIdType n = static_cast<vtkIdType>(q.size() / 3);
   Buffer<std::int64_t> ids(n); // the node id of each point's cell's lower corner
-  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 10),
+  rbfknn::detail::For(0, n, rbfknn::detail::Grain(n, 10),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -633,7 +634,7 @@ const Coordinates& StagePoints::GetXYZ() const
   if (this->Copy.empty() && this->N > 0)
   {
     this->Copy.resize(3 * this->N);
-    vtkSMPTools::For(0, this->N, rbfknn::detail::Grain(this->N, 3),
+    rbfknn::detail::For(0, this->N, rbfknn::detail::Grain(this->N, 3),
       [&](vtkIdType b, vtkIdType e)
       {
         for (vtkIdType i = b; i < e; ++i)
@@ -919,7 +920,7 @@ private:
     const std::int64_t stride = this->CountStride();
     this->Counts.resize(this->Chunks * stride);
     std::atomic<std::int64_t> tested{ 0 };
-    vtkSMPTools::For(0, this->Chunks, 1,
+    rbfknn::detail::For(0, this->Chunks, 1,
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)
@@ -1033,7 +1034,7 @@ private:
   {
     const std::int64_t stride = this->CountStride();
     this->Pairs.resize(this->BucketStart[this->NumberOfBuckets]);
-    vtkSMPTools::For(0, this->Chunks, 1,
+    rbfknn::detail::For(0, this->Chunks, 1,
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)
@@ -1053,7 +1054,7 @@ private:
   {
     const std::int64_t stride = this->CountStride();
     this->Pairs.resize(this->BucketStart[this->NumberOfBuckets]);
-    vtkSMPTools::For(0, this->Chunks, 1,
+    rbfknn::detail::For(0, this->Chunks, 1,
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)

@@ -15,7 +15,6 @@
 #include "vtkMultiProcessController.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -106,21 +105,10 @@ int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyDa
   // new ones at the peak (every path writes the whole output).
   output->Initialize();
   // All the work, serial parts included, under the threading policy.
-  int status = 0;
-  auto work = [&]()
-  {
-    this->NumberOfThreadsUsed = vtkSMPTools::GetEstimatedNumberOfThreads();
-    status = this->Execute(input, output);
-  };
-  if (this->ThreadingPolicy == AS_CONFIGURED)
-  {
-    work();
-  }
-  else
-  {
-    rbfknn::detail::RunOnAllCores(this->ThreadsPerProcess, work);
-  }
-  return status;
+  const rbfknn::detail::ExecutionScope scope(this->ThreadingPolicy == ALL_CORES,
+    this->ThreadingPolicy == ALL_CORES ? this->ThreadsPerProcess : 0);
+  this->NumberOfThreadsUsed = scope.Threads();
+  return this->Execute(input, output);
 }
 
 //------------------------------------------------------------------------------

@@ -13,13 +13,21 @@
  * same bit for bit for any backend and thread count. ThreadingPolicy chooses how.
  * ALL_CORES (the default) runs on a parallel backend even where VTK's active one is
  * Sequential (Debian's VTK default; an explicit vtkSMPTools::SetBackend("Sequential")
- * looks the same and is switched too): the first of TBB, OpenMP and STDThread, with
- * VTK_SMP_MAX_THREADS threads or one a core. A parallel backend already active is kept
- * with its thread count, as is a backend named in VTK_SMP_BACKEND_IN_USE. Under MPI
- * the cores of a node are divided among the ranks on that node (at least one thread a
- * rank). Where that leaves one thread the work runs on Sequential (VTK 9.2's STDThread
- * starts a worker thread for every loop even then). AS_CONFIGURED leaves vtkSMPTools
+ * looks the same and is switched too): the first execution that finds it so switches
+ * the process to the first of TBB, OpenMP and STDThread, with VTK_SMP_MAX_THREADS
+ * threads or one a core, and leaves it switched. A parallel backend already active is
+ * kept with its thread count, as is a backend named in VTK_SMP_BACKEND_IN_USE. Under
+ * MPI the cores of a node are divided among the ranks on that node (at least one
+ * thread a rank); that share is the execution's own, not a vtkSMPTools setting, and
+ * one thread runs every loop on the calling thread. AS_CONFIGURED leaves vtkSMPTools
  * exactly as the application set it.
+ *
+ * @warning Separate instances may execute at once on any number of threads. Nothing
+ * process-wide changes during an execution; the one change, the switch away from
+ * Sequential, waits for every execution running and is never undone. An application
+ * that runs VTK's own threaded filters on other threads while its first RBFKNN
+ * execution starts should set VTK_SMP_BACKEND_IN_USE, or call
+ * vtkSMPTools::SetBackend() once at start-up, so that no switch is needed.
  * GetNumberOfThreadsUsed() reports the threads of the last run
  * (Documentation/Performance.md).
  *
@@ -95,12 +103,13 @@ public:
    * - ALL_CORES: a parallel backend on all the cores this process may use. Where
    *   the active vtkSMPTools backend is Sequential (the default of Debian's VTK, or
    *   an explicit vtkSMPTools::SetBackend("Sequential"), which vtkSMPTools cannot
-   *   tell apart) and VTK_SMP_BACKEND_IN_USE is unset, the filter runs on the first
-   *   of TBB, OpenMP and STDThread that VTK has, with VTK_SMP_MAX_THREADS threads or
-   *   one a core; an active parallel backend is kept with its thread count. Under MPI
-   *   the cores of a node are divided among the ranks on that node (at least one
-   *   thread a rank), so that ranks do not oversubscribe their node. One thread
-   *   runs on the Sequential backend.
+   *   tell apart) and VTK_SMP_BACKEND_IN_USE is unset, the execution switches the
+   *   process to the first of TBB, OpenMP and STDThread that VTK has, with
+   *   VTK_SMP_MAX_THREADS threads or one a core, and leaves it so; an active parallel
+   *   backend is kept with its thread count. Under MPI the cores of a node are
+   *   divided among the ranks on that node (at least one thread a rank), so that
+   *   ranks do not oversubscribe their node. One thread runs the loops on the
+   *   calling thread.
    * - AS_CONFIGURED: vtkSMPTools is left as it is: the backend and thread count the
    *   application set (vtkSMPTools::SetBackend(), vtkSMPTools::Initialize(), the
    *   VTK_SMP_* environment variables) are used as they are, Sequential included.

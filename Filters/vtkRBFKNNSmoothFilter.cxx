@@ -12,6 +12,7 @@
 #include "rbfknnNormals.h"
 #include "rbfknnOutput.h"
 #include "rbfknnProgress.h"
+#include "rbfknnSMPScope.h"
 #include "rbfknnSearchCloud.h"
 #include "rbfknnSlabCloud.h"
 #include "rbfknnSpiralKernel.h"
@@ -32,7 +33,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -529,7 +529,7 @@ void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
   const vtkIdType size = search.Size();
   const vtkIdType* order = search.Order();
   DoubleArray bySlot(3 * size);
-  vtkSMPTools::For(0, size, rbfknn::detail::Grain(size, 3),
+  rbfknn::detail::For(0, size, rbfknn::detail::Grain(size, 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -539,7 +539,7 @@ void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
     });
   rbfknn::detail::OrientConsistently(
     search.Sorted(), size, graph.data(), stride, degree.data(), order, bySlot.data());
-  vtkSMPTools::For(0, size, rbfknn::detail::Grain(size, 3),
+  rbfknn::detail::For(0, size, rbfknn::detail::Grain(size, 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -565,7 +565,7 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const DoubleArray& normals,
   float* c = curvatureArray->GetPointer(0);
   const int mode = self->GetNormalOrientationMode();
   const double* v = self->GetViewpoint();
-  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 5),
+  rbfknn::detail::For(0, n, rbfknn::detail::Grain(n, 5),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
@@ -611,7 +611,7 @@ void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints,
   displacement->SetName("RBFKNNDisplacement");
   rbfknn::detail::AllocateLargeArray(displacement.GetPointer(), 3, n);
   T* out = displacement->GetPointer(0);
-  vtkSMPTools::For(0, n, rbfknn::detail::Grain(n, 20),
+  rbfknn::detail::For(0, n, rbfknn::detail::Grain(n, 20),
     [&](vtkIdType b, vtkIdType e)
     {
       double x[3];
@@ -653,7 +653,7 @@ void KeepOutliers(
 {
   const double* sorted = search.Sorted();
   const vtkIdType* order = search.Order();
-  vtkSMPTools::For(first, last, rbfknn::detail::Grain(last - first, 3),
+  rbfknn::detail::For(first, last, rbfknn::detail::Grain(last - first, 3),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType o = b; o < e; ++o)
@@ -992,7 +992,7 @@ vtkSmartPointer<vtkPoints> SmoothRun::OutputPoints(vtkPointSet* input)
     kept);
   vtkDataArray* pointData = points->GetData();
   vtkPoints* inPoints = input->GetPoints();
-  vtkSMPTools::For(0, kept, rbfknn::detail::Grain(kept, 20),
+  rbfknn::detail::For(0, kept, rbfknn::detail::Grain(kept, 20),
     [&](vtkIdType b, vtkIdType e)
     {
       double x[3];

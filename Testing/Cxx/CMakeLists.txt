@@ -32,7 +32,8 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNAdversarial.cxx
   TestRBFKNNSearchPieces.cxx
   TestRBFKNNSlabCloud.cxx
-  TestRBFKNNLargeArrays.cxx)
+  TestRBFKNNLargeArrays.cxx
+  TestRBFKNNConcurrency.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -55,8 +56,11 @@ foreach (test IN LISTS tests)
       RESOURCE_LOCK x_display) # one rendering test at a time on the X server
   endif ()
 endforeach ()
+# The threading tests, which the ThreadSanitizer build runs (Scripts/run-sanitizers.sh).
+set_property(TEST "RBFKNN::FiltersCxx-TestRBFKNNConcurrency" "RBFKNN::FiltersCxx-TestRBFKNNSmoothThreads"
+  APPEND PROPERTY LABELS threading)
 # The automatic backend switch must honour VTK_SMP_MAX_THREADS.
 add_test(NAME "RBFKNN::FiltersCxx-TestRBFKNNSmoothThreads-MaxThreads1"
   COMMAND RBFKNNCxxTests TestRBFKNNSmoothThreads)
 set_tests_properties("RBFKNN::FiltersCxx-TestRBFKNNSmoothThreads-MaxThreads1" PROPERTIES
-  LABELS "RBFKNN;cxx" ENVIRONMENT "VTK_SMP_MAX_THREADS=1")
+  LABELS "RBFKNN;cxx;threading" ENVIRONMENT "VTK_SMP_MAX_THREADS=1")

@@ -78,8 +78,8 @@ std::vector<int> BruteNNSearch(const std::vector<Point>& pts, const Point& x, in
   return result;
 }
 
-/// The cells of an m x m matrix in the spiral order of Documentation/Algorithm.md, found by walking:
-/// from the centre, each ring starts straight above it and goes clockwise.
+/// The cells of an m x m matrix in the spiral order of Documentation/Algorithm.md, found by
+/// walking: from the centre, each ring starts straight above it and goes clockwise.
 std::vector<std::pair<int, int>> WalkSpiral(int m)
 {
   const int c = m / 2;

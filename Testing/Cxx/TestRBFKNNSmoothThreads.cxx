@@ -4,9 +4,10 @@
 // TANGENT_PLANE + STATISTICAL, and with every new array: CONSISTENT normals,
 // curvature, displacement, outlier flags) and for the automatic backend switch;
 // the switch itself: a parallel backend only where Sequential was not chosen, all
-// cores or VTK_SMP_MAX_THREADS of them; the ThreadingPolicy: ALL_CORES switches even
-// an explicit Sequential, AS_CONFIGURED keeps it, both keep an explicit parallel
-// backend and thread count (GetNumberOfThreadsUsed).
+// cores or VTK_SMP_MAX_THREADS of them, left switched, the threads a budget of the
+// execution; the ThreadingPolicy: ALL_CORES switches even an explicit Sequential,
+// AS_CONFIGURED keeps it, both keep an explicit parallel backend and thread count
+// (GetNumberOfThreadsUsed).
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "rbfknnSMPScope.h"
@@ -83,25 +84,34 @@ int TestRBFKNNSmoothThreads(int, char*[])
     }
   }
 
-  // Sequential, as Debian's VTK defaults to: the filter switches to a parallel backend
-  // for its own work, and the result is still the same bits.
+  // Sequential, as Debian's VTK defaults to: an ALL_CORES execution switches the process
+  // to a parallel backend and leaves it switched (switching back at its end would break
+  // the loops of an execution on another thread); its threads are a budget of its own.
   vtkSMPTools::SetBackend("Sequential");
   vtkSMPTools::Initialize(0);
   const char* chosen = rbfknn::detail::ParallelBackendToUse();
   RBFKNN_CHECK(chosen != nullptr);
   std::string inside;
   int threadsInside = 0;
-  rbfknn::detail::RunOnParallelBackend(
-    [&]()
+  {
+    const rbfknn::detail::ExecutionScope scope(true, 0);
+    inside = vtkSMPTools::GetBackend();
+    threadsInside = scope.Threads();
+    RBFKNN_CHECK(rbfknn::detail::ThreadBudget() == threadsInside);
+    RBFKNN_CHECK(rbfknn::detail::Threads() == threadsInside);
     {
-      inside = vtkSMPTools::GetBackend();
-      threadsInside = vtkSMPTools::GetEstimatedNumberOfThreads();
-    });
+      const rbfknn::detail::ExecutionScope limited(true, 1); // nested, a share of one
+      RBFKNN_CHECK(limited.Threads() == 1 && rbfknn::detail::Threads() == 1);
+    }
+    RBFKNN_CHECK(rbfknn::detail::Threads() == threadsInside);
+  }
   std::printf("Sequential active: ran on %s with %d thread(s), expected %d\n", inside.c_str(),
     threadsInside, ExpectedThreads());
   RBFKNN_CHECK(inside == chosen);
   RBFKNN_CHECK(threadsInside == ExpectedThreads());
-  RBFKNN_CHECK(std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0); // restored
+  RBFKNN_CHECK(inside == vtkSMPTools::GetBackend()); // left switched
+  RBFKNN_CHECK(rbfknn::detail::ThreadBudget() == 0);
+  RBFKNN_CHECK(rbfknn::detail::ParallelBackendToUse() == nullptr);
   filter->Modified();
   const auto bits = rbfknn_test::Bits(rbfknn_test::Run(filter, cloud));
   RBFKNN_CHECK(std::memcmp(bits.data(), reference.data(), bits.size() * sizeof(double)) == 0);
@@ -142,10 +152,11 @@ int TestRBFKNNSmoothThreads(int, char*[])
       std::memcmp(policyBits.data(), reference.data(), policyBits.size() * sizeof(double)) == 0);
     return EXIT_SUCCESS;
   };
-  // One thread (VTK_SMP_MAX_THREADS=1 or a one-core machine) runs on Sequential: VTK
-  // 9.2's STDThread would start a worker thread for every loop.
-  RBFKNN_CHECK(runAs("AllCores", ExpectedThreads() == 1 ? "Sequential" : chosen,
-                 ExpectedThreads()) == EXIT_SUCCESS);
+  // One thread (VTK_SMP_MAX_THREADS=1 or a one-core machine) runs its loops on the
+  // calling thread, on the same backend.
+  vtkSMPTools::SetBackend("Sequential");
+  RBFKNN_CHECK(runAs("AllCores", chosen, ExpectedThreads()) == EXIT_SUCCESS);
+  vtkSMPTools::SetBackend("Sequential");
   filter->SetThreadingPolicyToAsConfigured();
   RBFKNN_CHECK(std::strcmp(filter->GetThreadingPolicyAsString(), "AsConfigured") == 0);
   RBFKNN_CHECK(runAs("AsConfigured", "Sequential", 1) == EXIT_SUCCESS);

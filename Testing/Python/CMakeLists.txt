@@ -31,9 +31,13 @@ endfunction ()
 set(here "${CMAKE_CURRENT_SOURCE_DIR}")
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(PythonSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPython.py")
+  rbfknn_add_python_test(PythonThreadsSystem
+    COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPythonThreads.py" LABELS threading)
 endif ()
 if (RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PythonPvpython COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPython.py")
+  rbfknn_add_python_test(PythonThreadsPvpython
+    COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPythonThreads.py" LABELS threading)
 endif ()
 if (RBFKNN_PVBATCH)
   rbfknn_add_python_test(PythonPvbatch COMMAND "${RBFKNN_PVBATCH}" "${here}/TestRBFKNNPython.py")

@@ -1,0 +1,105 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rbfknnSMPScope.h"
+
+#include "vtkSMP.h" // for VTK_SMP_ENABLE_*
+
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <shared_mutex>
+
+namespace rbfknn
+{
+namespace detail
+{
+namespace
+{
+/// Shared by every execution for its run, exclusive for the backend switch. Never
+/// destroyed: an execution may run while the library's statics are destroyed.
+std::shared_mutex& BackendMutex()
+{
+  static auto* mutex = new std::shared_mutex;
+  return *mutex;
+}
+
+/// The budget of the execution on this thread, 0 outside one; and how deep executions
+/// nest on this thread (an observer of one executing another filter).
+thread_local int CallerBudget = 0;
+thread_local int CallerDepth = 0;
+} // namespace
+
+bool IsSequential(const char* backend)
+{
+  return backend && std::strcmp(backend, "Sequential") == 0;
+}
+
+const char* ParallelBackendToUse()
+{
+  if (std::getenv("VTK_SMP_BACKEND_IN_USE") != nullptr || !IsSequential(vtkSMPTools::GetBackend()))
+  {
+    return nullptr;
+  }
+#if VTK_SMP_ENABLE_TBB
+  return "TBB";
+#elif VTK_SMP_ENABLE_OPENMP
+  return "OpenMP";
+#elif VTK_SMP_ENABLE_STDTHREAD
+  return "STDThread";
+#else
+  return nullptr;
+#endif
+}
+
+struct ExecutionScope::Lock
+{
+  std::shared_lock<std::shared_mutex> Shared;
+};
+
+ExecutionScope::ExecutionScope(bool allCores, int share)
+{
+  if (CallerDepth == 0)
+  {
+    if (allCores)
+    {
+      bool needed = false;
+      {
+        std::shared_lock<std::shared_mutex> check(BackendMutex());
+        needed = ParallelBackendToUse() != nullptr;
+      }
+      if (needed)
+      {
+        std::unique_lock<std::shared_mutex> exclusive(BackendMutex());
+        if (const char* backend = ParallelBackendToUse())
+        {
+          vtkSMPTools::SetBackend(backend);
+        }
+      }
+    }
+    this->Held.reset(new Lock{ std::shared_lock<std::shared_mutex>(BackendMutex()) });
+  }
+  ++CallerDepth;
+  const int estimated = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  this->Budget = share > 0 ? std::min(share, estimated) : estimated;
+  this->PreviousBudget = CallerBudget;
+  CallerBudget = this->Budget;
+}
+
+ExecutionScope::~ExecutionScope()
+{
+  CallerBudget = this->PreviousBudget;
+  --CallerDepth;
+}
+
+int Threads()
+{
+  return CallerBudget > 0 ? CallerBudget : std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+}
+
+int ThreadBudget()
+{
+  return CallerBudget;
+}
+
+} // namespace detail
+} // namespace rbfknn
