@@ -7,14 +7,10 @@
 #include <iterator>
 #include <mutex>
 #include <new>
-#include <unordered_map>
 #include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
-#endif
-#if defined(__GLIBC__)
-#include <malloc.h>
 #endif
 
 namespace rbfknn
@@ -107,89 +103,123 @@ void ReleasePages(void* p, std::size_t bytes) noexcept
 #endif
 }
 
-void TrimHeaps() noexcept
-{
-#if defined(__GLIBC__)
-  malloc_trim(0);
-#endif
-}
-
 namespace
 {
-/// The sizes of the blocks AllocateLargeArrayMemory() handed out (VTK's free function
-/// takes the pointer only), by address; never destroyed, since an array may be freed
-/// after this library's statics are (a data set held until the program exits).
-std::mutex& LargeArraysMutex()
-{
-  static auto* mutex = new std::mutex;
-  return *mutex;
-}
-std::unordered_map<void*, std::size_t>& LargeArrays()
-{
-  static auto* sizes = new std::unordered_map<void*, std::size_t>;
-  return *sizes;
-}
+/// The memory of the executing filter on this thread (OutputMemoryScope).
+thread_local std::shared_ptr<OutputMemory> ScopeMemory;
 
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-/// The memory of output arrays once freed, kept for the next ones of the same length
-/// (FreeLargeArray()): at most KeptOutputBytes, the oldest given back first; under
-/// LargeArraysMutex(). A 400K-point decimation at 400^3 executed again took 1.1-1.2x
-/// as long with every execution's output in new huge pages (14 MB to clear).
-struct KeptMapping
-{
-  void* Address;
-  std::size_t Length;
-};
+/// At most this much output memory is kept by one filter.
 constexpr std::size_t KeptOutputBytes = std::size_t(64) << 20;
-std::vector<KeptMapping>& KeptMappings()
+
+/// What heads a mapping of AllocateLargeArrayMemory(): the array's data starts
+/// HeaderBytes in, so that the free function, which VTK gives the pointer only, finds
+/// the mapping's length and owner.
+constexpr std::uint64_t HeaderMagic = 0x52424646'4b4e4e31; // "RBFFKNN1"
+struct Header
 {
-  static auto* kept = new std::vector<KeptMapping>;
-  return *kept;
+  std::uint64_t Magic;
+  std::size_t Length;
+  std::shared_ptr<OutputMemory>* Owner;
+};
+constexpr std::size_t HeaderBytes = 64;
+static_assert(sizeof(Header) <= HeaderBytes, "the header fits before the data");
+
+Header* HeaderOf(const void* p)
+{
+  return reinterpret_cast<Header*>(const_cast<char*>(static_cast<const char*>(p)) - HeaderBytes);
 }
 
-/// The kept mapping of exactly `length` bytes freed last, taken out of the kept ones;
-/// else null.
-void* TakeKeptMapping(std::size_t length)
+void Unmap(void* base, std::size_t length)
 {
-  std::vector<KeptMapping>& kept = KeptMappings();
-  for (auto m = kept.rbegin(); m != kept.rend(); ++m)
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  munmap(base, length);
+#else
+  (void)length;
+  ::operator delete(base);
+#endif
+}
+} // namespace
+
+OutputMemory::~OutputMemory()
+{
+  this->SetKeep(false);
+}
+
+void OutputMemory::SetKeep(bool keep)
+{
+  std::lock_guard<std::mutex> lock(this->Mutex);
+  this->Keeping = keep;
+  if (!keep)
   {
-    if (m->Length == length)
+    this->GiveBackBeyond(0);
+  }
+}
+
+std::size_t OutputMemory::KeptBytes() const
+{
+  std::lock_guard<std::mutex> lock(this->Mutex);
+  std::size_t total = 0;
+  for (const auto& m : this->Mappings)
+  {
+    total += m.second;
+  }
+  return total;
+}
+
+void* OutputMemory::Take(std::size_t length)
+{
+  std::lock_guard<std::mutex> lock(this->Mutex);
+  // The one freed last is the likeliest to be in the caches still.
+  for (auto m = this->Mappings.rbegin(); m != this->Mappings.rend(); ++m)
+  {
+    if (m->second == length)
     {
-      void* p = m->Address;
-      kept.erase(std::next(m).base());
+      void* p = m->first;
+      this->Mappings.erase(std::next(m).base());
       return p;
     }
   }
   return nullptr;
 }
 
-/// Keep the mapping at p, of `length` bytes; into `unmap`, the mappings to give back
-/// so that the kept ones stay within KeptOutputBytes (p itself when it is larger).
-void KeepMapping(void* p, std::size_t length, std::vector<KeptMapping>& unmap)
+bool OutputMemory::Keep(void* p, std::size_t length)
 {
-  if (length > KeptOutputBytes)
+  std::lock_guard<std::mutex> lock(this->Mutex);
+  if (!this->Keeping || length > KeptOutputBytes)
   {
-    unmap.push_back(KeptMapping{ p, length });
-    return;
+    return false;
   }
-  std::vector<KeptMapping>& kept = KeptMappings();
-  kept.push_back(KeptMapping{ p, length });
-  std::size_t total = 0;
-  for (const KeptMapping& m : kept)
-  {
-    total += m.Length;
-  }
-  auto first = kept.begin();
-  for (; total > KeptOutputBytes; ++first)
-  {
-    total -= first->Length;
-    unmap.push_back(*first);
-  }
-  kept.erase(kept.begin(), first);
+  this->Mappings.emplace_back(p, length);
+  this->GiveBackBeyond(KeptOutputBytes);
+  return true;
 }
-#endif
-} // namespace
+
+void OutputMemory::GiveBackBeyond(std::size_t limit)
+{
+  std::size_t total = 0;
+  for (const auto& m : this->Mappings)
+  {
+    total += m.second;
+  }
+  auto first = this->Mappings.begin();
+  for (; first != this->Mappings.end() && total > limit; ++first)
+  {
+    total -= first->second;
+    Unmap(first->first, first->second);
+  }
+  this->Mappings.erase(this->Mappings.begin(), first);
+}
+
+OutputMemoryScope::OutputMemoryScope(std::shared_ptr<OutputMemory> memory)
+  : Previous(std::move(ScopeMemory))
+{
+  ScopeMemory = std::move(memory);
+}
+
+OutputMemoryScope::~OutputMemoryScope()
+{
+  ScopeMemory = std::move(this->Previous);
+}
 
 void* AllocateLargeArrayMemory(std::size_t bytes)
 {
@@ -197,29 +227,21 @@ void* AllocateLargeArrayMemory(std::size_t bytes)
   // Whole huge pages, the last one too: an output array is new memory at every
   // execution (where a working buffer's capacity is reused), each small page of which
   // would cost a fault at its first touch.
-  const std::size_t length = (bytes + HugePage - 1) / HugePage * HugePage;
-  void* p = nullptr;
+  const std::size_t length = (bytes + HeaderBytes + HugePage - 1) / HugePage * HugePage;
+  void* base = ScopeMemory ? ScopeMemory->Take(length) : nullptr;
+  if (!base)
   {
-    std::lock_guard<std::mutex> lock(LargeArraysMutex());
-    p = TakeKeptMapping(length);
-  }
-  if (!p)
-  {
-    p = MapOnHugePage(length, length);
+    base = MapOnHugePage(length, length);
   }
 #else
-  const std::size_t length = bytes;
-  void* p = ::operator new(bytes);
+  const std::size_t length = bytes + HeaderBytes;
+  void* base = ::operator new(length);
 #endif
-  std::lock_guard<std::mutex> lock(LargeArraysMutex());
-  LargeArrays()[p] = length;
-  return p;
-}
-
-std::size_t LargeArraysInUse()
-{
-  std::lock_guard<std::mutex> lock(LargeArraysMutex());
-  return LargeArrays().size();
+  auto* header = static_cast<Header*>(base);
+  header->Magic = HeaderMagic;
+  header->Length = length;
+  header->Owner = ScopeMemory ? new std::shared_ptr<OutputMemory>(ScopeMemory) : nullptr;
+  return static_cast<char*>(base) + HeaderBytes;
 }
 
 void FreeLargeArray(void* p)
@@ -228,29 +250,25 @@ void FreeLargeArray(void* p)
   {
     return;
   }
+  Header* header = HeaderOf(p);
+  const std::size_t length = header->Length;
+  std::shared_ptr<OutputMemory>* owner = header->Owner;
+  header->Owner = nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  std::vector<KeptMapping> unmap;
-#endif
-  {
-    std::lock_guard<std::mutex> lock(LargeArraysMutex());
-    auto found = LargeArrays().find(p);
-    if (found == LargeArrays().end())
-    {
-      return; // not ours: never the case, but never a wrong munmap either
-    }
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    KeepMapping(p, found->second, unmap);
-#endif
-    LargeArrays().erase(found);
-  }
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  for (const KeptMapping& m : unmap)
-  {
-    munmap(m.Address, m.Length);
-  }
+  const bool kept = owner && (*owner)->Keep(header, length);
 #else
-  ::operator delete(p);
+  const bool kept = false;
 #endif
+  delete owner;
+  if (!kept)
+  {
+    Unmap(header, length);
+  }
+}
+
+bool IsLargeArrayMemory(const void* p)
+{
+  return p && HeaderOf(p)->Magic == HeaderMagic;
 }
 
 } // namespace detail

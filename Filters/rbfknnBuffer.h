@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <mutex>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -94,37 +95,71 @@ struct DefaultInitAllocator : std::allocator<T>
 void ReleasePages(void* p, std::size_t bytes) noexcept;
 
 /**
- * Give the free memory of the C library's heaps back to the system (glibc's
- * malloc_trim; elsewhere nothing happens). What the worker threads free stays mapped
- * in their heaps, in the middle of which a pass's locators come and go: a streamed
- * pass calls this when it unloads a slab.
+ * The memory of a filter instance's output arrays, kept between its executions for the
+ * next array of the same length (up to 64 MiB, the oldest given back first), so that an
+ * execution writes its output into pages that are resident already. Owned by the
+ * filter; an array freed after the filter is gone, or while Keep is off (the filter's
+ * ReleaseDataFlag), gives its memory back to the system at once. Thread-safe.
  */
-void TrimHeaps() noexcept;
+class OutputMemory
+{
+public:
+  OutputMemory() = default;
+  ~OutputMemory();
+  OutputMemory(const OutputMemory&) = delete;
+  OutputMemory& operator=(const OutputMemory&) = delete;
 
-/// `bytes` of memory for an output array, its size recorded so that FreeLargeArray(p)
-/// can free it: on Linux a mapping of its own, as AllocateLarge() makes, but in whole
-/// huge pages, all marked (up to one huge page more resident than the array); the
-/// memory of an array of the same length freed before when there is one.
+  /// Whether freed arrays are kept; off gives back what is kept.
+  void SetKeep(bool keep);
+  /// The bytes kept now.
+  std::size_t KeptBytes() const;
+
+  /// A kept mapping of exactly `length` bytes, taken out; else null.
+  void* Take(std::size_t length);
+  /// Keep the mapping at p of `length` bytes; false when it must be given back.
+  bool Keep(void* p, std::size_t length);
+
+private:
+  void GiveBackBeyond(std::size_t limit);
+  mutable std::mutex Mutex;
+  std::vector<std::pair<void*, std::size_t>> Mappings;
+  bool Keeping = true;
+};
+
+/**
+ * While it lives, the output arrays AllocateLargeArray() makes on this thread take
+ * their memory from, and are kept by, `memory` (the executing filter's). Without one
+ * they are given back to the system when freed.
+ */
+class OutputMemoryScope
+{
+public:
+  explicit OutputMemoryScope(std::shared_ptr<OutputMemory> memory);
+  ~OutputMemoryScope();
+  OutputMemoryScope(const OutputMemoryScope&) = delete;
+  OutputMemoryScope& operator=(const OutputMemoryScope&) = delete;
+
+private:
+  std::shared_ptr<OutputMemory> Previous;
+};
+
+/// `bytes` of memory for an output array: on Linux a mapping of its own in whole huge
+/// pages, all marked (up to one huge page more resident than the array), headed by its
+/// length and its owner; a kept mapping of the same length where the scope's
+/// OutputMemory has one.
 void* AllocateLargeArrayMemory(std::size_t bytes);
 /// Free what AllocateLargeArrayMemory() returned (the free function of the VTK arrays
-/// AllocateLargeArray() gives that memory to). On Linux the memory is kept, up to
-/// 64 MiB of it (the oldest given back to the system first; a larger array's at once),
-/// for the next array of its length: a filter that executes again then writes its
-/// output into pages that are resident already, as the C library's heap would give
-/// them, with neither a fault nor a new huge page to clear.
+/// AllocateLargeArray() gives that memory to): kept by its OutputMemory, or unmapped.
 void FreeLargeArray(void* p);
-/// The blocks AllocateLargeArrayMemory() handed out that are not freed yet.
-std::size_t LargeArraysInUse();
+/// Whether p is memory AllocateLargeArrayMemory() returned; for tests.
+bool IsLargeArrayMemory(const void* p);
 
 /**
  * Give `array` (a vtkAOSDataArrayTemplate) `tuples` tuples of `components` values,
  * uninitialized; from LargeOutputBytes on, in memory of AllocateLargeArrayMemory()
  * (huge pages) that the array frees through FreeLargeArray(). The filters write their
- * output arrays once, in full, into new memory at every execution: on this project's
- * VM a first touch costs 10-14 us a 4 KiB page. A 4M-point decimation at 400^3 took
- * 1.3x as long with its output points in small pages; with them in huge pages and its
- * counts and vertex cells (10 MB each) in the C library's small ones, 1.25x as long on
- * one thread and 1.3-1.5x on two (7,400 faults an execution, against 200).
+ * output arrays once, in full, into new memory at every execution, where a first touch
+ * of a small page faults.
  */
 template <typename ArrayT>
 void AllocateLargeArray(ArrayT* array, int components, vtkIdType tuples)

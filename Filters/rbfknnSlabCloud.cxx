@@ -297,7 +297,6 @@ void SlabCloud::Unload(vtkIdType s)
     // Start[u0] stays: it ends the previous slab's last location, which may be loaded.
     ReleasePages(this->Start.data() + u0 + 1, sizeof(vtkIdType) * (u1 - u0 - 1));
   }
-  TrimHeaps();
 }
 
 } // namespace detail

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPointCloudAlgorithm.h"
 
+#include "rbfknnBuffer.h"
 #include "rbfknnDistributed.h"
 #include "rbfknnSMPScope.h"
 
@@ -24,6 +25,7 @@ vtkCxxSetObjectMacro(vtkRBFKNNPointCloudAlgorithm, Controller, vtkMultiProcessCo
 
 //------------------------------------------------------------------------------
 vtkRBFKNNPointCloudAlgorithm::vtkRBFKNNPointCloudAlgorithm()
+  : OutputMemory(std::make_shared<rbfknn::detail::OutputMemory>())
 {
   this->DefaultLocator = vtkKdTreePointLocator::New();
   this->SetLocator(this->DefaultLocator);
@@ -36,6 +38,8 @@ vtkRBFKNNPointCloudAlgorithm::~vtkRBFKNNPointCloudAlgorithm()
   this->SetLocator(nullptr);
   this->SetController(nullptr);
   this->DefaultLocator->Delete();
+  // Arrays of this filter's still alive give their memory back when freed.
+  this->OutputMemory->SetKeep(false);
 }
 
 //------------------------------------------------------------------------------
@@ -104,6 +108,10 @@ int vtkRBFKNNPointCloudAlgorithm::ExecuteOnBackend(vtkPointSet* input, vtkPolyDa
   // The previous output's arrays go first, so that they are not held next to the
   // new ones at the peak (every path writes the whole output).
   output->Initialize();
+  // The output arrays' memory is kept for the next execution unless the output is
+  // released once used.
+  this->OutputMemory->SetKeep(!this->GetReleaseDataFlag());
+  const rbfknn::detail::OutputMemoryScope memory(this->OutputMemory);
   // All the work, serial parts included, under the threading policy.
   const rbfknn::detail::ExecutionScope scope(this->ThreadingPolicy == ALL_CORES,
     this->ThreadingPolicy == ALL_CORES ? this->ThreadsPerProcess : 0);

@@ -46,6 +46,16 @@
 #include "RBFKNNFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::shared_ptr
+
+namespace rbfknn
+{
+namespace detail
+{
+class OutputMemory;
+}
+}
+
 class vtkAbstractPointLocator;
 class vtkMultiProcessController;
 class vtkPointSet;
@@ -161,9 +171,6 @@ protected:
   vtkRBFKNNPointCloudAlgorithm();
   ~vtkRBFKNNPointCloudAlgorithm() override;
 
-  /// True while the locator is the filter's own default (or null).
-  bool HasDefaultLocator() const { return !this->Locator || this->Locator == this->DefaultLocator; }
-
   /// The work of RequestData, run as ThreadingPolicy says; input and output are
   /// never null.
   virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
@@ -197,6 +204,8 @@ private:
   int ThreadingPolicy = ALL_CORES;
   int NumberOfThreadsUsed = 0;
   int ThreadsPerProcess = 0; ///< ALL_CORES: this process's share of the cores
+  /// The output arrays' memory, kept between executions (rbfknnBuffer.h).
+  std::shared_ptr<rbfknn::detail::OutputMemory> OutputMemory;
 };
 
 #endif
