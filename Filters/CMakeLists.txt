@@ -7,6 +7,9 @@ set(classes
 
 set(sources
   rbfknnBuffer.cxx
+  rbfknnDecimateBinning.cxx
+  rbfknnDecimateGrid.cxx
+  rbfknnDecimateLocator.cxx
   rbfknnDensityRadius.cxx
   rbfknnDistributed.cxx
   rbfknnFrame.cxx
@@ -21,6 +24,10 @@ set(sources
 
 set(private_headers
   rbfknnBuffer.h
+  rbfknnDecimateBinning.h
+  rbfknnDecimateGrid.h
+  rbfknnDecimateLocator.h
+  rbfknnDecimateStrategy.h
   rbfknnDensityRadius.h
   rbfknnDistributed.h
   rbfknnFeatureFit.h
