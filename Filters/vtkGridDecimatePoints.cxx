@@ -149,6 +149,30 @@ bool DefineGrid(vtkGridDecimatePoints* self, const InputCloud& input,
 }
 
 /**
+ * The points the node stage reads: the input's own coordinates where `cloud` reads
+ * them in place, else its copy made relative to p_min and, under MPI, gathered with
+ * the points within 2r of this rank's into `set` (collective), which must outlive the
+ * result.
+ */
+std::unique_ptr<StagePoints> StageNodePoints(const rbfknn::detail::Distributed& distributed,
+  const std::vector<vtkIdType>& globalIds, vtkPointData* inPD, const DecimationGrid& grid,
+  const double origin[3], InputCloud& cloud, rbfknn::detail::NodeStageSet& set)
+{
+  if (cloud.InPlace())
+  {
+    return std::unique_ptr<StagePoints>(
+      new StagePoints(cloud.Double, cloud.Single, cloud.Size(), origin, inPD, nullptr, nullptr));
+  }
+  const rbfknn::detail::Frame local{ { origin[0], origin[1], origin[2] }, 1.0 };
+  rbfknn::detail::ToFrame(local, cloud.Copy.XYZ);
+  rbfknn::detail::GatherNodeStageSet(
+    distributed, cloud.Copy, globalIds, inPD, 2.0 * grid.GetRadius(), set);
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  return std::unique_ptr<StagePoints>(new StagePoints(set.XYZ->data(), nullptr,
+    static_cast<vtkIdType>(set.XYZ->size() / 3), zero, set.Data, set.InputIds, set.Owned));
+}
+
+/**
  * Steps 3-5 on the node stage's working set (the cloud, or under MPI its halo):
  * the strategy SearchStrategy names; the locator strategy on the candidate nodes
  * where the binning's point boxes overlap massively. Adds to `examined` the
@@ -272,22 +296,9 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
     rbfknn::detail::OutputPointsType(this->GetOutputPointsPrecision(), input->GetPoints()), origin);
   vtkNew<vtkPointData> outPD;
   rbfknn::detail::NodeStageSet set;
-  const double zero[3] = { 0.0, 0.0, 0.0 };
-  std::unique_ptr<StagePoints> points;
-  if (any && cloud.InPlace())
-  {
-    points.reset(new StagePoints(
-      cloud.Double, cloud.Single, cloud.Size(), origin, input->GetPointData(), nullptr, nullptr));
-  }
-  else if (any)
-  {
-    const rbfknn::detail::Frame local{ { origin[0], origin[1], origin[2] }, 1.0 };
-    rbfknn::detail::ToFrame(local, cloud.Copy.XYZ);
-    rbfknn::detail::GatherNodeStageSet(
-      distributed, cloud.Copy, globalIds, input->GetPointData(), 2.0 * grid.GetRadius(), set);
-    points.reset(new StagePoints(set.XYZ->data(), nullptr,
-      static_cast<vtkIdType>(set.XYZ->size() / 3), zero, set.Data, set.InputIds, set.Owned));
-  }
+  const std::unique_ptr<StagePoints> points = any
+    ? StageNodePoints(distributed, globalIds, input->GetPointData(), grid, origin, cloud, set)
+    : nullptr;
   vtkTypeInt64 examined = 0;
   if (points && points->Size() > 0 &&
     !DecimateNodes(this, *points, grid, this->Internals->Binning, outPD, result, examined))
