@@ -330,9 +330,11 @@ bool BinningStrategy::StagePairs(std::int64_t limit)
     });
 }
 
-/// The staged pairs at their chunk's cursors in their buckets, as WritePairs() puts
-/// them (the same order).
-void BinningStrategy::MoveStagedPairs()
+/// Size Pairs for all the pairs and call write(c, cursor) for each chunk c, threaded
+/// over the chunks; `cursor` is chunk c's row of Counts: per bucket, where its next
+/// pair of that bucket goes.
+template <typename Write>
+void BinningStrategy::FillPairs(Write&& write)
 {
   const std::int64_t stride = this->CountStride();
   this->Pairs.resize(this->BucketStart[this->NumberOfBuckets]);
@@ -341,12 +343,22 @@ void BinningStrategy::MoveStagedPairs()
     {
       for (vtkIdType c = c0; c < c1; ++c)
       {
-        std::uint32_t* cursor = this->Counts.data() + c * stride;
-        for (const Pair& pair : this->Staged[c].Pairs)
-        {
-          this->Pairs[cursor[pair.Node >> this->Shift]++] =
-            Pair{ pair.Dist2, pair.Id, static_cast<std::uint32_t>(pair.Node & this->Mask) };
-        }
+        write(c, this->Counts.data() + c * stride);
+      }
+    });
+}
+
+/// The staged pairs at their chunk's cursors in their buckets, as WritePairs() puts
+/// them (the same order).
+void BinningStrategy::MoveStagedPairs()
+{
+  this->FillPairs(
+    [&](vtkIdType c, std::uint32_t* cursor)
+    {
+      for (const Pair& pair : this->Staged[c].Pairs)
+      {
+        this->Pairs[cursor[pair.Node >> this->Shift]++] =
+          Pair{ pair.Dist2, pair.Id, static_cast<std::uint32_t>(pair.Node & this->Mask) };
       }
     });
 }
@@ -354,29 +366,23 @@ void BinningStrategy::MoveStagedPairs()
 /// Each pair at its chunk's cursor in its bucket.
 void BinningStrategy::WritePairs()
 {
-  const std::int64_t stride = this->CountStride();
-  this->Pairs.resize(this->BucketStart[this->NumberOfBuckets]);
-  For(0, this->Chunks, 1,
-    [&](vtkIdType c0, vtkIdType c1)
+  this->FillPairs(
+    [&](vtkIdType c, std::uint32_t* cursor)
     {
-      for (vtkIdType c = c0; c < c1; ++c)
+      vtkIdType first, last;
+      this->ChunkRange(c, first, last);
+      for (vtkIdType i = first; i < last; ++i)
       {
-        std::uint32_t* cursor = this->Counts.data() + c * stride;
-        vtkIdType first, last;
-        this->ChunkRange(c, first, last);
-        for (vtkIdType i = first; i < last; ++i)
-        {
-          double p[3];
-          this->Points.Get(i, p);
-          std::int64_t box[6];
-          this->Grid.Box(p, box);
-          this->Grid.ForEachWithin(p, box,
-            [&](std::int64_t id, double d2)
-            {
-              this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2, static_cast<std::uint32_t>(i),
-                static_cast<std::uint32_t>(id & this->Mask) };
-            });
-        }
+        double p[3];
+        this->Points.Get(i, p);
+        std::int64_t box[6];
+        this->Grid.Box(p, box);
+        this->Grid.ForEachWithin(p, box,
+          [&](std::int64_t id, double d2)
+          {
+            this->Pairs[cursor[id >> this->Shift]++] = Pair{ d2, static_cast<std::uint32_t>(i),
+              static_cast<std::uint32_t>(id & this->Mask) };
+          });
       }
     });
 }

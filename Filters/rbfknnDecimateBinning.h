@@ -111,6 +111,8 @@ private:
   bool CountPairs(std::int64_t limit);
   void Offsets();
   bool StagePairs(std::int64_t limit);
+  template <typename Write>
+  void FillPairs(Write&& write);
   void MoveStagedPairs();
   void WritePairs();
   template <typename Visit>
