@@ -34,6 +34,10 @@ if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(PythonThreadsSystem
     COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPythonThreads.py" LABELS threading)
 endif ()
+# Every path README.md and Documentation/*.md cite exists in the source tree.
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
+endif ()
 if (RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PythonPvpython COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPython.py")
   rbfknn_add_python_test(PythonThreadsPvpython
