@@ -48,56 +48,50 @@ SlabCloud::SlabCloud(const Coordinates& xyz, double radius, int k,
 
 SlabCloud::~SlabCloud() = default;
 
-void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkIdType slabPoints)
+/// The cells across the cloud's longest axis that the slabs are made of: cell Of(i)
+/// holds point i.
+struct SlabCloud::Cells
 {
-  const double* xyz = coordinates.data();
-  const vtkIdType n = static_cast<vtkIdType>(coordinates.size() / 3);
-  this->Order.resize(n);
-  double lo[3], hi[3];
-  CloudBounds(xyz, n, lo, hi);
-  this->Morton = MortonFrame::Of(lo, hi);
-  int axis = 0;
-  for (int a = 1; a < 3; ++a)
+  const double* XYZ;
+  int Axis;
+  vtkIdType Count;
+  double PerCell; // cells a unit of length (0 for one cell)
+  double Base;
+  vtkIdType Of(vtkIdType i) const
   {
-    axis = hi[a] - lo[a] > hi[axis] - lo[axis] ? a : axis;
+    const auto c =
+      static_cast<vtkIdType>((this->XYZ[3 * i + this->Axis] - this->Base) * this->PerCell);
+    return std::min(c, this->Count - 1);
   }
-  const double extent = hi[axis] - lo[axis];
-  const vtkIdType wanted =
-    std::max<vtkIdType>(1, std::min(MaximumSlabs, n / std::max<vtkIdType>(1, slabPoints)));
-  // Cells across the axis at least the radius thick (a hair more, so that rounding
-  // never brings two points of slabs that are not neighbours within the radius), at
-  // most 64 a slab wanted; the slabs are runs of whole cells, so two points with a
-  // slab between them are farther apart than the radius.
-  const double thick =
-    radius * (1.0 + 1e-6) + 1e-12 * std::max(std::abs(lo[axis]), std::abs(hi[axis]));
-  const double fit = extent / thick; // NaN when both are 0
-  const vtkIdType cells = wanted < 2 || !(fit >= 2.0)
-    ? 1
-    : static_cast<vtkIdType>(std::min(fit, 64.0 * static_cast<double>(wanted)));
-  const double perCell = cells > 1 ? static_cast<double>(cells) / extent : 0.0;
-  const double base = lo[axis];
-  auto cellOf = [=](vtkIdType i)
-  {
-    const auto c = static_cast<vtkIdType>((xyz[3 * i + axis] - base) * perCell);
-    return std::min(c, cells - 1);
-  };
+};
 
-  // The points of each cell, by chunk of points.
-  const vtkIdType chunks = PassChunks(n);
-  std::vector<vtkIdType> counts(static_cast<size_t>(chunks * cells), 0);
+namespace
+{
+/// The points of each cell, by chunk of points (chunks rows of cells.Count), so that
+/// the scatter can write each chunk's points in index order.
+std::vector<vtkIdType> CountByChunk(const SlabCloud::Cells& cells, vtkIdType n, vtkIdType chunks)
+{
+  std::vector<vtkIdType> counts(static_cast<size_t>(chunks * cells.Count), 0);
   rbfknn::detail::For(0, chunks, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
       {
-        vtkIdType* row = &counts[c * cells];
+        vtkIdType* row = &counts[c * cells.Count];
         for (vtkIdType i = n * c / chunks; i < n * (c + 1) / chunks; ++i)
         {
-          ++row[cellOf(i)];
+          ++row[cells.Of(i)];
         }
       }
     });
-  // Slabs of whole cells, each closed once the points so far reach its share of n.
+  return counts;
+}
+
+/// The slab of each cell: slabs of whole cells, each closed once the points so far
+/// reach its share of n, at most `wanted` of them.
+std::vector<vtkIdType> SlabOfCell(const std::vector<vtkIdType>& counts, vtkIdType chunks,
+  vtkIdType cells, vtkIdType n, vtkIdType wanted)
+{
   std::vector<vtkIdType> slabOfCell(cells);
   vtkIdType slab = 0, sum = 0;
   for (vtkIdType c = 0; c < cells; ++c)
@@ -112,15 +106,62 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
       ++slab;
     }
   }
-  const vtkIdType slabs = slab + 1;
+  return slabOfCell;
+}
+} // namespace
+
+void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkIdType slabPoints)
+{
+  const double* xyz = coordinates.data();
+  const vtkIdType n = static_cast<vtkIdType>(coordinates.size() / 3);
+  this->Order.resize(n);
+  const vtkIdType wanted =
+    std::max<vtkIdType>(1, std::min(MaximumSlabs, n / std::max<vtkIdType>(1, slabPoints)));
+  const Cells cells = this->CutIntoCells(xyz, n, radius, wanted);
+  const vtkIdType chunks = PassChunks(n);
+  const std::vector<vtkIdType> counts = CountByChunk(cells, n, chunks);
+  this->ScatterBySlab(cells, n, chunks, counts, SlabOfCell(counts, chunks, cells.Count, n, wanted));
+  this->SortAndCutSlabs(xyz);
+}
+
+SlabCloud::Cells SlabCloud::CutIntoCells(
+  const double* xyz, vtkIdType n, double radius, vtkIdType wanted)
+{
+  double lo[3], hi[3];
+  CloudBounds(xyz, n, lo, hi);
+  this->Morton = MortonFrame::Of(lo, hi);
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    axis = hi[a] - lo[a] > hi[axis] - lo[axis] ? a : axis;
+  }
+  const double extent = hi[axis] - lo[axis];
+  // Cells across the axis at least the radius thick (a hair more, so that rounding
+  // never brings two points of slabs that are not neighbours within the radius), at
+  // most 64 a slab wanted; the slabs are runs of whole cells, so two points with a
+  // slab between them are farther apart than the radius.
+  const double thick =
+    radius * (1.0 + 1e-6) + 1e-12 * std::max(std::abs(lo[axis]), std::abs(hi[axis]));
+  const double fit = extent / thick; // NaN when both are 0
+  const vtkIdType count = wanted < 2 || !(fit >= 2.0)
+    ? 1
+    : static_cast<vtkIdType>(std::min(fit, 64.0 * static_cast<double>(wanted)));
+  const double perCell = count > 1 ? static_cast<double>(count) / extent : 0.0;
+  return Cells{ xyz, axis, count, perCell, lo[axis] };
+}
+
+void SlabCloud::ScatterBySlab(const Cells& cells, vtkIdType n, vtkIdType chunks,
+  const std::vector<vtkIdType>& counts, const std::vector<vtkIdType>& slabOfCell)
+{
+  const vtkIdType slabs = slabOfCell.back() + 1;
   // Where each chunk writes its first point of each slab: slab by slab, chunk by
   // chunk, so that a slab holds its points in index order before the sort.
   std::vector<vtkIdType> offsets(static_cast<size_t>(chunks * slabs), 0);
   for (vtkIdType chunk = 0; chunk < chunks; ++chunk)
   {
-    for (vtkIdType c = 0; c < cells; ++c)
+    for (vtkIdType c = 0; c < cells.Count; ++c)
     {
-      offsets[chunk * slabs + slabOfCell[c]] += counts[chunk * cells + c];
+      offsets[chunk * slabs + slabOfCell[c]] += counts[chunk * cells.Count + c];
     }
   }
   this->SlabFirst.resize(slabs + 1);
@@ -144,51 +185,24 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
         vtkIdType* row = &offsets[c * slabs];
         for (vtkIdType i = n * c / chunks; i < n * (c + 1) / chunks; ++i)
         {
-          this->Order[row[slabOfCell[cellOf(i)]]++] = i;
+          this->Order[row[slabOfCell[cells.Of(i)]]++] = i;
         }
       }
     });
+}
 
-  // Each slab in Morton order, on the thread that takes it (exact duplicates, which
-  // share a cell, end up next to each other, in id order), then cut into pieces: one a
-  // thread, of consecutive slots, each cut moved on to the first slot of a location
-  // (so a location lies in one piece); none in an empty slab. `slots`: the pieces'
-  // first slots; `locations`: the distinct positions of each.
+void SlabCloud::SortAndCutSlabs(const double* xyz)
+{
+  const vtkIdType slabs = this->NumberOfSlabs();
+  // `slots`: the first slot of each slab's pieces, and its end; `locations`: the
+  // distinct positions of each piece.
   std::vector<std::vector<vtkIdType>> slots(slabs), locations(slabs);
   rbfknn::detail::For(0, slabs, 1,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType s = b; s < e; ++s)
       {
-        const vtkIdType begin = this->SlabFirst[s], end = this->SlabFirst[s + 1];
-        vtkIdType* ids = this->Order.data() + begin;
-        SortSpatially(xyz, this->Morton, ids, end - begin, ids);
-        auto fresh = [&](vtkIdType o) // slot o is the first of its location
-        {
-          return o == begin ||
-            !SamePosition(xyz + 3 * this->Order[o], xyz + 3 * this->Order[o - 1]);
-        };
-        const vtkIdType pieces = end > begin ? ChunkCount(end - begin, MinimumPiece) : 0;
-        vtkIdType cut = begin;
-        for (vtkIdType p = 0; p < pieces; ++p)
-        {
-          cut = std::max(cut, begin + (end - begin) * p / pieces);
-          while (cut < end && !fresh(cut))
-          {
-            ++cut;
-          }
-          slots[s].push_back(cut);
-        }
-        slots[s].push_back(end);
-        for (vtkIdType p = 0; p < pieces; ++p)
-        {
-          vtkIdType count = 0;
-          for (vtkIdType o = slots[s][p]; o < slots[s][p + 1]; ++o)
-          {
-            count += fresh(o) ? 1 : 0;
-          }
-          locations[s].push_back(count);
-        }
+        this->SortAndCutSlab(xyz, s, slots[s], locations[s]);
       }
     });
   this->PieceFirst.assign(1, 0);
@@ -205,9 +219,44 @@ void SlabCloud::OrderBySlab(const Coordinates& coordinates, double radius, vtkId
     this->PieceFirst.push_back(static_cast<vtkIdType>(this->PieceSlot.size()));
     this->LocationFirst.push_back(location);
   }
+  const vtkIdType n = this->Size();
   this->PieceSlot.push_back(n);
   this->PieceLocation.push_back(location);
   this->Duplicates = location < n;
+}
+
+void SlabCloud::SortAndCutSlab(
+  const double* xyz, vtkIdType s, std::vector<vtkIdType>& slots, std::vector<vtkIdType>& locations)
+{
+  // Morton order within the slab puts exact duplicates, which share a cell, next to
+  // each other in id order; the pieces (one a thread) start at the first slot of a
+  // location, so that a location lies in one piece. An empty slab has no piece.
+  const vtkIdType begin = this->SlabFirst[s], end = this->SlabFirst[s + 1];
+  vtkIdType* ids = this->Order.data() + begin;
+  SortSpatially(xyz, this->Morton, ids, end - begin, ids);
+  auto fresh = [&](vtkIdType o) // slot o is the first of its location
+  { return o == begin || !SamePosition(xyz + 3 * this->Order[o], xyz + 3 * this->Order[o - 1]); };
+  const vtkIdType pieces = end > begin ? ChunkCount(end - begin, MinimumPiece) : 0;
+  vtkIdType cut = begin;
+  for (vtkIdType p = 0; p < pieces; ++p)
+  {
+    cut = std::max(cut, begin + (end - begin) * p / pieces);
+    while (cut < end && !fresh(cut))
+    {
+      ++cut;
+    }
+    slots.push_back(cut);
+  }
+  slots.push_back(end);
+  for (vtkIdType p = 0; p < pieces; ++p)
+  {
+    vtkIdType count = 0;
+    for (vtkIdType o = slots[p]; o < slots[p + 1]; ++o)
+    {
+      count += fresh(o) ? 1 : 0;
+    }
+    locations.push_back(count);
+  }
 }
 
 void SlabCloud::Load(vtkIdType s)

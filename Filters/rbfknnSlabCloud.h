@@ -58,8 +58,7 @@ public:
   static constexpr vtkIdType MinimumSlabPoints = 131072;
   /// Whether streaming a pass over n points saves memory: from 4 slabs on (with 3
   /// of 4 loaded, little); below, the pass searches the whole cloud, which costs less
-  /// time (the slabs' boundaries split more query groups: at 4M points in 30 slabs,
-  /// 5% more candidates).
+  /// time, since the slabs' boundaries split query groups.
   static bool Pays(vtkIdType n) { return n / MinimumSlabPoints >= 4; }
   /// A slab's locators: one a thread, each on at least this many points.
   static constexpr vtkIdType MinimumPiece = 4096;
@@ -111,8 +110,28 @@ public:
   vtkIdType LocationBegin(vtkIdType s) const { return this->LocationFirst[s]; }
   const NeighborSearch& Search() const { return *this->Searcher; }
 
+  /// The cells across the longest axis that OrderBySlab() groups into slabs (defined
+  /// in the source).
+  struct Cells;
+
 private:
+  /// The slots in slab order (Order, SlabFirst), Morton order within each slab, and
+  /// the slabs' pieces and locations: CutIntoCells(), then ScatterBySlab(), then
+  /// SortAndCutSlabs().
   void OrderBySlab(const Coordinates& xyz, double radius, vtkIdType slabPoints);
+  /// The cells across the longest axis, at least `radius` thick and at most 64 a
+  /// slab wanted; sets Morton from the cloud's box.
+  Cells CutIntoCells(const double* xyz, vtkIdType n, double radius, vtkIdType wanted);
+  /// Order and SlabFirst: the points slab by slab, each slab in index order.
+  void ScatterBySlab(const Cells& cells, vtkIdType n, vtkIdType chunks,
+    const std::vector<vtkIdType>& counts, const std::vector<vtkIdType>& slabOfCell);
+  /// Each slab in Morton order and cut into pieces (threaded over the slabs); then
+  /// PieceFirst, PieceSlot, PieceLocation, LocationFirst and Duplicates.
+  void SortAndCutSlabs(const double* xyz);
+  /// Slab s sorted, the first slots of its pieces and its end into `slots`, the
+  /// number of locations of each piece into `locations`.
+  void SortAndCutSlab(const double* xyz, vtkIdType s, std::vector<vtkIdType>& slots,
+    std::vector<vtkIdType>& locations);
   /// After a Load() or Unload(): the loaded slabs' range, and the pieces they hold
   /// for the search (a query scans only those).
   void LoadedChanged();
