@@ -161,9 +161,6 @@ protected:
   vtkRBFKNNPointCloudAlgorithm();
   ~vtkRBFKNNPointCloudAlgorithm() override;
 
-  /// True while the locator is the filter's own default (or null).
-  bool HasDefaultLocator() const { return !this->Locator || this->Locator == this->DefaultLocator; }
-
   /// The work of RequestData, run as ThreadingPolicy says; input and output are
   /// never null.
   virtual int Execute(vtkPointSet* input, vtkPolyData* output) = 0;
