@@ -34,9 +34,9 @@ set(private_headers
   rbfknnSMPScope.h
   rbfknnSearchCloud.h
   rbfknnSlabCloud.h
+  rbfknnSmoothTangentFit.h
   rbfknnSpatialOrder.h
   rbfknnSpiralKernel.h
-  rbfknnTangentFrame.h
   rbfknnTangentMask.h)
 
 vtk_module_add_module(RBFKNN::Filters

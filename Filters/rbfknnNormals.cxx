@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnNormals.h"
 
-#include "rbfknnTangentFrame.h"
+#include "rbfknnSmoothTangentFit.h"
 
 #include "vtkMath.h"
 
@@ -20,7 +20,7 @@ namespace detail
 bool PlaneNormal(const double cov[3][3], int count, double n[3], double& curvature)
 {
   double lambda[3], t1[3], t2[3];
-  if (count >= 3 && TangentFrame(cov, lambda, t1, t2, n))
+  if (count >= 3 && TangentBasis(cov, lambda, t1, t2, n))
   {
     const double sum = lambda[0] + lambda[1] + lambda[2];
     curvature = std::max(0.0, lambda[2]) / sum;

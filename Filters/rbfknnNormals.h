@@ -12,7 +12,7 @@
  * - the plane: C = sum_j (n_j - c)(n_j - c)^T over the neighbourhood (c its mean),
  *   lambda_1 >= lambda_2 >= lambda_3 its eigenvalues, the normal the eigenvector of
  *   lambda_3, the curvature lambda_3 / (lambda_1 + lambda_2 + lambda_3);
- * - undefined plane (the TangentFrame() test: fewer than 3 members, all at one place,
+ * - undefined plane (the TangentBasis() test: fewer than 3 members, all at one place,
  *   C a multiple of the identity, or lambda_2 <= 1e-12 lambda_1): members on a line
  *   get the unit normal d x e / |d x e|, d the line's direction and e the coordinate
  *   axis least aligned with it; otherwise (one place, isotropic) the normal is
@@ -37,53 +37,6 @@ namespace rbfknn
 {
 namespace detail
 {
-
-/**
- * The covariance c of `count` points (3 doubles each, read as points + 3 * slot(j)),
- * taken about their mean, from their offsets from x (p_j - x, computed again where
- * read: with 3 stores a neighbour fewer, a Tangent Plane pass on 400K points took
- * 0.97-0.98x the time). The same arithmetic for the smoothing and the normals.
- */
-template <typename SlotOf>
-inline void CenteredCovariance(
-  const double* points, int count, SlotOf&& slotOf, const double x[3], double cov[3][3])
-{
-  double c[3] = { 0.0, 0.0, 0.0 };
-  for (int j = 0; j < count; ++j)
-  {
-    const double* p = points + 3 * slotOf(j);
-    for (int a = 0; a < 3; ++a)
-    {
-      c[a] += p[a] - x[a];
-    }
-  }
-  for (double& ca : c)
-  {
-    ca /= count;
-  }
-  // Six sums in locals: an array of the centred offset made the compiler store it and
-  // load it back across the two stores (a store-forwarding stall every member).
-  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
-  for (int j = 0; j < count; ++j)
-  {
-    const double* p = points + 3 * slotOf(j);
-    const double ex = (p[0] - x[0]) - c[0];
-    const double ey = (p[1] - x[1]) - c[1];
-    const double ez = (p[2] - x[2]) - c[2];
-    xx += ex * ex;
-    xy += ex * ey;
-    xz += ex * ez;
-    yy += ey * ey;
-    yz += ey * ez;
-    zz += ez * ez;
-  }
-  cov[0][0] = xx;
-  cov[0][1] = cov[1][0] = xy;
-  cov[0][2] = cov[2][0] = xz;
-  cov[1][1] = yy;
-  cov[1][2] = cov[2][1] = yz;
-  cov[2][2] = zz;
-}
 
 /**
  * The unit normal n and the surface variation of a neighbourhood of `count` members

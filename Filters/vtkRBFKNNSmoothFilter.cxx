@@ -15,8 +15,8 @@
 #include "rbfknnSMPScope.h"
 #include "rbfknnSearchCloud.h"
 #include "rbfknnSlabCloud.h"
+#include "rbfknnSmoothTangentFit.h"
 #include "rbfknnSpiralKernel.h"
-#include "rbfknnTangentFrame.h"
 #include "rbfknnTangentMask.h"
 
 #include "vtkAbstractPointLocator.h"
@@ -156,14 +156,13 @@ private:
 struct PassSettings
 {
   const SpiralKernel* Kernel = nullptr;
-  const std::vector<double>* Mask = nullptr;      ///< the TANGENT_PLANE mask
-  rbfknn::detail::FeatureFit* Features = nullptr; ///< FeaturePreserving, or null
+  const rbfknn::detail::TangentFit* Tangent = nullptr; ///< TANGENT_PLANE, or null
+  rbfknn::detail::FeatureFit* Features = nullptr;      ///< FeaturePreserving, or null
   int OutlierThreshold = 0;
   bool CountRule = true; ///< NEIGHBOR_COUNT: k' < OutlierThreshold is an outlier
-  bool TangentPlane = false;
-  double Radius = 0.0; ///< r, normalized
-  int MatrixSide = 1;  ///< m
-  int KEffective = 1;  ///< min(k, n), STATISTICAL only
+  double Radius = 0.0;   ///< r, normalized
+  int MatrixSide = 1;    ///< m
+  int KEffective = 1;    ///< min(k, n), STATISTICAL only
   bool Move = true;
 };
 
@@ -228,8 +227,7 @@ private:
   {
     NeighborScratch Neighbors;
     rbfknn::detail::RankWeights Weights;
-    std::vector<double> CellSum; // the heights in each mask cell
-    std::vector<int> CellCount;
+    rbfknn::detail::TangentFit::Scratch Tangent;
   };
 
   /// Steps 3-5 for the point in slot o, whose neighbourhood is `neighbors`.
@@ -254,10 +252,11 @@ private:
     {
       return;
     }
-    if (this->Settings.TangentPlane)
+    if (this->Settings.Tangent)
     {
       double n[3];
-      const bool moved = this->AlongNormal(x, neighbors, scratch, y, n);
+      const bool moved =
+        this->Settings.Tangent->Move(this->Sorted, neighbors, x, scratch.Tangent, y, n);
       this->MovedNow[i] = moved ? 1 : 0;
       if (this->Settings.Features) // FeaturePreserving: the normals (moves in Pass())
       {
@@ -326,65 +325,6 @@ private:
     }
     const int missing = std::max(this->Settings.KEffective - static_cast<int>(neighbors.size()), 0);
     return (sum + missing * this->Settings.Radius) / (this->Settings.KEffective - 1);
-  }
-
-  /// The TANGENT_PLANE mapping: y = x + h' n, and n into `normal`. False (y left at x)
-  /// where the plane is undefined.
-  bool AlongNormal(const double* x, const std::vector<rbfknn::detail::Neighbor>& neighbors,
-    Scratch& scratch, double* y, double* normal) const
-  {
-    const int kPrime = static_cast<int>(neighbors.size());
-    if (kPrime < 3)
-    {
-      return false;
-    }
-    // The covariance C of the offsets from x, about their mean.
-    double cov[3][3];
-    rbfknn::detail::CenteredCovariance(
-      this->Sorted, kPrime, [&](int j) { return neighbors[j].Slot; }, x, cov);
-    double lambda[3], t1[3], t2[3], n[3];
-    if (!rbfknn::detail::TangentFrame(cov, lambda, t1, t2, n))
-    {
-      return false;
-    }
-
-    // The mean height in each cell of the g x g mask around the centre.
-    const int g = this->Settings.Kernel->GetMaskSide();
-    const int halfG = (g - 1) / 2;
-    const int halfM = (this->Settings.MatrixSide - 1) / 2;
-    const double cell = 2.0 * std::sqrt(neighbors.back().Dist2) / this->Settings.MatrixSide;
-    const size_t cells = static_cast<size_t>(g) * g;
-    scratch.CellSum.assign(cells, 0.0);
-    scratch.CellCount.assign(cells, 0);
-    double meanHeight = 0.0;
-    for (int j = 0; j < kPrime; ++j)
-    {
-      const double* p = this->Sorted + 3 * neighbors[j].Slot;
-      const double dj[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
-      const double h = vtkMath::Dot(dj, n);
-      meanHeight += h;
-      const int col = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t1) / cell, halfM);
-      const int row = rbfknn::detail::TangentCellIndex(vtkMath::Dot(dj, t2) / cell, halfM);
-      if (std::abs(row) <= halfG && std::abs(col) <= halfG)
-      {
-        const size_t at = static_cast<size_t>(row + halfG) * g + (col + halfG);
-        scratch.CellSum[at] += h;
-        ++scratch.CellCount[at];
-      }
-    }
-    meanHeight /= kPrime;
-    const std::vector<double>& mask = *this->Settings.Mask;
-    double height = 0.0;
-    for (size_t at = 0; at < cells; ++at)
-    {
-      const int count = scratch.CellCount[at];
-      height += mask[at] * (count > 0 ? scratch.CellSum[at] / count : meanHeight);
-    }
-    y[0] = x[0] + height * n[0];
-    y[1] = x[1] + height * n[1];
-    y[2] = x[2] + height * n[2];
-    std::copy(n, n + 3, normal);
-    return true;
   }
 
   const PassSearch* Input;
@@ -713,7 +653,7 @@ public:
   vtkTypeInt64 GetCandidatesExamined() const { return this->CandidatesExamined; }
 
 private:
-  bool Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
+  bool Pass(int pass, const SpiralKernel& kernel, const rbfknn::detail::TangentFit& tangent,
     rbfknn::detail::FeatureFit* features);
   /// The pass's outliers; frees `search` (the sorted copy and the locator) as soon as
   /// it has read it, before the points are compacted.
@@ -825,6 +765,7 @@ bool SmoothRun::Passes()
   const double sigmaScale = this->Filter->GetSigmaScale();
   const SpiralKernel kernel(this->K, this->KernelSize, sigmaScale);
   const std::vector<double> mask = rbfknn::detail::TangentPlaneMask(this->KernelSize, sigmaScale);
+  const rbfknn::detail::TangentFit tangent(mask, kernel.GetMaskSide(), this->Side);
   rbfknn::detail::FeatureFit features;
   features.SetAngle(this->Filter->GetFeatureAngle());
   const bool robust = this->Filter->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE &&
@@ -835,7 +776,7 @@ bool SmoothRun::Passes()
     {
       break;
     }
-    if (!this->Pass(pass, kernel, mask, robust ? &features : nullptr))
+    if (!this->Pass(pass, kernel, tangent, robust ? &features : nullptr))
     {
       return false;
     }
@@ -843,8 +784,8 @@ bool SmoothRun::Passes()
   return true;
 }
 
-bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<double>& mask,
-  rbfknn::detail::FeatureFit* features)
+bool SmoothRun::Pass(int pass, const SpiralKernel& kernel,
+  const rbfknn::detail::TangentFit& tangent, rbfknn::detail::FeatureFit* features)
 {
   vtkRBFKNNSmoothFilter* self = this->Filter;
   const vtkIdType globalCount = this->Ranks.Sum(this->Cloud.Size());
@@ -864,11 +805,11 @@ bool SmoothRun::Pass(int pass, const SpiralKernel& kernel, const std::vector<dou
   const bool testStatistical = statistical && pass == 0;
   PassSettings settings;
   settings.Kernel = &kernel;
-  settings.Mask = &mask;
   settings.Features = features;
   settings.OutlierThreshold = self->GetOutlierThreshold();
   settings.CountRule = !statistical;
-  settings.TangentPlane = self->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE;
+  settings.Tangent =
+    self->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE ? &tangent : nullptr;
   settings.Radius = this->R;
   settings.MatrixSide = this->Side;
   settings.KEffective = static_cast<int>(std::min<vtkIdType>(this->K, globalCount));
