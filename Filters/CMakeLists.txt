@@ -17,6 +17,11 @@ set(sources
   rbfknnSMPScope.cxx
   rbfknnSearchCloud.cxx
   rbfknnSlabCloud.cxx
+  rbfknnSmoothNormalPass.cxx
+  rbfknnSmoothOutliers.cxx
+  rbfknnSmoothPass.cxx
+  rbfknnSmoothRun.cxx
+  rbfknnSmoothSearch.cxx
   rbfknnSpatialOrder.cxx)
 
 set(private_headers
@@ -34,6 +39,11 @@ set(private_headers
   rbfknnSMPScope.h
   rbfknnSearchCloud.h
   rbfknnSlabCloud.h
+  rbfknnSmoothNormalPass.h
+  rbfknnSmoothOutliers.h
+  rbfknnSmoothPass.h
+  rbfknnSmoothRun.h
+  rbfknnSmoothSearch.h
   rbfknnSmoothTangentFit.h
   rbfknnSpatialOrder.h
   rbfknnSpiralKernel.h

@@ -51,9 +51,8 @@
  * one set is a prototype, never reconfigured. The result does not depend on its class.
  * From about half a million points on, a pass holds that copy and its locators only
  * for the few slabs of the cloud it is reading (Documentation/Performance.md, "Memory
- * of the smoothing"), about 2x the cloud's own size in all at tens of millions of
- * points; the STATISTICAL mode, FeaturePreserving and the CONSISTENT orientation
- * search the whole cloud at once, about 4x.
+ * of the smoothing"); the STATISTICAL mode, FeaturePreserving and the CONSISTENT
+ * orientation search the whole cloud at once, and so hold more.
  *
  * Under MPI (SetController; the global controller by default) each rank's output is
  * exactly its piece's share of the serial result (Documentation/Parallel.md).
@@ -184,9 +183,8 @@ public:
    * degrees on 1 - |cos| of their angle), then moves each point whose neighbourhood
    * holds a normal more than 20 degrees from its own along its normal by the mean of
    * its offsets to its same-face neighbours' tangent planes; the other points move as
-   * in the plain mode. On the quality benchmark (4 passes) the error near creases is
-   * 0.42-0.47x the plain mode's, 0.77-0.95x overall, for 1.1-1.3x the time. Default
-   * off; ignored in the DISTANCE mode.
+   * in the plain mode, so creases keep their edge at some cost in time (measured in
+   * Documentation/FeaturePreserving.md). Default off; ignored in the DISTANCE mode.
    */
   vtkSetMacro(FeaturePreserving, bool);
   vtkGetMacro(FeaturePreserving, bool);
