@@ -20,6 +20,11 @@ set(sources
   rbfknnSMPScope.cxx
   rbfknnSearchCloud.cxx
   rbfknnSlabCloud.cxx
+  rbfknnSmoothNormalPass.cxx
+  rbfknnSmoothOutliers.cxx
+  rbfknnSmoothPass.cxx
+  rbfknnSmoothRun.cxx
+  rbfknnSmoothSearch.cxx
   rbfknnSpatialOrder.cxx)
 
 set(private_headers
@@ -41,9 +46,14 @@ set(private_headers
   rbfknnSMPScope.h
   rbfknnSearchCloud.h
   rbfknnSlabCloud.h
+  rbfknnSmoothNormalPass.h
+  rbfknnSmoothOutliers.h
+  rbfknnSmoothPass.h
+  rbfknnSmoothRun.h
+  rbfknnSmoothSearch.h
+  rbfknnSmoothTangentFit.h
   rbfknnSpatialOrder.h
   rbfknnSpiralKernel.h
-  rbfknnTangentFrame.h
   rbfknnTangentMask.h)
 
 vtk_module_add_module(RBFKNN::Filters
