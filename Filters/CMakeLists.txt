@@ -6,55 +6,55 @@ set(classes
   vtkRBFKNNSmoothFilter)
 
 set(sources
-  rbfknnBuffer.cxx
   rbfknnDecimateBinning.cxx
   rbfknnDecimateGrid.cxx
   rbfknnDecimateLocator.cxx
-  rbfknnDensityRadius.cxx
-  rbfknnDistributed.cxx
-  rbfknnFrame.cxx
-  rbfknnInputPoints.cxx
-  rbfknnNormals.cxx
-  rbfknnOutput.cxx
-  rbfknnPointDataReduction.cxx
-  rbfknnSMPScope.cxx
-  rbfknnSearchCloud.cxx
-  rbfknnSlabCloud.cxx
+  rbfknnDecimateReduction.cxx
+  rbfknnSharedDensityRadius.cxx
+  rbfknnSharedDistributed.cxx
+  rbfknnSharedInput.cxx
+  rbfknnSharedNormalization.cxx
+  rbfknnSharedOutput.cxx
+  rbfknnSharedSearchCloud.cxx
   rbfknnSmoothNormalPass.cxx
+  rbfknnSmoothNormals.cxx
   rbfknnSmoothOutliers.cxx
   rbfknnSmoothPass.cxx
   rbfknnSmoothRun.cxx
   rbfknnSmoothSearch.cxx
-  rbfknnSpatialOrder.cxx)
+  rbfknnSmoothSlabCloud.cxx
+  rbfknnSysBuffer.cxx
+  rbfknnSysSpatialOrder.cxx
+  rbfknnSysThreads.cxx)
 
 set(private_headers
-  rbfknnBuffer.h
   rbfknnDecimateBinning.h
   rbfknnDecimateGrid.h
   rbfknnDecimateLocator.h
+  rbfknnDecimateReduction.h
   rbfknnDecimateStrategy.h
-  rbfknnDensityRadius.h
-  rbfknnDistributed.h
-  rbfknnFeatureFit.h
-  rbfknnFrame.h
-  rbfknnInputPoints.h
-  rbfknnNeighborhood.h
-  rbfknnNormals.h
-  rbfknnOutput.h
-  rbfknnPointDataReduction.h
-  rbfknnProgress.h
-  rbfknnSMPScope.h
-  rbfknnSearchCloud.h
-  rbfknnSlabCloud.h
+  rbfknnSharedDensityRadius.h
+  rbfknnSharedDistributed.h
+  rbfknnSharedInput.h
+  rbfknnSharedNeighborhood.h
+  rbfknnSharedNormalization.h
+  rbfknnSharedOutput.h
+  rbfknnSharedSearchCloud.h
+  rbfknnSmoothFeatureFit.h
+  rbfknnSmoothKernel.h
   rbfknnSmoothNormalPass.h
+  rbfknnSmoothNormals.h
   rbfknnSmoothOutliers.h
   rbfknnSmoothPass.h
   rbfknnSmoothRun.h
   rbfknnSmoothSearch.h
+  rbfknnSmoothSlabCloud.h
   rbfknnSmoothTangentFit.h
-  rbfknnSpatialOrder.h
-  rbfknnSpiralKernel.h
-  rbfknnTangentMask.h)
+  rbfknnSmoothTangentMask.h
+  rbfknnSysBuffer.h
+  rbfknnSysProgress.h
+  rbfknnSysSpatialOrder.h
+  rbfknnSysThreads.h)
 
 vtk_module_add_module(RBFKNN::Filters
   CLASSES         ${classes}

@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnDecimateBinning.h"
 
-#include "rbfknnNeighborhood.h"
-#include "rbfknnPointDataReduction.h"
-#include "rbfknnProgress.h"
+#include "rbfknnDecimateReduction.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSysProgress.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkPointData.h"
@@ -180,7 +180,7 @@ bool BinningStrategy::Run(vtkPointData* outPD, Decimation& result)
 
 /// Buckets of 2^Shift consecutive node ids (BucketShift()), each ordered by node in
 /// OrderByNode(). Chunks of points of at least 32768 (one chunk, on the calling
-/// thread, for a small cloud; see Grain() in rbfknnProgress.h), up to 8 a thread,
+/// thread, for a small cloud; see Grain() in rbfknnSysProgress.h), up to 8 a thread,
 /// which the threads take as they come free (one on one thread): cores of unequal
 /// speed then share the work evenly. A bucket holds its chunks' pairs chunk after
 /// chunk, in point order whatever the chunks: same output.

@@ -8,9 +8,9 @@
 #ifndef rbfknnDecimateBinning_h
 #define rbfknnDecimateBinning_h
 
-#include "rbfknnBuffer.h"
 #include "rbfknnDecimateGrid.h"
 #include "rbfknnDecimateStrategy.h"
+#include "rbfknnSysBuffer.h"
 
 #include <cstdint>
 #include <vector>

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnDecimateGrid.h"
 
-#include "rbfknnProgress.h"
+#include "rbfknnSysProgress.h"
 
 #include "vtkSMPTools.h"
 

@@ -8,7 +8,7 @@
 #ifndef rbfknnDecimateGrid_h
 #define rbfknnDecimateGrid_h
 
-#include "rbfknnBuffer.h"
+#include "rbfknnSysBuffer.h"
 
 #include <algorithm>
 #include <array>

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnDecimateLocator.h"
 
-#include "rbfknnPointDataReduction.h"
-#include "rbfknnProgress.h"
+#include "rbfknnDecimateReduction.h"
+#include "rbfknnSysProgress.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkPointData.h"

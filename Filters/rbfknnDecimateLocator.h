@@ -8,11 +8,11 @@
 #ifndef rbfknnDecimateLocator_h
 #define rbfknnDecimateLocator_h
 
-#include "rbfknnBuffer.h"
 #include "rbfknnDecimateGrid.h"
 #include "rbfknnDecimateStrategy.h"
-#include "rbfknnNeighborhood.h"
-#include "rbfknnSearchCloud.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSharedSearchCloud.h"
+#include "rbfknnSysBuffer.h"
 
 #include "vtkSMPThreadLocal.h"
 

@@ -9,9 +9,9 @@
 #ifndef rbfknnDecimateStrategy_h
 #define rbfknnDecimateStrategy_h
 
-#include "rbfknnBuffer.h"
-#include "rbfknnOutput.h"
-#include "rbfknnProgress.h"
+#include "rbfknnSharedOutput.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysProgress.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"

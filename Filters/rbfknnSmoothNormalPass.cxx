@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnSmoothNormalPass.h"
 
-#include "rbfknnNormals.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSmoothNormals.h"
 #include "rbfknnSmoothTangentFit.h"
+#include "rbfknnSysThreads.h"
 
 #include <algorithm>
 

@@ -20,7 +20,7 @@ namespace detail
 {
 
 /// ComputeNormals, threaded: the plane of each point's NNSearch(p_i, k, r) in the
-/// working set the search was built on (rbfknnNormals.h), by slot of the working set;
+/// working set the search was built on (rbfknnSmoothNormals.h), by slot of the working set;
 /// with a graph, also each neighbourhood's slots for the CONSISTENT orientation.
 class NormalPass
 {

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnSmoothOutliers.h"
 
-#include "rbfknnDistributed.h"
+#include "rbfknnSharedDistributed.h"
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include <algorithm>

@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnSmoothPass.h"
 
-#include "rbfknnFeatureFit.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSmoothFeatureFit.h"
 #include "rbfknnSmoothOutliers.h"
+#include "rbfknnSysThreads.h"
 
 #include <algorithm>
 

@@ -8,9 +8,9 @@
 #ifndef rbfknnSmoothPass_h
 #define rbfknnSmoothPass_h
 
+#include "rbfknnSmoothKernel.h"
 #include "rbfknnSmoothSearch.h"
 #include "rbfknnSmoothTangentFit.h"
-#include "rbfknnSpiralKernel.h"
 
 #include "vtkSMPThreadLocal.h"
 

@@ -2,17 +2,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnSmoothRun.h"
 
-#include "rbfknnBuffer.h"
-#include "rbfknnFeatureFit.h"
-#include "rbfknnNormals.h"
-#include "rbfknnOutput.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSharedOutput.h"
+#include "rbfknnSmoothFeatureFit.h"
+#include "rbfknnSmoothKernel.h"
 #include "rbfknnSmoothNormalPass.h"
+#include "rbfknnSmoothNormals.h"
 #include "rbfknnSmoothOutliers.h"
 #include "rbfknnSmoothPass.h"
 #include "rbfknnSmoothTangentFit.h"
-#include "rbfknnSpiralKernel.h"
-#include "rbfknnTangentMask.h"
+#include "rbfknnSmoothTangentMask.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysThreads.h"
 #include "vtkRBFKNNSmoothFilter.h"
 
 #include "vtkDoubleArray.h"
@@ -217,8 +217,8 @@ bool SmoothRun::Normalize()
   }
   const vtkIdType n = this->Cloud.Size();
   this->GlobalCount = this->Ranks.Sum(n);
-  this->Scale = this->Ranks.ComputeFrame(this->Cloud.XYZ);
-  const Frame& frame = this->Scale;
+  this->Scale = this->Ranks.ComputeNormalization(this->Cloud.XYZ);
+  const Normalization& frame = this->Scale;
   if (!std::isfinite(frame.Scale) || !std::isfinite(frame.Center[0]) ||
     !std::isfinite(frame.Center[1]) || !std::isfinite(frame.Center[2]))
   {
@@ -234,7 +234,7 @@ bool SmoothRun::Normalize()
   this->Flagged.assign(n, 0);
   if (this->IsNormalized())
   {
-    ToFrame(frame, this->Cloud.XYZ);
+    ToNormalized(frame, this->Cloud.XYZ);
   }
   return true;
 }

@@ -7,9 +7,9 @@
 #ifndef rbfknnSmoothRun_h
 #define rbfknnSmoothRun_h
 
-#include "rbfknnDistributed.h"
-#include "rbfknnFrame.h"
-#include "rbfknnInputPoints.h"
+#include "rbfknnSharedDistributed.h"
+#include "rbfknnSharedInput.h"
+#include "rbfknnSharedNormalization.h"
 #include "rbfknnSmoothSearch.h"
 
 #include "vtkSmartPointer.h"
@@ -67,7 +67,7 @@ public:
   bool Normals();
 
   /// The points back to data units.
-  void ToDataUnits() { FromFrame(this->Scale, this->Cloud.XYZ); }
+  void ToDataUnits() { FromNormalized(this->Scale, this->Cloud.XYZ); }
 
   /// Output stage: the kept points in input order, their cells and arrays.
   void WriteOutput(vtkPointSet* input, vtkPolyData* output);
@@ -101,7 +101,7 @@ private:
   const Distributed Ranks;
   PointBuffer Cloud; // normalized between Normalize() and ToDataUnits()
   vtkIdType GlobalCount = 0;
-  Frame Scale;
+  Normalization Scale;
   double R = 0.0;                          // the radius, normalized
   std::unique_ptr<const OutlierRule> Rule; // the OutlierMode's, made by Passes()
   vtkTypeInt64 CandidatesExamined = 0;

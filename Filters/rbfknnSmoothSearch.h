@@ -8,11 +8,11 @@
 #ifndef rbfknnSmoothSearch_h
 #define rbfknnSmoothSearch_h
 
-#include "rbfknnBuffer.h"
-#include "rbfknnNeighborhood.h"
-#include "rbfknnProgress.h"
-#include "rbfknnSearchCloud.h"
-#include "rbfknnSlabCloud.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSharedSearchCloud.h"
+#include "rbfknnSmoothSlabCloud.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysProgress.h"
 
 #include <algorithm>
 #include <memory>
@@ -26,7 +26,7 @@ namespace rbfknn
 namespace detail
 {
 
-// The run's arrays by point or slot, in huge pages when large (rbfknnBuffer.h): a pass
+// The run's arrays by point or slot, in huge pages when large (rbfknnSysBuffer.h): a pass
 // writes them in the input's order as it walks the slots in spatial order, so at
 // random in a large cloud, where small pages would cost a TLB miss a write.
 using IntArray = Buffer<int>;

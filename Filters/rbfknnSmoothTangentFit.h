@@ -23,8 +23,8 @@
 #ifndef rbfknnSmoothTangentFit_h
 #define rbfknnSmoothTangentFit_h
 
-#include "rbfknnNeighborhood.h"
-#include "rbfknnTangentMask.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSmoothTangentMask.h"
 
 #include "vtkMath.h"
 

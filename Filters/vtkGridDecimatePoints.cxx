@@ -6,11 +6,11 @@
 #include "rbfknnDecimateGrid.h"
 #include "rbfknnDecimateLocator.h"
 #include "rbfknnDecimateStrategy.h"
-#include "rbfknnDistributed.h"
-#include "rbfknnFrame.h"
-#include "rbfknnInputPoints.h"
-#include "rbfknnOutput.h"
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSharedDistributed.h"
+#include "rbfknnSharedInput.h"
+#include "rbfknnSharedNormalization.h"
+#include "rbfknnSharedOutput.h"
+#include "rbfknnSysSpatialOrder.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -131,11 +131,11 @@ bool DefineGrid(vtkGridDecimatePoints* self, const InputCloud& input,
   }
   else if (self->GetRadiusMode() == vtkGridDecimatePoints::DENSITY_RADIUS)
   {
-    const rbfknn::detail::Frame frame = distributed.ComputeFrame(cloud.XYZ);
+    const rbfknn::detail::Normalization frame = distributed.ComputeNormalization(cloud.XYZ);
     if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
     {
       Coordinates q = cloud.XYZ;
-      rbfknn::detail::ToFrame(frame, q);
+      rbfknn::detail::ToNormalized(frame, q);
       grid.SetRadius(frame.Scale *
         distributed.EstimateDensityRadius(q, globalIds.data(), self->GetNumberOfNeighbors(),
           self->GetInitialRadius(), self->GetRadiusStep()));
@@ -163,8 +163,8 @@ std::unique_ptr<StagePoints> StageNodePoints(const rbfknn::detail::Distributed& 
     return std::unique_ptr<StagePoints>(
       new StagePoints(cloud.Double, cloud.Single, cloud.Size(), origin, inPD, nullptr, nullptr));
   }
-  const rbfknn::detail::Frame local{ { origin[0], origin[1], origin[2] }, 1.0 };
-  rbfknn::detail::ToFrame(local, cloud.Copy.XYZ);
+  const rbfknn::detail::Normalization local{ { origin[0], origin[1], origin[2] }, 1.0 };
+  rbfknn::detail::ToNormalized(local, cloud.Copy.XYZ);
   rbfknn::detail::GatherNodeStageSet(
     distributed, cloud.Copy, globalIds, inPD, 2.0 * grid.GetRadius(), set);
   const double zero[3] = { 0.0, 0.0, 0.0 };

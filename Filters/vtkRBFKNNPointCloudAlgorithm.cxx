@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPointCloudAlgorithm.h"
 
-#include "rbfknnBuffer.h"
-#include "rbfknnDistributed.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSharedDistributed.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkCompositeDataIterator.h"

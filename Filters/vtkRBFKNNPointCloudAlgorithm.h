@@ -204,7 +204,7 @@ private:
   int ThreadingPolicy = ALL_CORES;
   int NumberOfThreadsUsed = 0;
   int ThreadsPerProcess = 0; ///< ALL_CORES: this process's share of the cores
-  /// The output arrays' memory, kept between executions (rbfknnBuffer.h).
+  /// The output arrays' memory, kept between executions (rbfknnSysBuffer.h).
   std::shared_ptr<rbfknn::detail::OutputMemory> OutputMemory;
 };
 

@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNSmoothFilter.h"
 
-#include "rbfknnOutput.h"
+#include "rbfknnSharedOutput.h"
+#include "rbfknnSmoothKernel.h"
 #include "rbfknnSmoothOutliers.h"
 #include "rbfknnSmoothRun.h"
-#include "rbfknnSpiralKernel.h"
 
 #include "vtkFieldData.h"
 #include "vtkObjectFactory.h"

@@ -7,7 +7,7 @@
 // else does (given back once the filter is gone, or with ReleaseDataFlag); and a
 // decimation whose output is that large must give what the locator strategy gives, bit
 // for bit.
-#include "rbfknnBuffer.h"
+#include "rbfknnSysBuffer.h"
 
 #include "rbfknnTestHelpers.h"
 

@@ -6,9 +6,9 @@
 // cloud with exact duplicates and with distinct points that share a Morton cell; and
 // NNSearch on a cloud split into one locator piece a thread equals NNSearch on one
 // locator, for queries inside, at the edge of and outside the cloud's box.
-#include "rbfknnNeighborhood.h"
-#include "rbfknnSearchCloud.h"
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSharedSearchCloud.h"
+#include "rbfknnSysSpatialOrder.h"
 
 #include "rbfknnTestHelpers.h"
 
@@ -61,7 +61,7 @@ Coordinates TiedCloud()
 }
 
 /// The literal order: indices sorted by (code, x, y, z, index).
-std::vector<vtkIdType> ReferenceOrder(const Coordinates& xyz, const rbfknn::detail::MortonFrame& f)
+std::vector<vtkIdType> ReferenceOrder(const Coordinates& xyz, const rbfknn::detail::MortonGrid& f)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   std::vector<std::uint64_t> codes(n);
@@ -116,7 +116,7 @@ int TestRBFKNNSearchPieces(int, char*[])
 {
   RBFKNN_CHECK(vtkSMPTools::SetBackend("STDThread"));
   const Coordinates tied = TiedCloud();
-  rbfknn::detail::MortonFrame frame;
+  rbfknn::detail::MortonGrid frame;
   rbfknn::detail::SpatialOrder(tied, &frame);
   const std::vector<vtkIdType> reference = ReferenceOrder(tied, frame);
 

@@ -12,10 +12,10 @@
 // copy of every 37th point of the sphere; 20,000 copies of one of its points, a run
 // across the cut between two pieces; 20,000 copies of a point far from the sphere, a
 // slab of one location (its second piece then holds no slot).
-#include "rbfknnNeighborhood.h"
-#include "rbfknnSearchCloud.h"
-#include "rbfknnSlabCloud.h"
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSharedSearchCloud.h"
+#include "rbfknnSmoothSlabCloud.h"
+#include "rbfknnSysSpatialOrder.h"
 
 #include "rbfknnTestHelpers.h"
 

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 // The streamed pass (the cloud's slabs loaded and unloaded as the pass goes,
-// rbfknnSlabCloud.h) against the pass over the whole cloud, through the filter: on
+// rbfknnSmoothSlabCloud.h) against the pass over the whole cloud, through the filter: on
 // 600,000 points without duplicates (4 slabs of at least SlabCloud::MinimumSlabPoints,
 // the least that streams), k = 10, the NEIGHBOR_COUNT mode with no outlier (threshold
 // 0) streams, the STATISTICAL mode with a bound no point exceeds searches the whole

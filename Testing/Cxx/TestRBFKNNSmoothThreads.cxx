@@ -10,7 +10,7 @@
 // (GetNumberOfThreadsUsed).
 #include "vtkRBFKNNSmoothFilter.h"
 
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysThreads.h"
 #include "rbfknnTestHelpers.h"
 
 #include "vtkCallbackCommand.h"

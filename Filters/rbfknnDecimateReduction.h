@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnPointDataReduction.h
+ * @file rbfknnDecimateReduction.h
  * @brief Reduce every point-data array over a support set, by array kind.
  *
  * The policy (see vtkGridDecimatePoints): floating-point arrays take the mean
@@ -10,10 +10,10 @@
  * integer arrays the mean rounded to the nearest integer, other arrays the value of
  * the nearest support point.
  */
-#ifndef rbfknnPointDataReduction_h
-#define rbfknnPointDataReduction_h
+#ifndef rbfknnDecimateReduction_h
+#define rbfknnDecimateReduction_h
 
-#include "rbfknnNeighborhood.h"
+#include "rbfknnSharedNeighborhood.h"
 
 #include "vtkType.h"
 

@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSysSpatialOrder.h"
 
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkSMPThreadLocal.h"
 
@@ -32,7 +32,7 @@ std::uint64_t SpreadBits(std::uint64_t v)
 }
 } // namespace
 
-std::uint64_t MortonFrame::Code(const double x[3]) const
+std::uint64_t MortonGrid::Code(const double x[3]) const
 {
   std::uint64_t code = 0;
   for (int a = 0; a < 3; ++a)
@@ -197,9 +197,9 @@ void CloudBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3])
   }
 }
 
-MortonFrame MortonFrame::Of(const double lo[3], const double hi[3])
+MortonGrid MortonGrid::Of(const double lo[3], const double hi[3])
 {
-  MortonFrame morton;
+  MortonGrid morton;
   for (int a = 0; a < 3; ++a)
   {
     morton.Lo[a] = lo[a];
@@ -208,7 +208,7 @@ MortonFrame MortonFrame::Of(const double lo[3], const double hi[3])
   return morton;
 }
 
-void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType* ids, vtkIdType n,
+void SortSpatially(const double* xyz, const MortonGrid& morton, const vtkIdType* ids, vtkIdType n,
   vtkIdType* sorted, std::uint64_t* sortedCodes)
 {
   if (n == 0)
@@ -294,13 +294,13 @@ void SortSpatially(const double* xyz, const MortonFrame& morton, const vtkIdType
 }
 
 Buffer<vtkIdType> SpatialOrder(
-  const Coordinates& xyz, MortonFrame* frame, Buffer<std::uint64_t>* sortedCodes)
+  const Coordinates& xyz, MortonGrid* frame, Buffer<std::uint64_t>* sortedCodes)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   Buffer<vtkIdType> order(n);
   double lo[3], hi[3];
   CloudBounds(xyz.data(), n, lo, hi);
-  const MortonFrame morton = MortonFrame::Of(lo, hi);
+  const MortonGrid morton = MortonGrid::Of(lo, hi);
   if (sortedCodes)
   {
     sortedCodes->resize(n);

@@ -1,18 +1,18 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnSlabCloud.h
+ * @file rbfknnSmoothSlabCloud.h
  * @brief A pass's search structure streamed by slabs: the cloud cut across its longest
  * axis into slabs at least the search radius thick, and only the slabs a pass is
  * reading held in memory.
  */
-#ifndef rbfknnSlabCloud_h
-#define rbfknnSlabCloud_h
+#ifndef rbfknnSmoothSlabCloud_h
+#define rbfknnSmoothSlabCloud_h
 
-#include "rbfknnBuffer.h"
-#include "rbfknnNeighborhood.h"
-#include "rbfknnProgress.h"
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysSpatialOrder.h"
 
 #include "vtkSmartPointer.h"
 
@@ -138,7 +138,7 @@ private:
 
   const double* Source;
   vtkSmartPointer<vtkAbstractPointLocator> Prototype;
-  MortonFrame Morton;
+  MortonGrid Morton;
   Buffer<vtkIdType> Order;
   Coordinates XYZ;                  ///< allocated whole, written and resident slab by slab
   Coordinates Distinct;             ///< by location, as XYZ (duplicates only)

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnDistributed.h"
+#include "rbfknnSharedDistributed.h"
 
-#include "rbfknnDensityRadius.h"
+#include "rbfknnSharedDensityRadius.h"
 
 #include "vtkCharArray.h"
 #include "vtkCommunicator.h"
@@ -105,9 +105,9 @@ vtkIdType Distributed::Sum(vtkIdType value) const
   return total;
 }
 
-Frame Distributed::ComputeFrame(const Coordinates& xyz) const
+Normalization Distributed::ComputeNormalization(const Coordinates& xyz) const
 {
-  return rbfknn::detail::ComputeFrame(
+  return rbfknn::detail::ComputeNormalization(
     xyz, [this](double* values, int count) { this->Sum(values, count); });
 }
 

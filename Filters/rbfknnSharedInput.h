@@ -1,13 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnInputPoints.h
+ * @file rbfknnSharedInput.h
  * @brief A cloud's finite points in double, with the input ids they came from.
  */
-#ifndef rbfknnInputPoints_h
-#define rbfknnInputPoints_h
+#ifndef rbfknnSharedInput_h
+#define rbfknnSharedInput_h
 
-#include "rbfknnBuffer.h"
+#include "rbfknnSysBuffer.h"
 
 #include "vtkType.h"
 

@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnOutput.h"
+#include "rbfknnSharedOutput.h"
 
-#include "rbfknnBuffer.h"
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"

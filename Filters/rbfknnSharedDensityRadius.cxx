@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnDensityRadius.h"
+#include "rbfknnSharedDensityRadius.h"
 
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include <algorithm>
 #include <cmath>

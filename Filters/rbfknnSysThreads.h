@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnSMPScope.h
+ * @file rbfknnSysThreads.h
  * @brief The threading policy of vtkRBFKNNPointCloudAlgorithm: the vtkSMPTools backend
  * an execution runs on, the threads it may use, and the parallel loop that keeps to them.
  *
@@ -18,8 +18,8 @@
  * where VTK_SMP_MAX_THREADS says so) are its own: a budget on the calling thread that
  * rbfknn::detail::For() keeps to, instead of vtkSMPTools::Initialize().
  */
-#ifndef rbfknnSMPScope_h
-#define rbfknnSMPScope_h
+#ifndef rbfknnSysThreads_h
+#define rbfknnSysThreads_h
 
 #include "vtkSMPTools.h"
 

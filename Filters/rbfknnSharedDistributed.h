@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnDistributed.h
+ * @file rbfknnSharedDistributed.h
  * @brief What the filters need from several MPI ranks, each holding a piece of one
  * cloud: global sums, the global frame and density radius, global point ids, and a
  * halo of the other ranks' points.
@@ -15,12 +15,12 @@
  * pieces). NNSearch breaks distance ties by id, so sorting a rank's working set by
  * global id makes its ties fall as they do in serial.
  */
-#ifndef rbfknnDistributed_h
-#define rbfknnDistributed_h
+#ifndef rbfknnSharedDistributed_h
+#define rbfknnSharedDistributed_h
 
-#include "rbfknnBuffer.h"
-#include "rbfknnFrame.h"
-#include "rbfknnInputPoints.h"
+#include "rbfknnSharedInput.h"
+#include "rbfknnSharedNormalization.h"
+#include "rbfknnSysBuffer.h"
 
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -71,8 +71,8 @@ public:
   void Min(double* values, int count) const;
   void Max(double* values, int count) const;
 
-  /// The frame of the union of all pieces (serial: ComputeFrame).
-  Frame ComputeFrame(const Coordinates& xyz) const;
+  /// The frame of the union of all pieces (serial: ComputeNormalization).
+  Normalization ComputeNormalization(const Coordinates& xyz) const;
 
   /// EstimateDensityRadius over the union of all pieces (normalized coordinates, the
   /// seed nearest to the origin, ties to the smallest global id; serial: the plain

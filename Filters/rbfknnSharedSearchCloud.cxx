@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnSearchCloud.h"
+#include "rbfknnSharedSearchCloud.h"
 
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkDoubleArray.h"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnNormals.h"
+#include "rbfknnSmoothNormals.h"
 
 #include "rbfknnSmoothTangentFit.h"
 

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnTangentMask.h
+ * @file rbfknnSmoothTangentMask.h
  * @brief The mask of the TANGENT_PLANE mapping.
  *
  * The TANGENT_PLANE mapping convolves a matrix of heights with one fixed mask: the
@@ -11,8 +11,8 @@
  * the least-squares fit of A + Q R to the heights H under the weights G, so a
  * paraboloid's apex is reproduced exactly and passes do not shrink curved surfaces.
  */
-#ifndef rbfknnTangentMask_h
-#define rbfknnTangentMask_h
+#ifndef rbfknnSmoothTangentMask_h
+#define rbfknnSmoothTangentMask_h
 
 #include <algorithm>
 #include <cmath>

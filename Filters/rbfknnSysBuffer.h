@@ -1,13 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnBuffer.h
+ * @file rbfknnSysBuffer.h
  * @brief Large buffers that threaded loops fill without first zeroing them (in huge
  * pages from 16 MiB on, output arrays from 1 MiB on), and the prefetch hints for
  * reading or writing such buffers at random.
  */
-#ifndef rbfknnBuffer_h
-#define rbfknnBuffer_h
+#ifndef rbfknnSysBuffer_h
+#define rbfknnSysBuffer_h
 
 #include "vtkType.h"
 

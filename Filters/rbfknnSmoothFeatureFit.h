@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnFeatureFit.h
+ * @file rbfknnSmoothFeatureFit.h
  * @brief FeaturePreserving for the TANGENT_PLANE mapping: bilaterally filtered normals,
  * then each point near a crease moved onto the tangent planes of its neighbours on its
  * own face (Documentation/FeaturePreserving.md).
@@ -23,12 +23,12 @@
  * the points within MarginRadii = Rounds + 2 radii, in neighbour order: the same for
  * any thread count, and exact under MPI with a halo of MarginRadii radii.
  */
-#ifndef rbfknnFeatureFit_h
-#define rbfknnFeatureFit_h
+#ifndef rbfknnSmoothFeatureFit_h
+#define rbfknnSmoothFeatureFit_h
 
-#include "rbfknnNeighborhood.h"
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkMath.h"
 

@@ -1,12 +1,12 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnOutput.h
+ * @file rbfknnSharedOutput.h
  * @brief What both filters do to assemble their vtkPolyData output: vertex cells, the points' type,
  * the kept cells, field arrays.
  */
-#ifndef rbfknnOutput_h
-#define rbfknnOutput_h
+#ifndef rbfknnSharedOutput_h
+#define rbfknnSharedOutput_h
 
 #include "vtkSmartPointer.h"
 #include "vtkType.h"

@@ -1,13 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnSpatialOrder.h
+ * @file rbfknnSysSpatialOrder.h
  * @brief Morton (Z-curve) order of a cloud, its sorted copy, and its distinct positions.
  */
-#ifndef rbfknnSpatialOrder_h
-#define rbfknnSpatialOrder_h
+#ifndef rbfknnSysSpatialOrder_h
+#define rbfknnSysSpatialOrder_h
 
-#include "rbfknnBuffer.h"
+#include "rbfknnSysBuffer.h"
 
 #include "vtkType.h"
 
@@ -19,13 +19,13 @@ namespace detail
 {
 
 /// Morton codes in a bounding box: 21 bits an axis, positions outside it clamped.
-struct MortonFrame
+struct MortonGrid
 {
   double Lo[3] = { 0.0, 0.0, 0.0 };
   double Scale[3] = { 0.0, 0.0, 0.0 }; ///< 2^21 - 1 over the box's side (0: flat axis)
   std::uint64_t Code(const double x[3]) const;
   /// The frame of the box lo .. hi.
-  static MortonFrame Of(const double lo[3], const double hi[3]);
+  static MortonGrid Of(const double lo[3], const double hi[3]);
 };
 
 /// Whether two points (3 doubles each) share their coordinates exactly: the
@@ -51,7 +51,7 @@ void CloudBounds(const double* xyz, vtkIdType n, double lo[3], double hi[3]);
  * with `sortedCodes`, their codes too. Threaded; SpatialOrder() is this on a whole
  * cloud in its own bounding box.
  */
-void SortSpatially(const double* xyz, const MortonFrame& frame, const vtkIdType* ids, vtkIdType n,
+void SortSpatially(const double* xyz, const MortonGrid& frame, const vtkIdType* ids, vtkIdType n,
   vtkIdType* sorted, std::uint64_t* sortedCodes = nullptr);
 
 /**
@@ -62,7 +62,7 @@ void SortSpatially(const double* xyz, const MortonFrame& frame, const vtkIdType*
  * consecutive and in index order. The order changes no result; it only makes the
  * queries of a thread spatially coherent.
  */
-Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz, MortonFrame* frame = nullptr,
+Buffer<vtkIdType> SpatialOrder(const Coordinates& xyz, MortonGrid* frame = nullptr,
   Buffer<std::uint64_t>* sortedCodes = nullptr);
 
 /// A copy of a cloud's coordinates in SpatialOrder: slot j holds point Order[j].
@@ -72,7 +72,7 @@ struct SortedCloud
   Coordinates XYZ;
   Buffer<vtkIdType> Order;
   Buffer<std::uint64_t> Codes; ///< the Morton code of each slot, ascending
-  MortonFrame Morton;
+  MortonGrid Morton;
   /// The first slot whose code is not below x's: the slots around it are near x.
   vtkIdType Locate(const double x[3]) const;
 };

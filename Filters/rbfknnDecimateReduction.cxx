@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnPointDataReduction.h"
+#include "rbfknnDecimateReduction.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnNeighborhood.h
+ * @file rbfknnSharedNeighborhood.h
  * @brief NNSearch(x, k, r) of Documentation/Algorithm.md on top of any vtkAbstractPointLocator.
  *
  * NNSearch(x, k, r) is the up-to-k points nearest to x within distance r (inclusive),
@@ -47,10 +47,10 @@
  * BuildLocator() returns at once when the tree is up to date) and
  * vtkStaticPointLocator do. Build them before the threaded loop.
  */
-#ifndef rbfknnNeighborhood_h
-#define rbfknnNeighborhood_h
+#ifndef rbfknnSharedNeighborhood_h
+#define rbfknnSharedNeighborhood_h
 
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSysSpatialOrder.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkIdList.h"
@@ -128,7 +128,7 @@ struct LocatorPieces
   std::vector<vtkAbstractPointLocator*> Locators;
   std::vector<vtkIdType> First; ///< the first location of each piece
   std::vector<std::uint64_t> CodeLo, CodeHi;
-  MortonFrame Morton; ///< the frame of the codes
+  MortonGrid Morton; ///< the frame of the codes
 };
 
 class NeighborSearch

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnBuffer.h"
+#include "rbfknnSysBuffer.h"
 
 #include <cstdint>
 #include <cstdlib>

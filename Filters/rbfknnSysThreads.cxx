@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkSMP.h" // for VTK_SMP_ENABLE_*
 

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnSpiralKernel.h
+ * @file rbfknnSmoothKernel.h
  * @brief The mapping matrix and Gaussian mask of Documentation/Algorithm.md steps 4-5, folded into
  * one weight per distance rank.
  *
@@ -14,8 +14,8 @@
  * with w_j the normalized Gaussian weight of spiral cell j for sigma = SigmaScale k'/k.
  * P(k') is the weight of the cells padded with the mean (zero once k' >= g*g).
  */
-#ifndef rbfknnSpiralKernel_h
-#define rbfknnSpiralKernel_h
+#ifndef rbfknnSmoothKernel_h
+#define rbfknnSmoothKernel_h
 
 #include <cmath>
 #include <cstdint>

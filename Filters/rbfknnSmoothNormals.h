@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnNormals.h
+ * @file rbfknnSmoothNormals.h
  * @brief The normals of vtkRBFKNNSmoothFilter's ComputeNormals: one neighbourhood's
  * plane (normal and surface variation, with the fallback where the plane is
  * undefined), the sign rules of NONE and VIEWPOINT, and the CONSISTENT orientation
@@ -26,8 +26,8 @@
  *   then each part's sign chosen so that the normal at its point farthest from the
  *   part's centroid points away from the centroid.
  */
-#ifndef rbfknnNormals_h
-#define rbfknnNormals_h
+#ifndef rbfknnSmoothNormals_h
+#define rbfknnSmoothNormals_h
 
 #include "vtkType.h"
 

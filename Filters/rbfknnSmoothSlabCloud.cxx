@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnSlabCloud.h"
+#include "rbfknnSmoothSlabCloud.h"
 
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
-#include "rbfknnSearchCloud.h"
+#include "rbfknnSharedSearchCloud.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkPolyData.h"
@@ -129,7 +129,7 @@ SlabCloud::Cells SlabCloud::CutIntoCells(
 {
   double lo[3], hi[3];
   CloudBounds(xyz, n, lo, hi);
-  this->Morton = MortonFrame::Of(lo, hi);
+  this->Morton = MortonGrid::Of(lo, hi);
   int axis = 0;
   for (int a = 1; a < 3; ++a)
   {

@@ -1,13 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnDensityRadius.h
+ * @file rbfknnSharedDensityRadius.h
  * @brief The density radius of a cloud (Documentation/Algorithm.md step 2).
  */
-#ifndef rbfknnDensityRadius_h
-#define rbfknnDensityRadius_h
+#ifndef rbfknnSharedDensityRadius_h
+#define rbfknnSharedDensityRadius_h
 
-#include "rbfknnBuffer.h"
+#include "rbfknnSysBuffer.h"
 
 namespace rbfknn
 {

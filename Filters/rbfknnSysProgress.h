@@ -1,14 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnProgress.h
+ * @file rbfknnSysProgress.h
  * @brief A threaded loop that reports progress and checks for an abort between its
  * slabs, on the calling thread only.
  */
-#ifndef rbfknnProgress_h
-#define rbfknnProgress_h
+#ifndef rbfknnSysProgress_h
+#define rbfknnSysProgress_h
 
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysThreads.h"
 
 #include "vtkAlgorithm.h"
 

@@ -1,16 +1,16 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file rbfknnSearchCloud.h
+ * @file rbfknnSharedSearchCloud.h
  * @brief The locator factory and what a NeighborSearch reads: a sorted, de-duplicated copy of a
  * cloud with a locator on it.
  */
-#ifndef rbfknnSearchCloud_h
-#define rbfknnSearchCloud_h
+#ifndef rbfknnSharedSearchCloud_h
+#define rbfknnSharedSearchCloud_h
 
-#include "rbfknnBuffer.h"
-#include "rbfknnNeighborhood.h"
-#include "rbfknnSpatialOrder.h"
+#include "rbfknnSharedNeighborhood.h"
+#include "rbfknnSysBuffer.h"
+#include "rbfknnSysSpatialOrder.h"
 
 #include "vtkSmartPointer.h"
 

@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "rbfknnFrame.h"
+#include "rbfknnSharedNormalization.h"
 
-#include "rbfknnProgress.h"
-#include "rbfknnSMPScope.h"
+#include "rbfknnSysProgress.h"
+#include "rbfknnSysThreads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,9 +47,10 @@ void ChunkedSum(vtkIdType n, F&& f, double sum[3])
 }
 } // namespace
 
-Frame ComputeFrame(const Coordinates& xyz, const std::function<void(double*, int)>& reduce)
+Normalization ComputeNormalization(
+  const Coordinates& xyz, const std::function<void(double*, int)>& reduce)
 {
-  Frame frame;
+  Normalization frame;
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   double sum[4];
   ChunkedSum(
@@ -117,13 +118,13 @@ void TransformCoordinates(Coordinates& xyz, F&& f)
 }
 } // namespace
 
-void ToFrame(const Frame& frame, Coordinates& xyz)
+void ToNormalized(const Normalization& frame, Coordinates& xyz)
 {
   const double inv = 1.0 / frame.Scale;
   TransformCoordinates(xyz, [&](int c, double v) { return (v - frame.Center[c]) * inv; });
 }
 
-void FromFrame(const Frame& frame, Coordinates& xyz)
+void FromNormalized(const Normalization& frame, Coordinates& xyz)
 {
   TransformCoordinates(xyz, [&](int c, double v) { return frame.Center[c] + frame.Scale * v; });
 }
