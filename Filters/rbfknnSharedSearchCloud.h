@@ -28,9 +28,9 @@ namespace detail
  * What a NeighborSearch reads: a cloud's SortedCopy, its distinct positions (the
  * slots themselves when there is no duplicate), and locators of the prototype's
  * class on them: one a thread, each on a piece of consecutive positions of at least
- * MinimumPiece, built at the same time (VTK's kd-tree builds on one thread: on
- * 400,000 points it took a tenth of a smoothing pass). DataSets hold the locators'
- * points; they reference the buffers, which a move keeps in place.
+ * MinimumPiece, built at the same time (VTK's kd-tree builds on one thread, so one
+ * tree would leave the other cores idle; Documentation/Performance.md). DataSets hold
+ * the locators' points; they reference the buffers, which a move keeps in place.
  */
 struct SearchCloud
 {
