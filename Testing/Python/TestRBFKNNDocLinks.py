@@ -12,8 +12,10 @@ Reads README.md and Documentation/*.md and checks, outside fenced code blocks:
   repository root (or the page's folder); a bare file name must name a file somewhere
   in the tree (git ls-files, or a walk of the tree when git is not there).
 Paths under ALLOWED_PREFIXES (what the build, the demo or an installation creates,
-and absolute system paths) are not checked. Prints each missing path with its page
-and line, and exits 1 if there is one."""
+and absolute system paths) are not checked. In Architecture.md's table of rooms, each
+room a row names (`Run` in the row of `rbfknnSmooth`) must be a header of Filters/
+(rbfknnSmoothRun.h). Prints each missing path with its page and line, and exits 1 if
+there is one."""
 import os
 import re
 import subprocess
@@ -89,6 +91,25 @@ def allowed(path):
     return path.startswith(ALLOWED_PREFIXES)
 
 
+def missing_rooms(root, files):
+    """The rooms Architecture.md's table names that are no header of Filters/."""
+    page = os.path.join("Documentation", "Architecture.md")
+    path = os.path.join(root, page)
+    if not os.path.exists(path):
+        return [f"{page}: missing"]
+    missing = []
+    with open(path, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            cells = [c.strip() for c in line.split("|")]
+            if len(cells) < 4 or not re.fullmatch(r"`rbfknn[A-Z][a-z]+`", cells[1]):
+                continue
+            prefix = cells[1].strip("`")
+            for room in re.findall(r"`([A-Z][A-Za-z]+)`", cells[3]):
+                if f"Filters/{prefix}{room}.h" not in files:
+                    missing.append(f"{page}:{number}: room {prefix}{room}")
+    return missing
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__)
@@ -140,6 +161,7 @@ def main():
                         ok = path in names
                     if not ok:
                         missing.append(f"{page}:{line_of(text, span.start())}: `{path}`")
+    missing += missing_rooms(root, set(files))
     for entry in missing:
         print(f"missing: {entry}")
     print(f"{checked} cited paths in {len(pages)} pages, {len(missing)} missing")
