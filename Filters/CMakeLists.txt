@@ -60,3 +60,9 @@ vtk_module_add_module(RBFKNN::Filters
   CLASSES         ${classes}
   SOURCES         ${sources}
   PRIVATE_HEADERS ${private_headers})
+# The rooms' functions have external linkage (the tests call some of them), and in a
+# shared library GCC would then not inline even a call within one file, in case the
+# function were interposed at run time; nothing here is meant to be.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  vtk_module_compile_options(RBFKNN::Filters PRIVATE -fno-semantic-interposition)
+endif ()

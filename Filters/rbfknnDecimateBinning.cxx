@@ -184,7 +184,7 @@ bool BinningStrategy::Run(vtkPointData* outPD, Decimation& result)
 /// which the threads take as they come free (one on one thread): cores of unequal
 /// speed then share the work evenly. A bucket holds its chunks' pairs chunk after
 /// chunk, in point order whatever the chunks: same output.
-void BinningStrategy::ChooseBuckets()
+inline void BinningStrategy::ChooseBuckets()
 {
   const vtkIdType n = this->Points.Size();
   this->Shift = BucketShift(this->Grid, n);
@@ -195,13 +195,13 @@ void BinningStrategy::ChooseBuckets()
 
 /// The distance between two chunks' rows of Counts: a cache line more than a row, so
 /// that two threads never write to the same line (a few buckets share one otherwise).
-std::int64_t BinningStrategy::CountStride() const
+inline std::int64_t BinningStrategy::CountStride() const
 {
   return this->NumberOfBuckets + 64 / sizeof(std::uint32_t);
 }
 
 /// The points [first, last) of chunk c.
-void BinningStrategy::ChunkRange(vtkIdType c, vtkIdType& first, vtkIdType& last) const
+inline void BinningStrategy::ChunkRange(vtkIdType c, vtkIdType& first, vtkIdType& last) const
 {
   const vtkIdType n = this->Points.Size();
   first = n * c / this->Chunks;
@@ -288,7 +288,7 @@ bool BinningStrategy::CountPairs(std::int64_t limit)
 
 /// Counts (the pairs of each chunk in each bucket) to each chunk's first offset in
 /// each bucket, bucket after bucket, chunk after chunk within a bucket; BucketStart.
-void BinningStrategy::Offsets()
+inline void BinningStrategy::Offsets()
 {
   const std::int64_t nb = this->NumberOfBuckets;
   const std::int64_t stride = this->CountStride();
@@ -350,7 +350,7 @@ void BinningStrategy::FillPairs(Write&& write)
 
 /// The staged pairs at their chunk's cursors in their buckets, as WritePairs() puts
 /// them (the same order).
-void BinningStrategy::MoveStagedPairs()
+inline void BinningStrategy::MoveStagedPairs()
 {
   this->FillPairs(
     [&](vtkIdType c, std::uint32_t* cursor)
@@ -364,7 +364,7 @@ void BinningStrategy::MoveStagedPairs()
 }
 
 /// Each pair at its chunk's cursor in its bucket.
-void BinningStrategy::WritePairs()
+inline void BinningStrategy::WritePairs()
 {
   this->FillPairs(
     [&](vtkIdType c, std::uint32_t* cursor)
@@ -417,7 +417,7 @@ void BinningStrategy::ForEachSelectedRun(std::int64_t b, Visit&& visit) const
 }
 
 /// Whether the run at `first` with `size` pairs (its k nearest first) gives a point.
-bool BinningStrategy::Kept(std::int64_t first, std::int64_t size) const
+inline bool BinningStrategy::Kept(std::int64_t first, std::int64_t size) const
 {
   return std::min<std::int64_t>(size, this->K) >= this->MinimumSupport &&
     this->Points.Mine(this->Pairs[first].Id);
@@ -432,7 +432,7 @@ bool BinningStrategy::Kept(std::int64_t first, std::int64_t size) const
  * copy, then each part into place, its counts and its pairs within a core's
  * second-level cache. Any order of a node's pairs gives the same output (SelectSupports()).
  */
-void BinningStrategy::OrderByNode(std::int64_t b, OrderScratch& scratch)
+inline void BinningStrategy::OrderByNode(std::int64_t b, OrderScratch& scratch)
 {
   Pair* first = this->Pairs.data() + this->BucketStart[b];
   const std::uint32_t size = this->BucketStart[b + 1] - this->BucketStart[b];
@@ -545,14 +545,14 @@ bool BinningStrategy::SelectSupports()
 }
 
 /// Whether SelectSupports() took the means of bucket b's kept nodes (Means[b]).
-bool BinningStrategy::HasMeans(std::int64_t b) const
+inline bool BinningStrategy::HasMeans(std::int64_t b) const
 {
   return this->MeansSelected &&
     this->Means[b].size() == this->KeptBefore[b + 1] - this->KeptBefore[b];
 }
 
 /// Ask the memory for the `count` points of the selected run at `run`.
-void BinningStrategy::PrefetchRun(const Pair* run, std::int64_t count) const
+inline void BinningStrategy::PrefetchRun(const Pair* run, std::int64_t count) const
 {
   for (std::int64_t s = 0; s < count; ++s)
   {
@@ -561,7 +561,7 @@ void BinningStrategy::PrefetchRun(const Pair* run, std::int64_t count) const
 }
 
 /// The mean of the `count` points of the selected run at `run`, summed in its order.
-void BinningStrategy::RunMean(const Pair* run, int count, double mean[3]) const
+inline void BinningStrategy::RunMean(const Pair* run, int count, double mean[3]) const
 {
   Mean(
     count, [&](int s, double q[3]) { this->Points.Get(run[s].Id, q); }, mean);
@@ -570,7 +570,7 @@ void BinningStrategy::RunMean(const Pair* run, int count, double mean[3]) const
 /// The support count and mean of each kept node of bucket b, once selected, into
 /// `means`, while the bucket's pairs are still in this core's cache; the points of
 /// the kept nodes MeanAhead ahead are prefetched.
-void BinningStrategy::BucketMeans(std::int64_t b, Buffer<BinningBuffers::NodeMean>& means) const
+inline void BinningStrategy::BucketMeans(std::int64_t b, Buffer<BinningBuffers::NodeMean>& means) const
 {
   const Pair* pairs = this->Pairs.data();
   const std::int64_t end = this->BucketStart[b + 1];
