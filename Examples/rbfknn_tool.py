@@ -319,9 +319,9 @@ def build_parser():
                    help="Radius in data units; 0 estimates it (0)")
     s.add_argument("--initial-radius", type=float, default=1e-6, help="InitialRadius (1e-6)")
     s.add_argument("--radius-step", type=float, default=0.1, help="RadiusStep (0.1)")
-    s.add_argument("--mapping", choices=("distance", "tangent-plane"), default="distance",
+    s.add_argument("--mapping", choices=("distance", "tangent-plane"), default="tangent-plane",
                    help="MappingMode: the paper's distance ranks, or tangent-plane positions "
-                        "with motion along the normal only (distance)")
+                        "with motion along the normal only (tangent-plane)")
     s.add_argument("--feature-preserving", action="store_true",
                    help="FeaturePreserving, --mapping tangent-plane: filter the normals and move "
                         "points near a crease onto their own face, so sharp edges stay sharp")

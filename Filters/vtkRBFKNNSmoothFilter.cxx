@@ -56,6 +56,17 @@ const char* vtkRBFKNNSmoothFilter::GetNormalOrientationModeAsString()
 int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
+  if (this->OutlierMode == NEIGHBOR_COUNT && this->RemoveOutliers &&
+    this->NumberOfNeighbors < this->OutlierThreshold)
+  {
+    // Every neighbourhood would hold fewer than the threshold: an empty output.
+    vtkErrorMacro("NumberOfNeighbors ("
+      << this->NumberOfNeighbors << ") is below OutlierThreshold (" << this->OutlierThreshold
+      << "): every point would be removed as an outlier. Use "
+         "at least "
+      << this->OutlierThreshold << " neighbours, or a lower OutlierThreshold.");
+    return 0;
+  }
   rbfknn::detail::SmoothRun run(this, input, this->HaloTraffic);
   if (!run.Normalize())
   {

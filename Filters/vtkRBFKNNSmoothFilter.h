@@ -163,10 +163,10 @@ public:
   ///@{
   /**
    * How the neighbours fill the mapping matrix (Documentation/Algorithm.md).
-   * DISTANCE (the default) is the paper's method: by distance rank along the spiral,
-   * the point moving to the convolved position. TANGENT_PLANE places them by their
-   * position in the local tangent plane and moves the point along the local normal
-   * only, so points do not drift along the surface and clump.
+   * TANGENT_PLANE (the default) places them by their position in the local tangent
+   * plane and moves the point along the local normal only, so points do not drift
+   * along the surface and clump. DISTANCE is the paper's method, bit for bit: by
+   * distance rank along the spiral, the point moving to the convolved position.
    */
   vtkSetClampMacro(MappingMode, int, DISTANCE, TANGENT_PLANE);
   vtkGetMacro(MappingMode, int);
@@ -343,7 +343,7 @@ private:
   int OutlierThreshold = 3;
   bool RemoveOutliers = true;
   int NumberOfIterations = 1;
-  int MappingMode = DISTANCE;
+  int MappingMode = TANGENT_PLANE;
   bool FeaturePreserving = false;
   double FeatureAngle = 20.0;
   int OutlierMode = NEIGHBOR_COUNT;

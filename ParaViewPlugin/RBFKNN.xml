@@ -57,12 +57,12 @@ The labels are the paraview.simple names: keep them stable.
       </IntVectorProperty>
 
       <IntVectorProperty name="MappingMode" command="SetMappingMode"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Distance" />
           <Entry value="1" text="Tangent Plane" />
         </EnumerationDomain>
-        <Documentation>How the neighbours fill the mapping matrix. Distance (the paper): by distance rank; the point moves to the weighted average, which also slides points along the surface, so they clump and leave gaps. Tangent Plane: by their position in the local tangent plane; the point moves along the local normal only, so the sampling stays even. Pick Tangent Plane for scans whose spacing matters (meshing, decimation afterwards), Distance to reproduce the paper.</Documentation>
+        <Documentation>How the neighbours fill the mapping matrix. Tangent Plane (the default): by their position in the local tangent plane; the point moves along the local normal only, so the sampling stays even. Distance (the paper, bit for bit): by distance rank; the point moves to the weighted average, which also slides points along the surface, so they clump and leave gaps. Use Distance only to reproduce the paper.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="FeaturePreserving" command="SetFeaturePreserving"

@@ -3,10 +3,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 #
 # The main job: set up and build, then, with pvbatch, smooth the embedded sample
-# Data/scan.vtp (4 iterations, as in the paper's figures) and decimate the result on
-# a 50^3 grid (as in its Fig. 5); smooth it again in the Tangent Plane mode; and draw
-# a thin slice of the input and of the three clouds, seen from above, where the noise
-# is the thickness of the outline. Into results/: the clouds as VTP and the PNG.
+# Data/scan.vtp (4 iterations, as in the paper's figures, in the default Tangent Plane
+# mode) and decimate the result on a 50^3 grid (as in its Fig. 5); smooth it again
+# with the paper's Distance mapping; and draw a thin slice of the input and of the
+# three clouds, seen from above, where the noise is the thickness of the outline. Into
+# results/: the clouds as VTP and the PNG.
 # Extra arguments go to both runs of Examples/rbfknn_tool.py (see its --help).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,10 +21,10 @@ fi
 pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_decimated.vtp" \
   --smooth --iterations 4 --decimate --grid 50 50 50 \
   --save-smoothed "$results/scan_smoothed.vtp" "$@"
-pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_smoothed_tangent.vtp" \
-  --smooth --iterations 4 --mapping tangent-plane "$@"
+pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_smoothed_distance.vtp" \
+  --smooth --iterations 4 --mapping distance "$@"
 "${run[@]}" pvbatch "$top/Examples/render_clouds.py" "$top/Data/scan.vtp" \
-  "$results/scan_smoothed.vtp" "$results/scan_smoothed_tangent.vtp" "$results/scan_decimated.vtp" \
+  "$results/scan_smoothed.vtp" "$results/scan_smoothed_distance.vtp" "$results/scan_decimated.vtp" \
   --slab y --slab-width 0.01 --zoom 1.0 --point-size 3 \
-  --titles "input,Distance (paper),Tangent Plane,Distance + decimated" \
+  --titles "input,Tangent Plane (default),Distance (paper),Tangent Plane + decimated" \
   --output "$results/scan_slices.png"

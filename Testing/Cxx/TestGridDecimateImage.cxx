@@ -22,6 +22,7 @@ int TestGridDecimateImage(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   vtkNew<vtkRBFKNNSmoothFilter> smooth;
+  smooth->SetMappingModeToDistance(); // written for the paper's mapping
   smooth->SetInputConnection(reader->GetOutputPort());
   smooth->SetNumberOfIterations(4);
   vtkNew<vtkGridDecimatePoints> decimate;

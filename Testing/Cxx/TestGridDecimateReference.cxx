@@ -135,6 +135,7 @@ int Compare(const char* name, const std::vector<Point>& pts, const Params& prm)
   if (prm.Density)
   {
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     smooth->SetNumberOfNeighbors(prm.K);
     smooth->SetKernelSize(3);
     rbfknn_test::Run(smooth, rbfknn_test::MakeCloud(pts));

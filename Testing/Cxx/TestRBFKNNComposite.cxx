@@ -54,6 +54,7 @@ int CheckFilter(vtkAlgorithm* filter, const char* name)
 int TestRBFKNNComposite(int, char*[])
 {
   vtkNew<vtkRBFKNNSmoothFilter> smooth;
+  smooth->SetMappingModeToDistance(); // written for the paper's mapping
   smooth->SetNumberOfIterations(2);
   vtkNew<vtkGridDecimatePoints> decimate;
   decimate->SetGridResolution(10, 10, 10);

@@ -49,6 +49,7 @@ void OnProgress(vtkObject*, unsigned long, void* clientData, void*)
 std::vector<double> RunConfiguration(int c, vtkPolyData* cloud, bool asConfigured, int& foreign)
 {
   vtkNew<vtkRBFKNNSmoothFilter> smooth;
+  smooth->SetMappingModeToDistance(); // written for the paper's mapping
   vtkNew<vtkGridDecimatePoints> decimate;
   ProgressCheck check{ std::this_thread::get_id() };
   vtkNew<vtkCallbackCommand> progress;

@@ -45,6 +45,7 @@ int TestRBFKNNLocators(int, char*[])
   for (int orientation : { -1, 0, 1, 2 })
   {
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     smooth->SetNumberOfIterations(2);
     if (orientation >= 0)
     {

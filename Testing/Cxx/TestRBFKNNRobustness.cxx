@@ -60,6 +60,7 @@ int TestRBFKNNRobustness(int, char*[])
       }
     }
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     smooth->SetNumberOfIterations(2);
     const auto asFloat =
       rbfknn_test::GetPoints(rbfknn_test::Run(smooth, rbfknn_test::MakeCloud(base, true)));
@@ -82,6 +83,7 @@ int TestRBFKNNRobustness(int, char*[])
     const auto pts = rbfknn_test::NoisySphere(300, 1.0, 0.02, 142);
     vtkNew<vtkTest::ErrorObserver> observer;
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance();                      // written for the paper's mapping
     smooth->AddObserver(vtkCommand::WarningEvent, observer); // KernelSize vs m is fine here
     smooth->SetNumberOfNeighbors(1000000);
     smooth->SetRadius(10.0);
@@ -98,6 +100,7 @@ int TestRBFKNNRobustness(int, char*[])
   {
     const auto pts = rbfknn_test::NoisySphere(400, 1.0, 0.02, 143);
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     smooth->SetNumberOfIterations(500);
     const auto out = rbfknn_test::GetPoints(rbfknn_test::Run(smooth, rbfknn_test::MakeCloud(pts)));
     std::printf("500 iterations: %zu of 400 points left\n", out.size());
@@ -114,6 +117,7 @@ int TestRBFKNNRobustness(int, char*[])
       plane.push_back({ p[0], p[1], 0.25 });
     }
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     smooth->SetNumberOfIterations(3);
     for (const auto& p :
       rbfknn_test::GetPoints(rbfknn_test::Run(smooth, rbfknn_test::MakeCloud(line))))
@@ -140,6 +144,7 @@ int TestRBFKNNRobustness(int, char*[])
       copies.insert(copies.end(), base.begin(), base.end());
     }
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     RBFKNN_CHECK(
       Finite(rbfknn_test::GetPoints(rbfknn_test::Run(smooth, rbfknn_test::MakeCloud(copies)))));
     vtkNew<vtkGridDecimatePoints> decimate;
@@ -152,6 +157,7 @@ int TestRBFKNNRobustness(int, char*[])
   {
     vtkNew<vtkTest::ErrorObserver> observer;
     vtkNew<vtkRBFKNNSmoothFilter> smooth;
+    smooth->SetMappingModeToDistance(); // written for the paper's mapping
     smooth->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
     smooth->AddObserver(vtkCommand::ErrorEvent, observer);
     smooth->SetInputData(nullptr);

@@ -41,6 +41,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     }
     cloud->GetPointData()->AddArray(ids);
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->AddObserver(vtkCommand::WarningEvent, observer);
     auto out = rbfknn_test::Run(filter, cloud);
     RBFKNN_CHECK(observer->GetWarning());
@@ -61,6 +62,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     vtkNew<vtkImageData> image;
     image->SetDimensions(4, 4, 4);
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->AddObserver(vtkCommand::ErrorEvent, observer);
     filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
     filter->SetInputData(image);
@@ -76,6 +78,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
   {
     auto pts = rbfknn_test::UniformBox(100, -1e300, 1e300, 62);
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->AddObserver(vtkCommand::ErrorEvent, observer);
     filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
     auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
@@ -87,6 +90,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
   {
     auto pts = rbfknn_test::NoisySphere(500, 1e30, 1e28, 63);
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
     RBFKNN_CHECK(out->GetNumberOfPoints() == 500);
     for (const auto& p : rbfknn_test::GetPoints(out))
@@ -98,6 +102,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
   // Absurd parameters are clamped to their documented ranges.
   {
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->SetNumberOfNeighbors(-4);
     filter->SetKernelSize(0);
     filter->SetSigmaScale(-1.0);
@@ -127,6 +132,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
   {
     auto cloud = rbfknn_test::MakeCloud(rbfknn_test::NoisySphere(800, 1.0, 0.02, 64));
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->SetKernelSize(3);
     const auto three = rbfknn_test::GetPoints(rbfknn_test::Run(filter, cloud));
     filter->SetKernelSize(5);

@@ -62,6 +62,8 @@ int TestRBFKNNSmoothCells(int, char*[])
   input->GetFieldData()->AddArray(tag);
 
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   auto out = rbfknn_test::Run(filter, input);
   const vtkIdType n = out->GetNumberOfPoints();
   std::printf("%lld points -> %lld; polys %lld -> %lld; lines %lld -> %lld; verts %lld\n",
@@ -92,6 +94,7 @@ int TestRBFKNNSmoothCells(int, char*[])
 
   // Running twice replaces the neighbour-count array instead of adding a second one.
   vtkNew<vtkRBFKNNSmoothFilter> second;
+  second->SetMappingModeToDistance(); // written for the paper's mapping
   second->SetInputConnection(filter->GetOutputPort());
   second->Update();
   int countArrays = 0;

@@ -5,9 +5,12 @@
 
 #include "rbfknnTestHelpers.h"
 
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
+#include "vtkTestErrorObserver.h"
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +23,7 @@ using rbfknn_test::Point;
 vtkSmartPointer<vtkPolyData> Smooth(const std::vector<Point>& pts, int k = 25, int iterations = 2)
 {
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfNeighbors(k);
   filter->SetNumberOfIterations(iterations);
   return rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
@@ -78,12 +82,23 @@ int TestRBFKNNSmoothDegenerate(int, char*[])
     RBFKNN_CHECK(AllFinite(got));
     std::printf("N < k: %zu -> %zu points\n", few.size(), got.size());
   }
-  // k = 1: every neighbourhood is the point itself, which is an outlier for
-  // OutlierThreshold 3; with a threshold of 1 the cloud passes through unmoved.
+  // k = 1: every neighbourhood is the point itself, which would be an outlier for
+  // OutlierThreshold 3: an error and an empty output, not a silently empty cloud; with a
+  // threshold of 1 the cloud passes through unmoved.
   {
     const auto pts = rbfknn_test::UniformBox(100, 0.0, 1.0, 6);
-    RBFKNN_CHECK(Smooth(pts, 1)->GetNumberOfPoints() == 0);
+    vtkNew<vtkRBFKNNSmoothFilter> refused;
+    refused->SetNumberOfNeighbors(1);
+    vtkNew<vtkTest::ErrorObserver> observer;
+    refused->AddObserver(vtkCommand::ErrorEvent, observer);
+    refused->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+    RBFKNN_CHECK(rbfknn_test::Run(refused, rbfknn_test::MakeCloud(pts))->GetNumberOfPoints() == 0);
+    const std::string message = rbfknn_test::MessageText(observer->GetErrorMessage());
+    std::printf("k = 1 below OutlierThreshold 3: \"%s\"\n", message.c_str());
+    RBFKNN_CHECK(
+      message.find("NumberOfNeighbors (1) is below OutlierThreshold (3)") != std::string::npos);
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->SetNumberOfNeighbors(1);
     filter->SetOutlierThreshold(1);
     const auto got = rbfknn_test::GetPoints(rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts)));
@@ -94,6 +109,7 @@ int TestRBFKNNSmoothDegenerate(int, char*[])
     auto pts = rbfknn_test::NoisySphere(300, 1.0, 0.05, 8);
     pts.push_back({ 9, 9, 9 });
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // written for the paper's mapping
     filter->SetNumberOfIterations(0);
     auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
     RBFKNN_CHECK(rbfknn_test::GetPoints(out) == pts);
@@ -106,6 +122,7 @@ int TestRBFKNNSmoothDegenerate(int, char*[])
     RBFKNN_CHECK(out->GetNumberOfPoints() == 0);
     auto empty = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance();          // written for the paper's mapping
     auto out2 = rbfknn_test::Run(filter, empty); // no vtkPoints at all
     RBFKNN_CHECK(out2->GetNumberOfPoints() == 0);
   }

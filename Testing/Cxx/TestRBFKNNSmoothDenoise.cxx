@@ -27,6 +27,7 @@ int TestRBFKNNSmoothDenoise(int, char*[])
 
   const double before = rbfknn_test::RmsToUnitSphere(noisy);
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   struct Case
   {
     bool TangentPlane;

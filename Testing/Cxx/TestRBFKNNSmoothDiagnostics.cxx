@@ -32,6 +32,8 @@ int TestRBFKNNSmoothDiagnostics(int, char*[])
   cloud->GetPointData()->AddArray(stale);
 
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfIterations(2);
   auto plain = rbfknn_test::Run(filter, cloud);
   RBFKNN_CHECK(plain->GetPointData()->GetNumberOfArrays() == 2); // the stale one and the counts

@@ -549,6 +549,8 @@ int TestRBFKNNSmoothFeatures(int, char*[])
     const auto off = Bits(rbfknn_test::Run(toggled, cloud));
     RBFKNN_CHECK(plain == off && plain != reference);
     vtkNew<vtkRBFKNNSmoothFilter> distance, distanceFeatures;
+    distance->SetMappingModeToDistance();
+    distanceFeatures->SetMappingModeToDistance();
     distanceFeatures->FeaturePreservingOn();
     RBFKNN_CHECK(
       Bits(rbfknn_test::Run(distance, cloud)) == Bits(rbfknn_test::Run(distanceFeatures, cloud)));

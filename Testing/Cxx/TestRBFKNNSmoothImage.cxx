@@ -21,6 +21,7 @@ int TestRBFKNNSmoothImage(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   vtkNew<vtkRBFKNNSmoothFilter> smooth;
+  smooth->SetMappingModeToDistance(); // written for the paper's mapping
   smooth->SetInputConnection(reader->GetOutputPort());
   smooth->SetNumberOfIterations(4);
 

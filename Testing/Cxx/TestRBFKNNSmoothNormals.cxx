@@ -95,6 +95,7 @@ vtkSmartPointer<vtkPolyData> WithNormals(const std::vector<Point>& pts, int iter
   int mapping = vtkRBFKNNSmoothFilter::TANGENT_PLANE, vtkRBFKNNSmoothFilter* configured = nullptr)
 {
   vtkNew<vtkRBFKNNSmoothFilter> own;
+  own->SetMappingModeToDistance(); // written for the paper's mapping
   vtkRBFKNNSmoothFilter* filter = configured ? configured : own.Get();
   filter->SetNumberOfIterations(iterations);
   filter->SetMappingMode(mapping);
@@ -222,6 +223,7 @@ int TestReference()
     for (int mapping : { vtkRBFKNNSmoothFilter::DISTANCE, vtkRBFKNNSmoothFilter::TANGENT_PLANE })
     {
       vtkNew<vtkRBFKNNSmoothFilter> filter;
+      filter->SetMappingModeToDistance(); // written for the paper's mapping
       filter->SetRemoveOutliers(mapping == vtkRBFKNNSmoothFilter::DISTANCE);
       auto out =
         WithNormals(pts, iterations, vtkRBFKNNSmoothFilter::NONE, { 0, 0, 0 }, mapping, filter);
@@ -234,6 +236,7 @@ int TestReference()
   }
   // A smaller k, on a float cloud: float normals.
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfNeighbors(9);
   filter->SetKernelSize(3);
   filter->ComputeNormalsOn();
@@ -289,6 +292,7 @@ int TestExactShapes()
   const auto sphere = rbfknn_test::NoisySphere(4000, 2.0, 0.0, 404);
   auto none = WithNormals(sphere, 0);
   vtkNew<vtkRBFKNNSmoothFilter> probe;
+  probe->SetMappingModeToDistance(); // written for the paper's mapping
   WithNormals(sphere, 0, vtkRBFKNNSmoothFilter::NONE, { 0, 0, 0 },
     vtkRBFKNNSmoothFilter::TANGENT_PLANE, probe);
   RBFKNN_CHECK(CheckAgainstReference(none, 25, probe->GetComputedRadius(), "exact sphere") == 0);
@@ -377,6 +381,7 @@ int TestDegenerate()
     cube.push_back({ c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0 });
   }
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfNeighbors(8);
   filter->SetRadius(10.0);
   auto iso = WithNormals(cube, 0, vtkRBFKNNSmoothFilter::NONE, { 0, 0, 0 },
@@ -393,6 +398,7 @@ int TestDegenerate()
   // A point alone (kept), a pair, equal points, a single point, nothing: no NaN.
   std::vector<Point> sparse = { { 0, 0, 0 }, { 100, 0, 0 }, { 100, 0.5, 0 } };
   vtkNew<vtkRBFKNNSmoothFilter> keep;
+  keep->SetMappingModeToDistance(); // written for the paper's mapping
   keep->SetRemoveOutliers(false);
   keep->SetRadius(1.0);
   auto out = WithNormals(sparse, 1, vtkRBFKNNSmoothFilter::CONSISTENT, { 0, 0, 0 },

@@ -23,6 +23,8 @@ int TestRBFKNNSmoothOutliers(int, char*[])
   pts.insert(pts.begin() + firstLonely, lonely.begin(), lonely.end());
 
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfIterations(2);
   auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
   std::printf("removed %lld of %zu points (radius %g)\n",

@@ -17,6 +17,7 @@ namespace
 int OutputType(vtkPolyData* input, int precision, std::vector<rbfknn_test::Point>* pts = nullptr)
 {
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetOutputPointsPrecision(precision);
   auto out = rbfknn_test::Run(filter, input);
   if (pts)

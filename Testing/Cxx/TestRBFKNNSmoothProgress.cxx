@@ -41,6 +41,7 @@ int TestRBFKNNSmoothProgress(int, char*[])
   callback->SetCallback(OnProgress);
   callback->SetClientData(&record);
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfIterations(3);
   filter->AddObserver(vtkCommand::ProgressEvent, callback);
   auto out = rbfknn_test::Run(filter, cloud);

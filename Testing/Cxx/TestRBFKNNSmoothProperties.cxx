@@ -36,6 +36,7 @@ struct Similarity
 std::vector<Point> Smooth(const std::vector<Point>& pts, double* radius = nullptr)
 {
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfIterations(3);
   auto out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
   if (radius)

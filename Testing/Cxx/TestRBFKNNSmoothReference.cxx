@@ -464,6 +464,7 @@ int Compare(const std::string& name, const std::vector<Point>& pts, const Params
 {
   const Result ref = ReferenceSmooth(pts, prm);
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfNeighbors(prm.K);
   filter->SetKernelSize(prm.KernelSize);
   filter->SetSigmaScale(prm.SigmaScale);

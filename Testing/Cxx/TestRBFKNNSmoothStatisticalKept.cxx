@@ -23,6 +23,7 @@ int TestRBFKNNSmoothStatisticalKept(int, char*[])
   pts.insert(pts.end(), far.begin(), far.end());
   auto cloud = rbfknn_test::MakeCloud(pts);
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetOutlierModeToStatistical();
   filter->RemoveOutliersOff();
   filter->SetComputeOutlierFlags(true);

@@ -47,8 +47,11 @@ int TestRBFKNNSmoothStreamed(int, char*[])
   auto cloud = rbfknn_test::MakeCloud(pts);
 
   vtkNew<vtkRBFKNNSmoothFilter> streamed;
+
+  streamed->SetMappingModeToDistance(); // written for the paper's mapping
   streamed->SetOutlierThreshold(0);
   vtkNew<vtkRBFKNNSmoothFilter> whole;
+  whole->SetMappingModeToDistance(); // written for the paper's mapping
   whole->SetOutlierModeToStatistical();
   whole->SetOutlierDeviations(1e300);
   // DISTANCE on 1, 2 and 4 threads, 2 iterations, and TANGENT_PLANE with normals: the

@@ -160,6 +160,7 @@ int TestRBFKNNSmoothTangentPlane(int, char*[])
       before += noisy[i][2] * noisy[i][2];
     }
     vtkNew<vtkRBFKNNSmoothFilter> distance;
+    distance->SetMappingModeToDistance(); // written for the paper's mapping
     distance->SetNumberOfIterations(4);
     const auto distanceOut = rbfknn_test::Run(distance, rbfknn_test::MakeCloud(noisy));
     const auto input = rbfknn_test::MakeCloud(noisy);
@@ -237,6 +238,7 @@ int TestRBFKNNSmoothTangentPlane(int, char*[])
     const auto truth = rbfknn_test::NoisySphere(50000, 1.0, 0.0, 48);
     const auto tangentOut = Tangent(noisy, 4);
     vtkNew<vtkRBFKNNSmoothFilter> distance;
+    distance->SetMappingModeToDistance(); // written for the paper's mapping
     distance->SetNumberOfIterations(4);
     const auto distanceOut = rbfknn_test::Run(distance, rbfknn_test::MakeCloud(noisy));
     const auto input = rbfknn_test::MakeCloud(noisy);

@@ -45,6 +45,7 @@ int TestRBFKNNSmoothThreads(int, char*[])
   pts.insert(pts.end(), halo.begin(), halo.end());
   auto cloud = rbfknn_test::MakeCloud(pts);
   vtkNew<vtkRBFKNNSmoothFilter> filter;
+  filter->SetMappingModeToDistance(); // written for the paper's mapping
   filter->SetNumberOfIterations(2);
 
   const bool haveSTDThread = vtkSMPTools::SetBackend("STDThread");

@@ -101,6 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   cloud->GetPointData()->AddArray(value);
 
   vtkNew<vtkRBFKNNSmoothFilter> smooth;
+
   smooth->SetInputData(cloud);
   smooth->SetNumberOfNeighbors(k);
   smooth->SetKernelSize(kernel);

@@ -59,15 +59,15 @@ if (RBFKNN_PVBATCH)
     "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" "${sample}" "${temp_dir}/demo/scan_decimated.vtp"
     --smooth --iterations 4 --decimate --save-smoothed "${temp_dir}/demo/scan_smoothed.vtp"
     PROPERTIES FIXTURES_SETUP demo)
-  rbfknn_add_python_test(DemoToolTangent COMMAND "${RBFKNN_PVBATCH}"
+  rbfknn_add_python_test(DemoToolDistance COMMAND "${RBFKNN_PVBATCH}"
     "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" "${sample}"
-    "${temp_dir}/demo/scan_smoothed_tangent.vtp" --smooth --iterations 4 --mapping tangent-plane
+    "${temp_dir}/demo/scan_smoothed_distance.vtp" --smooth --iterations 4 --mapping distance
     PROPERTIES FIXTURES_SETUP demo)
   rbfknn_add_python_test(DemoPicture COMMAND "${RBFKNN_PVBATCH}"
     "${PROJECT_SOURCE_DIR}/Examples/render_clouds.py" "${sample}"
-    "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_smoothed_tangent.vtp"
+    "${temp_dir}/demo/scan_smoothed.vtp" "${temp_dir}/demo/scan_smoothed_distance.vtp"
     "${temp_dir}/demo/scan_decimated.vtp" --slab y --slab-width 0.01 --zoom 1.0 --point-size 3
-    --titles "input,Distance (paper),Tangent Plane,Distance + decimated"
+    --titles "input,Tangent Plane (default),Distance (paper),Tangent Plane + decimated"
     --output "${temp_dir}/demo/scan_slices.png"
     LABELS rendering PROPERTIES FIXTURES_REQUIRED demo)
   # The normals picture of the README (Documentation/sample_normals.png).

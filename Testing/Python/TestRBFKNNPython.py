@@ -81,8 +81,8 @@ def main():
     defaults = {
         "NumberOfNeighbors": 25, "KernelSize": 5, "SigmaScale": 1.0, "InitialRadius": 1e-6,
         "RadiusStep": 0.1, "Radius": 0.0, "OutlierThreshold": 3, "RemoveOutliers": True,
-        "NumberOfIterations": 1, "OutputPointsPrecision": 2, "MappingMode": 0,
-        "OutlierMode": 0, "OutlierDeviations": 3.0, "MappingModeAsString": "Distance",
+        "NumberOfIterations": 1, "OutputPointsPrecision": 2, "MappingMode": 1,
+        "OutlierMode": 0, "OutlierDeviations": 3.0, "MappingModeAsString": "TangentPlane",
         "OutlierModeAsString": "NeighborCount", "ComputeNormals": False,
         "NormalOrientationMode": 0, "NormalOrientationModeAsString": "None",
         "Viewpoint": (0.0, 0.0, 0.0), "ComputeDisplacement": False, "ComputeOutlierFlags": False,
@@ -114,6 +114,8 @@ def main():
 
     # The options, through their VTK-style helpers.
     t = vtkRBFKNNSmoothFilter()
+    t.SetMappingModeToDistance()
+    check(t.GetMappingMode() == vtkRBFKNNSmoothFilter.DISTANCE, "SetMappingModeToDistance")
     t.SetMappingModeToTangentPlane()
     t.SetOutlierModeToStatistical()
     t.SetOutlierDeviations(3.0)
