@@ -32,7 +32,7 @@ def main():
 
     LoadPlugin(args.plugin, remote=False)
     reader = XMLPolyDataReader(FileName=[args.data])
-    smooth = paraview.simple.RBFKNNSmooth(Input=reader)
+    smooth = paraview.simple.RBFKNNSmooth(Input=reader, MappingMode="Distance")  # the baseline's mode
     smooth.NumberOfIterations = 4
     decimate = paraview.simple.GridDecimatePoints(Input=smooth)
     decimate.GridResolution = [50, 50, 50]
