@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkGridDecimatePoints
+  vtkRBFKNNPCDReader
+  vtkRBFKNNPCDWriter
   vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
@@ -10,6 +12,9 @@ set(sources
   rbfknnDecimateGrid.cxx
   rbfknnDecimateLocator.cxx
   rbfknnDecimateReduction.cxx
+  rbfknnIOLZF.cxx
+  rbfknnIOPCD.cxx
+  rbfknnIOPCDHeader.cxx
   rbfknnSharedDensityRadius.cxx
   rbfknnSharedDistributed.cxx
   rbfknnSharedInput.cxx
@@ -33,6 +38,9 @@ set(private_headers
   rbfknnDecimateLocator.h
   rbfknnDecimateReduction.h
   rbfknnDecimateStrategy.h
+  rbfknnIOLZF.h
+  rbfknnIOPCD.h
+  rbfknnIOPCDHeader.h
   rbfknnSharedDensityRadius.h
   rbfknnSharedDistributed.h
   rbfknnSharedInput.h
