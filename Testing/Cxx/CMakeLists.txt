@@ -33,7 +33,11 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSearchPieces.cxx
   TestRBFKNNSlabCloud.cxx
   TestRBFKNNLargeArrays.cxx
-  TestRBFKNNConcurrency.cxx)
+  TestRBFKNNConcurrency.cxx
+  TestRBFKNNIOLZF.cxx
+  TestRBFKNNPCDReadPCL.cxx
+  TestRBFKNNPCDRoundTrip.cxx
+  TestRBFKNNPCDBadInput.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -44,6 +48,12 @@ vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
 # The private headers of the module (the SMP scope helper, the search structure) are
 # tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+# The PCD tests read the files PCL wrote (Testing/Data/PCD) and write their own to the
+# temporary folder.
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+target_compile_definitions(RBFKNNCxxTests PRIVATE
+  RBFKNN_PCD_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/PCD"
+  RBFKNN_TEST_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 foreach (test IN LISTS tests)
   get_filename_component(name "${test}" NAME_WE)
