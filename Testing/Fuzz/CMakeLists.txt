@@ -1,20 +1,30 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The fuzz target. RBFKNNFuzzReplay (every build) replays the committed corpus and
-# the regressions (each crash ever found) in the ordinary test suite; RBFKNNFuzz
-# (RBFKNN_FUZZ=ON, clang) is the libFuzzer binary that Scripts/run-fuzz.sh runs.
+# The fuzz targets: RBFKNNFuzz (both filters, corpus/) and RBFKNNFuzzPCD (the PCD
+# reader and writer, corpus-pcd/). Every build has their replays, RBFKNNFuzzReplay
+# and RBFKNNFuzzPCDReplay, which the ordinary test suite runs on the committed corpus
+# and the regressions (each crash ever found); RBFKNN_FUZZ=ON (clang) builds the
+# libFuzzer binaries that Scripts/run-fuzz.sh runs.
 file(GLOB fuzz_inputs
   "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*"
   "${CMAKE_CURRENT_SOURCE_DIR}/regressions/*")
-if (RBFKNN_FUZZ)
-  add_executable(RBFKNNFuzz RBFKNNFuzz.cxx)
-  target_link_libraries(RBFKNNFuzz PRIVATE RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel)
-  target_link_options(RBFKNNFuzz PRIVATE -fsanitize=fuzzer)
-else ()
-  add_executable(RBFKNNFuzzReplay RBFKNNFuzz.cxx)
-  target_compile_definitions(RBFKNNFuzzReplay PRIVATE RBFKNN_FUZZ_REPLAY)
-  target_link_libraries(RBFKNNFuzzReplay PRIVATE
-    RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel)
+file(GLOB fuzz_pcd_inputs
+  "${CMAKE_CURRENT_SOURCE_DIR}/corpus-pcd/*"
+  "${CMAKE_CURRENT_SOURCE_DIR}/regressions-pcd/*")
+foreach (target IN ITEMS RBFKNNFuzz RBFKNNFuzzPCD)
+  if (RBFKNN_FUZZ)
+    add_executable(${target} ${target}.cxx)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else ()
+    add_executable(${target}Replay ${target}.cxx)
+    target_compile_definitions(${target}Replay PRIVATE RBFKNN_FUZZ_REPLAY)
+    set(target ${target}Replay)
+  endif ()
+  target_link_libraries(${target} PRIVATE RBFKNN::Filters VTK::CommonCore VTK::CommonDataModel)
+endforeach ()
+if (NOT RBFKNN_FUZZ)
   add_test(NAME RBFKNN::FuzzReplay COMMAND RBFKNNFuzzReplay ${fuzz_inputs})
-  set_tests_properties(RBFKNN::FuzzReplay PROPERTIES LABELS "RBFKNN;cxx;fuzz")
+  add_test(NAME RBFKNN::FuzzReplayPCD COMMAND RBFKNNFuzzPCDReplay ${fuzz_pcd_inputs})
+  set_tests_properties(RBFKNN::FuzzReplay RBFKNN::FuzzReplayPCD PROPERTIES
+    LABELS "RBFKNN;cxx;fuzz")
 endif ()

@@ -138,28 +138,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 }
 
 #ifdef RBFKNN_FUZZ_REPLAY
-#include <fstream>
-#include <iterator>
-#include <vector>
-
-/// Replays files through the fuzz target: RBFKNNFuzzReplay FILE...
-int main(int argc, char* argv[])
-{
-  int replayed = 0;
-  for (int a = 1; a < argc; ++a)
-  {
-    std::ifstream file(argv[a], std::ios::binary);
-    if (!file)
-    {
-      std::fprintf(stderr, "cannot read %s\n", argv[a]);
-      return EXIT_FAILURE;
-    }
-    const std::vector<uint8_t> bytes(
-      (std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
-    ++replayed;
-  }
-  std::printf("%d input(s) replayed through both filters\n", replayed);
-  return EXIT_SUCCESS;
-}
+#include "rbfknnFuzzReplay.h" // main(): RBFKNNFuzzReplay FILE...
 #endif
