@@ -3,7 +3,8 @@
 SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 SPDX-License-Identifier: BSD-3-Clause
 
-Server-manager XML of both RBFKNN filters. Property names are the C++ property
+Server-manager XML of both RBFKNN filters and of the PCD reader and writer (File >
+Open and File > Save Data, by the extension .pcd). Property names are the C++ property
 names, default_values the C++ initialisers and range domains the clamp macros of the
 class headers (Testing/Python/TestRBFKNNPluginProperties.py checks all three).
 The labels are the paraview.simple names: keep them stable.
@@ -334,5 +335,64 @@ The labels are the paraview.simple names: keep them stable.
       </Hints>
     </SourceProxy>
 
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="RBFKNNPCDReader" class="vtkRBFKNNPCDReader" label="PCD Reader">
+      <Documentation
+        long_help="Read a PCD file (PCL's Point Cloud Data format, v0.5 to v0.7; DATA ascii, binary or binary_compressed)."
+        short_help="Read PCL's PCD point-cloud files.">
+        Reads PCL's Point Cloud Data files into a point cloud with one vertex per point:
+        x y z as the points (float or double as stored), normal_x normal_y normal_z as
+        Normals, rgb and rgba as the unsigned char colours RGB and RGBA (shown as true
+        colours), curvature as Curvature, every other field (intensity, label ...) as
+        an array of its name with COUNT components. The VIEWPOINT comes as the field
+        data Viewpoint (tx ty tz qw qx qy qz) and ScannerPosition (tx ty tz). An
+        organized cloud gives all its WIDTH x HEIGHT points, NaN points included. A
+        truncated or corrupt file is an error with an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
+        number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The PCD file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="pcd" file_description="PCL Point Cloud Data" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="writers">
+    <WriterProxy name="RBFKNNPCDWriter" class="vtkRBFKNNPCDWriter" label="PCD Writer">
+      <Documentation short_help="Write a point set as a PCD file (PCL's Point Cloud Data format).">
+        Writes the points as x y z (float or double as they are), Normals as normal_x
+        normal_y normal_z, unsigned char RGB and RGBA packed as PCL's rgb and rgba,
+        Curvature as curvature and every other numeric point-data array as a field of
+        its name, with the VIEWPOINT from the field data Viewpoint or ScannerPosition.
+        Cells are not written. Serial: under MPI each rank writes its own piece.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The point set to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        panel_visibility="never">
+        <Documentation>The PCD file to write.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="DataMode" command="SetDataMode" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Ascii" />
+          <Entry value="1" text="Binary" />
+        </EnumerationDomain>
+        <Documentation>DATA binary (the default: smaller, faster, exact) or ascii (text; floating-point values in the shortest form that reads back to the same bits).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <WriterFactory extensions="pcd" file_description="PCL Point Cloud Data" />
+      </Hints>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

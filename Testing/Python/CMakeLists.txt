@@ -35,6 +35,15 @@ if (RBFKNN_SYSTEM_PYTHON)
     COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPythonThreads.py" LABELS threading)
 endif ()
 # Every path README.md and Documentation/*.md cite exists in the source tree.
+set(pcd_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/PCD" --temp "${temp_dir}/pcd")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(PCDSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPCD.py"
+    ${pcd_args})
+endif ()
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(PluginPCD COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPCD.py"
+    ${pcd_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+endif ()
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
 endif ()
