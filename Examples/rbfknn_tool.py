@@ -5,10 +5,11 @@
 
   pvbatch Examples/rbfknn_tool.py INPUT OUTPUT [--smooth] [--decimate] [options]
 
-INPUT: .ply, .vtp, .vtk (legacy), .xyz (whitespace-separated x y z [more columns]),
-.csv (a header naming x, y and z columns; other numeric columns become point arrays),
-or .pts (Leica). OUTPUT: .ply (binary) or .vtp (XML Binary inline mode, which
-Debian 12's VTK reads back; .ply keeps the normals of --normals). With both --smooth and --decimate the cloud is smoothed,
+INPUT: .ply, .vtp, .vtk (legacy), .pcd (PCL), .xyz (whitespace-separated x y z [more
+columns]), .csv (a header naming x, y and z columns; other numeric columns become point
+arrays), or .pts (Leica). OUTPUT: .ply (binary), .pcd (binary, every numeric array) or
+.vtp (XML Binary inline mode, which Debian 12's VTK reads back; .ply keeps the normals
+of --normals). With both --smooth and --decimate the cloud is smoothed,
 then decimated; with neither, --smooth is assumed. Every filter property is an
 option (see --help). Also runs with pvpython or /usr/bin/python3 when the `rbfknn`
 package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to
@@ -134,8 +135,10 @@ def read_cloud(path):
         from vtkmodules.vtkIOLegacy import vtkDataSetReader as Reader
     elif ext == ".pts":
         from vtkmodules.vtkIOGeometry import vtkPTSReader as Reader
+    elif ext == ".pcd":
+        Reader = import_filters().vtkRBFKNNPCDReader
     else:
-        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .xyz, .csv or .pts)")
+        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .pcd, .xyz, .csv or .pts)")
     from vtkmodules.vtkCommonCore import vtkCommand
     reader = Reader()
     reader.SetFileName(path)
@@ -160,8 +163,11 @@ def write_cloud(data, path):
         from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
         writer = vtkXMLPolyDataWriter()
         writer.SetDataModeToBinary()  # appended mode is unreadable on Debian 12 (VTK 19258)
+    elif ext == ".pcd":
+        writer = import_filters().vtkRBFKNNPCDWriter()
+        writer.SetDataModeToBinary()
     else:
-        fail(2, f"{path}: unknown output format '{ext}' (use .ply or .vtp)")
+        fail(2, f"{path}: unknown output format '{ext}' (use .ply, .pcd or .vtp)")
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
     writer.SetFileName(path)
@@ -292,8 +298,8 @@ def build_parser():
         prog="rbfknn_tool.py", description=__doc__.split("\n")[0],
         epilog="Example: pvbatch Examples/rbfknn_tool.py scan.ply clean.vtp --smooth "
                "--iterations 4 --decimate --grid 50 50 50")
-    parser.add_argument("input", help="input point file (.ply .vtp .vtk .xyz .csv .pts)")
-    parser.add_argument("output", help="output file (.ply or .vtp)")
+    parser.add_argument("input", help="input point file (.ply .vtp .vtk .pcd .xyz .csv .pts)")
+    parser.add_argument("output", help="output file (.ply, .pcd or .vtp)")
     parser.add_argument("--smooth", action="store_true", help="denoise with RBF KNN Smooth")
     parser.add_argument("--decimate", action="store_true",
                         help="decimate with Grid Decimate Points (after smoothing, if both)")
@@ -374,8 +380,8 @@ def main(argv=None):
     if args.save_smoothed and not (args.smooth and args.decimate):
         fail(2, "--save-smoothed needs both --smooth and --decimate")
     for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
-        if os.path.splitext(path)[1].lower() not in (".ply", ".vtp"):
-            fail(2, f"{path}: unknown output format (use .ply or .vtp)")
+        if os.path.splitext(path)[1].lower() not in (".ply", ".pcd", ".vtp"):
+            fail(2, f"{path}: unknown output format (use .ply, .pcd or .vtp)")
     if (args.orientation != "none" or tuple(args.viewpoint) != (0.0, 0.0, 0.0)) and not args.normals:
         fail(2, "--orientation and --viewpoint need --normals")
     data = read_cloud(args.input)

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The pvbatch command-line tool Examples/rbfknn_tool.py, run as a user would:
 on a PLY written here (smooth, decimate, both; normals in each orientation mode, the
-diagnostics), on XYZ and CSV text files, with --help, with its progress lines, on a
+diagnostics), PCD out and in, on XYZ and CSV text files, with --help, with its progress lines, on a
 missing file, on files with no points, and with a bad output format; with --mpiexec,
 also on 3 MPI ranks, whose files must equal the serial ones. --pvbatch names the
 interpreter: pvbatch, or python3 without ParaView.
@@ -95,6 +95,19 @@ def main():
     smoothed = os.path.join(args.temp, "smoothed.vtp")
     code, out = tool(ply, smoothed, "--smooth", "--iterations", "2")
     check(code == 0 and count_points(smoothed) == 3000, f"smooth a PLY into VTP ({out.strip()})")
+
+    # PCD out and in (the module's reader and writer): the points and the colours.
+    pcd = os.path.join(args.temp, "smoothed.pcd")
+    code, out = tool(ply, pcd, "--iterations", "2")
+    from rbfknn import vtkRBFKNNPCDReader
+    reader = vtkRBFKNNPCDReader()
+    reader.SetFileName(pcd)
+    reader.Update()
+    check(code == 0 and reader.GetOutput().GetNumberOfPoints() == 3000 and
+          reader.GetOutput().GetPointData().GetArray("RGB") is not None,
+          f"smooth a PLY into PCD, colours kept ({out.strip()})")
+    code, out = tool(pcd, smoothed, "--iterations", "1")
+    check(code == 0 and count_points(smoothed) == 3000, f"smooth a PCD into VTP ({out.strip()})")
 
     code, out = tool(ply, smoothed, "--iterations", "2", "--progress", "always")
     lines = [line for line in out.splitlines() if line.startswith("smoothing: ")]
