@@ -69,8 +69,12 @@ ExecutionScope::ExecutionScope(bool allCores, int share)
       }
       if (needed)
       {
-        std::unique_lock<std::shared_mutex> exclusive(BackendMutex());
-        if (const char* backend = ParallelBackendToUse())
+        // Never waits: while another execution runs (on Sequential) the switch is left
+        // to a later one, and this one runs its loops on the calling thread (Sequential
+        // estimates one thread). Waiting could deadlock with an observer of the other.
+        std::unique_lock<std::shared_mutex> exclusive(BackendMutex(), std::try_to_lock);
+        const char* backend = exclusive.owns_lock() ? ParallelBackendToUse() : nullptr;
+        if (backend)
         {
           vtkSMPTools::SetBackend(backend);
         }

@@ -11,8 +11,9 @@
  * under a lock: where the active backend is Sequential and VTK_SMP_BACKEND_IN_USE is
  * unset (Debian's VTK as it comes), the first ALL_CORES execution switches the process to
  * the first parallel backend VTK has, and leaves it switched (ParallelBackendToUse()).
- * Every execution holds ExecutionScope for its whole run, so that switch waits for the
- * executions still running on Sequential.
+ * Every execution holds ExecutionScope for its whole run, and the switch is only made
+ * while no other execution runs: one that finds others running on Sequential runs its
+ * loops on the calling thread instead, without waiting.
  *
  * The threads an execution may use (under MPI its rank's share of the node's cores; one
  * where VTK_SMP_MAX_THREADS says so) are its own: a budget on the calling thread that
@@ -42,7 +43,8 @@ bool IsSequential(const char* backend);
 
 /**
  * Held by an execution for its whole run, on the thread that called the filter: the
- * backend cannot change under it (the switch of ALL_CORES waits for it), and the
+ * backend cannot change under it (the switch of ALL_CORES is only made while no
+ * execution holds a scope), and the
  * execution's thread budget is set for rbfknn::detail::For(). `allCores`: first make
  * the switch where ParallelBackendToUse() names a backend. `share`: at most this many
  * threads (0: no limit). An execution nested in another on the same thread (from an

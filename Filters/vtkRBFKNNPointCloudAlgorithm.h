@@ -24,7 +24,8 @@
  *
  * @warning Separate instances may execute at once on any number of threads. Nothing
  * process-wide changes during an execution; the one change, the switch away from
- * Sequential, waits for every execution running and is never undone. An application
+ * Sequential, is only made while no other execution runs (one that finds others running
+ * on Sequential runs on its calling thread, without waiting) and is never undone. An application
  * that runs VTK's own threaded filters on other threads while its first RBFKNN
  * execution starts should set VTK_SMP_BACKEND_IN_USE, or call
  * vtkSMPTools::SetBackend() once at start-up, so that no switch is needed.

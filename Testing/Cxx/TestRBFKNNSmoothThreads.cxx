@@ -85,6 +85,26 @@ int TestRBFKNNSmoothThreads(int, char*[])
     }
   }
 
+  // An ALL_CORES execution that finds another running on Sequential neither switches nor
+  // waits (waiting could deadlock with the other's observers): it runs on one thread.
+  vtkSMPTools::SetBackend("Sequential");
+  {
+    const rbfknn::detail::ExecutionScope running(false, 0); // AS_CONFIGURED, on Sequential
+    int budget = 0;
+    std::string during;
+    std::thread other(
+      [&]()
+      {
+        const rbfknn::detail::ExecutionScope scope(true, 0);
+        budget = scope.Threads();
+        during = vtkSMPTools::GetBackend();
+      });
+    other.join();
+    std::printf("ALL_CORES beside a running execution on Sequential: %s, %d thread(s)\n",
+      during.c_str(), budget);
+    RBFKNN_CHECK(during == "Sequential" && budget == 1);
+  }
+
   // Sequential, as Debian's VTK defaults to: an ALL_CORES execution switches the process
   // to a parallel backend and leaves it switched (switching back at its end would break
   // the loops of an execution on another thread); its threads are a budget of its own.
