@@ -515,7 +515,9 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   Timing timing;
   if (work == "smooth")
   {
-    timing = TimeFilter<vtkRBFKNNSmoothFilter>(cloud, repeats, [](vtkRBFKNNSmoothFilter*) {});
+    // The paper's mapping: the Tangent Plane default has its own case below.
+    timing = TimeFilter<vtkRBFKNNSmoothFilter>(
+      cloud, repeats, [](vtkRBFKNNSmoothFilter* f) { f->SetMappingModeToDistance(); });
   }
   else if (work == "smooth-tangent")
   {

@@ -76,6 +76,7 @@ def child(args):
     for spatial in (True, False):
         data = piece(points, rank, size, spatial)
         smooth = vtkRBFKNNSmoothFilter()
+        smooth.SetMappingModeToDistance()  # the paper's mapping, as Parallel.md's tables
         decimate = vtkGridDecimatePoints()
         decimate.SetGridResolution(400, 400, 400)
         for name, f in (("smooth k=25, 1 it.", smooth), ("decimate 400^3", decimate)):

@@ -653,6 +653,7 @@ bool NormalsTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
       row("vtkPCANormalEstimation (graph traversal)", pca->GetOutput(), pcaSeconds, 0);
 
     vtkNew<vtkRBFKNNSmoothFilter> filter;
+    filter->SetMappingModeToDistance(); // the table's row as it was measured
     filter->SetInputData(cloud);
     filter->SetNumberOfIterations(0);
     filter->ComputeNormalsOn();
