@@ -27,12 +27,12 @@ std::shared_mutex& BackendMutex()
 /// nest on this thread (an observer of one executing another filter).
 thread_local int CallerBudget = 0;
 thread_local int CallerDepth = 0;
-} // namespace
 
 bool IsSequential(const char* backend)
 {
   return backend && std::strcmp(backend, "Sequential") == 0;
 }
+} // namespace
 
 const char* ParallelBackendToUse()
 {
@@ -50,11 +50,6 @@ const char* ParallelBackendToUse()
   return nullptr;
 #endif
 }
-
-struct ExecutionScope::Lock
-{
-  std::shared_lock<std::shared_mutex> Shared;
-};
 
 ExecutionScope::ExecutionScope(bool allCores, int share)
 {
@@ -80,7 +75,7 @@ ExecutionScope::ExecutionScope(bool allCores, int share)
         }
       }
     }
-    this->Held.reset(new Lock{ std::shared_lock<std::shared_mutex>(BackendMutex()) });
+    this->Held = std::shared_lock<std::shared_mutex>(BackendMutex());
   }
   ++CallerDepth;
   const int estimated = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());

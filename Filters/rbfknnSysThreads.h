@@ -26,7 +26,7 @@
 
 #include <algorithm>
 #include <atomic>
-#include <memory>
+#include <shared_mutex>
 
 namespace rbfknn
 {
@@ -37,9 +37,6 @@ namespace detail
 /// when it keeps the active one: VTK_SMP_BACKEND_IN_USE set, a parallel backend active,
 /// or no parallel backend compiled in.
 const char* ParallelBackendToUse();
-
-/// Whether `backend` is vtkSMPTools' Sequential backend.
-bool IsSequential(const char* backend);
 
 /**
  * Held by an execution for its whole run, on the thread that called the filter: the
@@ -62,8 +59,7 @@ public:
   int Threads() const { return this->Budget; }
 
 private:
-  struct Lock;
-  std::unique_ptr<Lock> Held;
+  std::shared_lock<std::shared_mutex> Held; ///< none for a nested execution
   int Budget = 1;
   int PreviousBudget = 0;
 };
