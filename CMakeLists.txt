@@ -27,7 +27,7 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 # are requested, so that the CMake packages look for the third-party packages of
 # those alone: the module's, and the tests' and benchmarks' when they are built.
 set(RBFKNN_VTK_COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath ParallelCore)
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore ParallelCore)
 if (BUILD_TESTING)
   list(APPEND RBFKNN_VTK_COMPONENTS
     CommonSystem CommonTransforms

@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkGridDecimatePoints
+  vtkRBFKNNLASReader
+  vtkRBFKNNLASWriter
   vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
@@ -10,6 +12,7 @@ set(sources
   rbfknnDecimateGrid.cxx
   rbfknnDecimateLocator.cxx
   rbfknnDecimateReduction.cxx
+  rbfknnIOLAS.cxx
   rbfknnSharedDensityRadius.cxx
   rbfknnSharedDistributed.cxx
   rbfknnSharedInput.cxx
@@ -33,6 +36,7 @@ set(private_headers
   rbfknnDecimateLocator.h
   rbfknnDecimateReduction.h
   rbfknnDecimateStrategy.h
+  rbfknnIOLAS.h
   rbfknnSharedDensityRadius.h
   rbfknnSharedDistributed.h
   rbfknnSharedInput.h
