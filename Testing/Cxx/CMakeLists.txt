@@ -33,7 +33,13 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSearchPieces.cxx
   TestRBFKNNSlabCloud.cxx
   TestRBFKNNLargeArrays.cxx
-  TestRBFKNNConcurrency.cxx)
+  TestRBFKNNConcurrency.cxx
+  TestRBFKNNLASReadPermutations.cxx
+  TestRBFKNNLASReadPDAL.cxx
+  TestRBFKNNLASPrecision.cxx
+  TestRBFKNNLASRoundTrip.cxx
+  TestRBFKNNLASWaveformFormats.cxx
+  TestRBFKNNLASBadInput.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -44,6 +50,13 @@ vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
 # The private headers of the module (the SMP scope helper, the search structure) are
 # tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+# The LAS tests read files other programs wrote (Testing/Data/LAS, see its README.md) and
+# write their own into the build tree's temporary folder.
+set(rbfknn_test_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${rbfknn_test_temp}")
+target_compile_definitions(RBFKNNCxxTests PRIVATE
+  "RBFKNN_LAS_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/LAS\""
+  "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\"")
 
 foreach (test IN LISTS tests)
   get_filename_component(name "${test}" NAME_WE)
