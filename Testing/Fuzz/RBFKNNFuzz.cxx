@@ -11,8 +11,8 @@
  * 3 floats a point. Random bytes make NaN, Inf, 1e38, denormals and exact duplicates.
  *
  * Built with libFuzzer (RBFKNN_FUZZ=ON, clang) as RBFKNNFuzz; the same source with
- * RBFKNN_FUZZ_REPLAY builds RBFKNNFuzzReplay, which the ordinary test suite runs on
- * the committed corpus and regressions (every crash found becomes a file there).
+ * RBFKNNFuzzReplay.cxx's main() builds RBFKNNFuzzReplay, which the ordinary test suite runs
+ * on the committed corpus and regressions (every crash found becomes a file there).
  * A crash, a sanitizer report, or a NaN in an output is a finding.
  */
 #include "vtkGridDecimatePoints.h"
@@ -135,30 +135,3 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   CheckFinite(decimate->GetOutput(), "vtkGridDecimatePoints");
   return 0;
 }
-
-#ifdef RBFKNN_FUZZ_REPLAY
-#include <fstream>
-#include <iterator>
-#include <vector>
-
-/// Replays files through the fuzz target: RBFKNNFuzzReplay FILE...
-int main(int argc, char* argv[])
-{
-  int replayed = 0;
-  for (int a = 1; a < argc; ++a)
-  {
-    std::ifstream file(argv[a], std::ios::binary);
-    if (!file)
-    {
-      std::fprintf(stderr, "cannot read %s\n", argv[a]);
-      return EXIT_FAILURE;
-    }
-    const std::vector<uint8_t> bytes(
-      (std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
-    ++replayed;
-  }
-  std::printf("%d input(s) replayed through both filters\n", replayed);
-  return EXIT_SUCCESS;
-}
-#endif
