@@ -3,7 +3,8 @@
 SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 SPDX-License-Identifier: BSD-3-Clause
 
-Server-manager XML of both RBFKNN filters. Property names are the C++ property
+Server-manager XML of both RBFKNN filters, and of the LAS reader (File > Open) and writer
+(File > Save Data). Property names are the C++ property
 names, default_values the C++ initialisers and range domains the clamp macros of the
 class headers (Testing/Python/TestRBFKNNPluginProperties.py checks all three).
 The labels are the paraview.simple names: keep them stable.
@@ -334,5 +335,69 @@ The labels are the paraview.simple names: keep them stable.
       </Hints>
     </SourceProxy>
 
+  </ProxyGroup>
+  <ProxyGroup name="sources">
+    <SourceProxy name="RBFKNNLASReader" class="vtkRBFKNNLASReader" label="RBFKNN LAS Reader">
+      <Documentation
+        long_help="Read an uncompressed LAS 1.0-1.4 LiDAR point cloud (point formats 0-10)."
+        short_help="Read a LAS point cloud.">
+        Reads ASPRS LAS files, versions 1.0 to 1.4, point data record formats 0 to 10,
+        uncompressed, into a polygonal point cloud with one vertex per point. Coordinates are
+        the file's integers times its scale plus its offset, in double precision, so that
+        coordinates far from the origin keep the file's precision. The standard dimensions
+        become point arrays: Intensity, ReturnNumber, NumberOfReturns, ScanDirectionFlag,
+        EdgeOfFlightLine, Classification, ClassificationFlags, ScannerChannel (formats 6-10),
+        ScanAngle (degrees), UserData, PointSourceId, GpsTime, RGB (the file's 16-bit values:
+        colour by it with Map Scalars on) and NIR. Extra bytes are skipped with a warning. A
+        truncated or corrupt file is an error with an empty output. LAZ (compressed) files
+        cannot be read: decompress them first with laszip or PDAL (pdal translate in.laz
+        out.las).
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The LAS file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="las" file_description="LAS LiDAR point cloud" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="writers">
+    <WriterProxy name="RBFKNNLASWriter" class="vtkRBFKNNLASWriter" label="RBFKNN LAS Writer">
+      <Documentation
+        long_help="Write a point cloud as an uncompressed LAS 1.2 or 1.4 file."
+        short_help="Write a LAS point cloud.">
+        Writes the points of a point set (not its cells) as LAS 1.2 (point formats 0-3) or
+        LAS 1.4 (formats 6-8), the format chosen from the GpsTime, RGB and NIR arrays. The
+        point arrays the LAS reader makes are written where present (Intensity,
+        ReturnNumber, Classification, RGB ...); other arrays are not. The offset is the
+        minimum of the bounds, the scale the smallest power of ten that fits the largest
+        extent into 1e9 steps (0.001 or finer up to an extent of 1e6 data units).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The point set to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        panel_visibility="never">
+        <Documentation>The LAS file to write.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="FileVersion" command="SetFileVersion"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LAS 1.2" />
+          <Entry value="1" text="LAS 1.4" />
+        </EnumerationDomain>
+        <Documentation>LAS 1.2 (point formats 0-3, read by every LAS reader) or LAS 1.4 (formats 6-8: 15 returns, 256 classes, the scanner channel, a finer scan angle).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <WriterFactory extensions="las" file_description="LAS LiDAR point cloud" />
+      </Hints>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -157,6 +157,12 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
         LABELS plugin)
     endif ()
   endforeach ()
+  # The LAS reader and writer through OpenDataFile and SaveData.
+  if (RBFKNN_PVPYTHON)
+    rbfknn_add_python_test(PluginLAS COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPluginLAS.py"
+      --plugin "$<TARGET_FILE:RBFKNN>" --data "${PROJECT_SOURCE_DIR}/Testing/Data/LAS"
+      --temp "${temp_dir}/plugin-las" LABELS plugin)
+  endif ()
   if (RBFKNN_PVBATCH)
     rbfknn_add_python_test(PluginImage COMMAND "${RBFKNN_PVBATCH}"
       "${here}/TestRBFKNNPluginImage.py" --plugin "$<TARGET_FILE:RBFKNN>" --data "${sample}"
