@@ -7,8 +7,10 @@
 
 INPUT: .ply, .vtp, .vtk (legacy), .xyz (whitespace-separated x y z [more columns]),
 .csv (a header naming x, y and z columns; other numeric columns become point arrays),
-or .pts (Leica). OUTPUT: .ply (binary) or .vtp (XML Binary inline mode, which
-Debian 12's VTK reads back; .ply keeps the normals of --normals). With both --smooth and --decimate the cloud is smoothed,
+.pts (Leica) or .las (LAS 1.0-1.4, uncompressed; a .laz file must be decompressed
+first). OUTPUT: .ply (binary), .vtp (XML Binary inline mode, which Debian 12's VTK
+reads back; .ply keeps the normals of --normals) or .las (LAS 1.4 with the LAS point
+arrays: Intensity, Classification, RGB ...). With both --smooth and --decimate the cloud is smoothed,
 then decimated; with neither, --smooth is assumed. Every filter property is an
 option (see --help). Also runs with pvpython or /usr/bin/python3 when the `rbfknn`
 package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to
@@ -134,17 +136,30 @@ def read_cloud(path):
         from vtkmodules.vtkIOLegacy import vtkDataSetReader as Reader
     elif ext == ".pts":
         from vtkmodules.vtkIOGeometry import vtkPTSReader as Reader
+    elif ext in (".las", ".laz"):
+        Reader = import_filters().vtkRBFKNNLASReader
     else:
-        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .xyz, .csv or .pts)")
+        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .xyz, .csv, .pts or .las)")
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
     from vtkmodules.vtkCommonCore import vtkCommand
     reader = Reader()
     reader.SetFileName(path)
     errors = []
-    reader.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        # "ERROR: In file, line n\nvtkClass (0x...): text": the text is what the user reads.
+        errors.append(message.split("): ", 1)[-1].strip())
+
+    reader.AddObserver(vtkCommand.ErrorEvent, on_error)
+    # The executive's "returned failure" dump adds nothing to the reader's own message.
+    reader.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda *args: None)
     reader.Update()
     data = reader.GetOutputDataObject(0)
     if errors or data is None or not data.IsA("vtkPointSet"):
-        fail(2, f"{path}: could not read a point set from it")
+        detail = f": {errors[0]}" if errors else ""
+        fail(2, f"{path}: could not read a point set from it{detail}")
     return data
 
 
@@ -160,8 +175,10 @@ def write_cloud(data, path):
         from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
         writer = vtkXMLPolyDataWriter()
         writer.SetDataModeToBinary()  # appended mode is unreadable on Debian 12 (VTK 19258)
+    elif ext == ".las":
+        writer = import_filters().vtkRBFKNNLASWriter()
     else:
-        fail(2, f"{path}: unknown output format '{ext}' (use .ply or .vtp)")
+        fail(2, f"{path}: unknown output format '{ext}' (use .ply, .vtp or .las)")
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
     writer.SetFileName(path)
@@ -292,8 +309,8 @@ def build_parser():
         prog="rbfknn_tool.py", description=__doc__.split("\n")[0],
         epilog="Example: pvbatch Examples/rbfknn_tool.py scan.ply clean.vtp --smooth "
                "--iterations 4 --decimate --grid 50 50 50")
-    parser.add_argument("input", help="input point file (.ply .vtp .vtk .xyz .csv .pts)")
-    parser.add_argument("output", help="output file (.ply or .vtp)")
+    parser.add_argument("input", help="input point file (.ply .vtp .vtk .xyz .csv .pts .las)")
+    parser.add_argument("output", help="output file (.ply, .vtp or .las)")
     parser.add_argument("--smooth", action="store_true", help="denoise with RBF KNN Smooth")
     parser.add_argument("--decimate", action="store_true",
                         help="decimate with Grid Decimate Points (after smoothing, if both)")
@@ -374,8 +391,8 @@ def main(argv=None):
     if args.save_smoothed and not (args.smooth and args.decimate):
         fail(2, "--save-smoothed needs both --smooth and --decimate")
     for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
-        if os.path.splitext(path)[1].lower() not in (".ply", ".vtp"):
-            fail(2, f"{path}: unknown output format (use .ply or .vtp)")
+        if os.path.splitext(path)[1].lower() not in (".ply", ".vtp", ".las"):
+            fail(2, f"{path}: unknown output format (use .ply, .vtp or .las)")
     if (args.orientation != "none" or tuple(args.viewpoint) != (0.0, 0.0, 0.0)) and not args.normals:
         fail(2, "--orientation and --viewpoint need --normals")
     data = read_cloud(args.input)

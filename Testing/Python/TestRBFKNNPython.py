@@ -5,16 +5,19 @@ works in the interpreter running this test (Debian's /usr/bin/python3, pvpython 
 pvbatch), the defaults are the documented ones, both filters run in a VTK pipeline,
 and a Python progress observer on either filter gets its events on the calling
 thread, can abort, and never deadlocks (VTK 9.3 takes the interpreter lock in
-observers)."""
+observers), and the LAS reader and writer round-trip a cloud through a file."""
 import math
+import os
 import random
 import sys
+import tempfile
 import threading
 
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
+from rbfknn import (vtkGridDecimatePoints, vtkRBFKNNLASReader, vtkRBFKNNLASWriter,
+                    vtkRBFKNNSmoothFilter)
 
 
 def check(condition, what):
@@ -76,6 +79,27 @@ def check_progress(make, cloud, expected):
     return inside
 
 
+def check_las(cloud):
+    """vtkRBFKNNLASWriter -> vtkRBFKNNLASReader: the points within the written scale."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "cloud.las")
+        writer = vtkRBFKNNLASWriter()
+        writer.SetInputData(cloud)
+        writer.SetFileName(path)
+        writer.SetFileVersionToLAS12()
+        check(writer.Write() == 1 and writer.GetWrittenPointFormat() == 0, "LAS written")
+        reader = vtkRBFKNNLASReader()
+        reader.SetFileName(path)
+        reader.Update()
+        out = reader.GetOutput()
+        check(out.GetNumberOfPoints() == cloud.GetNumberOfPoints(), "LAS read back")
+        scale = writer.GetWrittenScale()[0]
+        worst = max(abs(a - b) for i in range(out.GetNumberOfPoints())
+                    for a, b in zip(out.GetPoint(i), cloud.GetPoint(i)))
+        check(worst <= 0.5 * scale + 1e-12, f"LAS points within {scale} / 2: {worst}")
+        check(out.GetPointData().GetArray("Intensity") is not None, "LAS Intensity array")
+
+
 def main():
     f = vtkRBFKNNSmoothFilter()
     defaults = {
@@ -102,6 +126,7 @@ def main():
     points.InsertNextPoint(10, 10, 10)  # an isolated point: an outlier
     cloud = vtkPolyData()
     cloud.SetPoints(points)
+    check_las(cloud)
     f.SetInputData(cloud)
     f.SetNumberOfIterations(2)
     f.Update()

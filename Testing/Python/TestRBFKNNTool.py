@@ -3,7 +3,8 @@
 """The pvbatch command-line tool Examples/rbfknn_tool.py, run as a user would:
 on a PLY written here (smooth, decimate, both; normals in each orientation mode, the
 diagnostics), on XYZ and CSV text files, with --help, with its progress lines, on a
-missing file, on files with no points, and with a bad output format; with --mpiexec,
+missing file, on files with no points, and with a bad output format; on a LAS file PDAL
+wrote (into .las) and a .laz one (the message); with --mpiexec,
 also on 3 MPI ranks, whose files must equal the serial ones. --pvbatch names the
 interpreter: pvbatch, or python3 without ParaView.
 
@@ -204,7 +205,28 @@ def main():
     code, out = tool(ply, os.path.join(args.temp, "x.stl"))
     check(code == 2 and "unknown output format" in out, "an unknown output format: exit 2")
 
-    checks = 16
+    # LAS: a file PDAL wrote, decimated into a .las that keeps the LAS arrays; a .laz file
+    # gets the message that says how to decompress it.
+    las_data = os.path.join(os.path.dirname(os.path.abspath(args.tool)), "..", "Testing", "Data",
+                            "LAS")
+    las_out = os.path.join(args.temp, "decimated.las")
+    code, out = tool(os.path.join(las_data, "1.2-with-color.las"), las_out, "--decimate",
+                     "--grid", "20", "20", "20")
+    from rbfknn import vtkRBFKNNLASReader
+    las = vtkRBFKNNLASReader()
+    las.SetFileName(las_out)
+    las.Update()
+    kept = las.GetOutput()
+    check(code == 0 and 0 < kept.GetNumberOfPoints() < 1065 and
+          kept.GetPointData().GetArray("Classification") is not None and
+          kept.GetPointData().GetArray("RGB") is not None,
+          f"PDAL's 1.2-with-color.las decimated into .las: {kept.GetNumberOfPoints()} points "
+          "with their LAS arrays")
+    code, out = tool(os.path.join(las_data, "simple.laz"), os.path.join(args.temp, "x.vtp"))
+    check(code == 2 and "pdal translate" in out, f"a .laz file: exit 2 and how to decompress it "
+          f"({out.strip()[-160:]})")
+
+    checks = 18
     if args.mpiexec:
         checks += 2
         run = subprocess.run(
