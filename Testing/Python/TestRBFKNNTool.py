@@ -211,13 +211,13 @@ def main():
                             "LAS")
     las_out = os.path.join(args.temp, "decimated.las")
     code, out = tool(os.path.join(las_data, "1.2-with-color.las"), las_out, "--decimate",
-                     "--grid", "20", "20", "20")
+                     "--grid", "5", "5", "5")
     from rbfknn import vtkRBFKNNLASReader
     las = vtkRBFKNNLASReader()
     las.SetFileName(las_out)
     las.Update()
     kept = las.GetOutput()
-    check(code == 0 and 0 < kept.GetNumberOfPoints() < 1065 and
+    check(code == 0 and 0 < kept.GetNumberOfPoints() <= 6 * 6 * 6 and
           kept.GetPointData().GetArray("Classification") is not None and
           kept.GetPointData().GetArray("RGB") is not None,
           f"PDAL's 1.2-with-color.las decimated into .las: {kept.GetNumberOfPoints()} points "
