@@ -4,6 +4,8 @@ set(classes
   vtkGridDecimatePoints
   vtkRBFKNNPCDReader
   vtkRBFKNNPCDWriter
+  vtkRBFKNNLASReader
+  vtkRBFKNNLASWriter
   vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
@@ -15,6 +17,7 @@ set(sources
   rbfknnIOLZF.cxx
   rbfknnIOPCD.cxx
   rbfknnIOPCDHeader.cxx
+  rbfknnIOLAS.cxx
   rbfknnSharedDensityRadius.cxx
   rbfknnSharedDistributed.cxx
   rbfknnSharedInput.cxx
@@ -41,6 +44,7 @@ set(private_headers
   rbfknnIOLZF.h
   rbfknnIOPCD.h
   rbfknnIOPCDHeader.h
+  rbfknnIOLAS.h
   rbfknnSharedDensityRadius.h
   rbfknnSharedDistributed.h
   rbfknnSharedInput.h

@@ -2,14 +2,14 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
 #
-# A bounded libFuzzer campaign on both filters (Testing/Fuzz/RBFKNNFuzz.cxx) and on
-# the PCD reader and writer (Testing/Fuzz/RBFKNNFuzzPCD.cxx), built with clang,
-# AddressSanitizer and UndefinedBehaviorSanitizer in its own folder
-# ($RBFKNN_FUZZ_BUILD_DIR, default build-fuzz/). Seconds: $RBFKNN_FUZZ_SECONDS (60),
-# split evenly between the two targets. Each starts from its committed corpus; a crash
-# leaves crash-* in the build folder: copy it to Testing/Fuzz/regressions/ (the
-# filters') or Testing/Fuzz/regressions-pcd/ (PCD) so that the ordinary test suite
-# replays it forever.
+# Bounded libFuzzer campaigns on both filters (Testing/Fuzz/RBFKNNFuzz.cxx), the PCD
+# reader and writer (RBFKNNFuzzPCD.cxx) and the LAS reader and writer (RBFKNNFuzzLAS.cxx),
+# built with clang, AddressSanitizer and UndefinedBehaviorSanitizer in their own folder
+# ($RBFKNN_FUZZ_BUILD_DIR, default build-fuzz/). Seconds: $RBFKNN_FUZZ_SECONDS (60), split
+# evenly between the three targets. Each starts from its committed corpus (corpus/,
+# corpus-pcd/, corpus-las/); a crash leaves crash-* in the build folder: copy it to
+# Testing/Fuzz/regressions/ (regressions-pcd/, regressions-las/ for the readers) so that
+# the ordinary test suite replays it forever.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${RBFKNN_FUZZ_BUILD_DIR:-"$top/build-fuzz"}
@@ -20,10 +20,10 @@ seconds=${RBFKNN_FUZZ_SECONDS:-60}
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DRBFKNN_FUZZ=ON \
   -DRBFKNN_WRAP_PYTHON=OFF -DRBFKNN_BUILD_PARAVIEW_PLUGIN=OFF
-cmake --build "$build" --target RBFKNNFuzz RBFKNNFuzzPCD
+cmake --build "$build" --target RBFKNNFuzz RBFKNNFuzzPCD RBFKNNFuzzLAS
 cd "$build"
-half=$(( (seconds + 1) / 2 ))
-# fuzz TARGET CORPUS REGRESSIONS MAX_LEN [libFuzzer options]: one campaign of $half s.
+share=$(( (seconds + 2) / 3 ))
+# fuzz TARGET CORPUS REGRESSIONS MAX_LEN [libFuzzer options]: one campaign of $share s.
 fuzz() {
   local target=$1 corpus=$2 regressions=$3 max_len=$4
   shift 4
@@ -36,10 +36,12 @@ fuzz() {
   # run under the sanitizers in Scripts/run-sanitizers.sh.
   VTK_SMP_BACKEND_IN_USE=Sequential ASAN_OPTIONS="detect_leaks=1" \
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    "./bin/$target" -max_total_time="$half" -max_len="$max_len" -timeout=20 \
+    "./bin/$target" -max_total_time="$share" -max_len="$max_len" -timeout=20 \
     -rss_limit_mb=4096 -print_final_stats=1 "$@" "$corpus" "${inputs[@]}"
-  echo "fuzz: $target ${half} s without a finding"
+  echo "fuzz: $target ${share} s without a finding"
 }
 fuzz RBFKNNFuzz corpus regressions 2048
-# The PCD reader: longer inputs (a header and a few points), PCD's words as a dictionary.
+# The readers: longer inputs (a header and a few points); PCD's words as a dictionary,
+# LAS seeds are whole files of up to about 1 kB, 4 kB leaves room to grow them.
 fuzz RBFKNNFuzzPCD corpus-pcd regressions-pcd 4096 -dict="$top/Testing/Fuzz/pcd.dict"
+fuzz RBFKNNFuzzLAS corpus-las regressions-las 4096

@@ -1,17 +1,21 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The fuzz targets: RBFKNNFuzz (both filters, corpus/) and RBFKNNFuzzPCD (the PCD
-# reader and writer, corpus-pcd/). Every build has their replays, RBFKNNFuzzReplay
-# and RBFKNNFuzzPCDReplay, which the ordinary test suite runs on the committed corpus
-# and the regressions (each crash ever found); RBFKNN_FUZZ=ON (clang) builds the
-# libFuzzer binaries that Scripts/run-fuzz.sh runs.
+# The fuzz targets: RBFKNNFuzz (both filters, corpus/), RBFKNNFuzzPCD (the PCD reader
+# and writer, corpus-pcd/) and RBFKNNFuzzLAS (the LAS reader and writer, corpus-las/).
+# Every build has their replays (RBFKNNFuzzReplay, RBFKNNFuzzPCDReplay,
+# RBFKNNFuzzLASReplay), which the ordinary test suite runs on the committed corpus and the
+# regressions (each crash ever found); RBFKNN_FUZZ=ON (clang) builds the libFuzzer
+# binaries that Scripts/run-fuzz.sh runs.
 file(GLOB fuzz_inputs
   "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*"
   "${CMAKE_CURRENT_SOURCE_DIR}/regressions/*")
 file(GLOB fuzz_pcd_inputs
   "${CMAKE_CURRENT_SOURCE_DIR}/corpus-pcd/*"
   "${CMAKE_CURRENT_SOURCE_DIR}/regressions-pcd/*")
-foreach (target IN ITEMS RBFKNNFuzz RBFKNNFuzzPCD)
+file(GLOB fuzz_las_inputs
+  "${CMAKE_CURRENT_SOURCE_DIR}/corpus-las/*"
+  "${CMAKE_CURRENT_SOURCE_DIR}/regressions-las/*")
+foreach (target IN ITEMS RBFKNNFuzz RBFKNNFuzzPCD RBFKNNFuzzLAS)
   if (RBFKNN_FUZZ)
     add_executable(${target} ${target}.cxx)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -25,6 +29,7 @@ endforeach ()
 if (NOT RBFKNN_FUZZ)
   add_test(NAME RBFKNN::FuzzReplay COMMAND RBFKNNFuzzReplay ${fuzz_inputs})
   add_test(NAME RBFKNN::FuzzReplayPCD COMMAND RBFKNNFuzzPCDReplay ${fuzz_pcd_inputs})
-  set_tests_properties(RBFKNN::FuzzReplay RBFKNN::FuzzReplayPCD PROPERTIES
-    LABELS "RBFKNN;cxx;fuzz")
+  add_test(NAME RBFKNN::FuzzReplayLAS COMMAND RBFKNNFuzzLASReplay ${fuzz_las_inputs})
+  set_tests_properties(RBFKNN::FuzzReplay RBFKNN::FuzzReplayPCD RBFKNN::FuzzReplayLAS
+    PROPERTIES LABELS "RBFKNN;cxx;fuzz")
 endif ()
