@@ -70,11 +70,57 @@ void Compact(
   flagged.resize(kept);
   q.resize(3 * kept);
 }
+/// What VIEWPOINT normals face: each point's own scanner, one fixed point, or nothing
+/// (another mode); Source names it for GetUsedViewpoint().
+struct Facing
+{
+  vtkDataArray* PerPoint = nullptr;
+  double Fixed[3] = { 0.0, 0.0, 0.0 };
+  const char* Source = "";
+};
+
+/// The filter's UseScannerPosition rule: a 3-component point array (already copied to the
+/// output's points), else a 3-component field array of the input, else Viewpoint.
+Facing ResolveFacing(vtkRBFKNNSmoothFilter* self, vtkFieldData* inFD, vtkPointData* outPD)
+{
+  Facing facing;
+  if (!self->GetComputeNormals() ||
+    self->GetNormalOrientationMode() != vtkRBFKNNSmoothFilter::VIEWPOINT)
+  {
+    return facing;
+  }
+  std::copy_n(self->GetViewpoint(), 3, facing.Fixed);
+  facing.Source = "Viewpoint";
+  if (!self->GetUseScannerPosition())
+  {
+    return facing;
+  }
+  vtkDataArray* perPoint = outPD->GetArray("ScannerPosition");
+  vtkDataArray* fixed = inFD ? inFD->GetArray("ScannerPosition") : nullptr;
+  if (perPoint && perPoint->GetNumberOfComponents() == 3)
+  {
+    facing.PerPoint = perPoint;
+    facing.Source = "point data ScannerPosition";
+  }
+  else if (fixed && fixed->GetNumberOfComponents() == 3 && fixed->GetNumberOfTuples() > 0)
+  {
+    double p[3];
+    fixed->GetTuple(0, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      std::copy_n(p, 3, facing.Fixed);
+      facing.Source = "field data ScannerPosition";
+    }
+  }
+  return facing;
+}
+
 /// The output's "Normals" (T like the output points, signed as the orientation mode
 /// says, on the stored values) and "Curvature".
 template <typename T, typename ArrayT>
 void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const DoubleArray& normals,
-  const DoubleArray& curvature, const T* points, vtkIdType n, vtkPointData* outPD)
+  const DoubleArray& curvature, const T* points, vtkIdType n, const Facing& target,
+  vtkPointData* outPD)
 {
   vtkNew<ArrayT> normalArray;
   normalArray->SetName("Normals");
@@ -85,12 +131,18 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const DoubleArray& normals,
   T* out = normalArray->GetPointer(0);
   float* c = curvatureArray->GetPointer(0);
   const int mode = self->GetNormalOrientationMode();
-  const double* v = self->GetViewpoint();
   For(0, n, Grain(n, 5),
     [&](vtkIdType b, vtkIdType e)
     {
+      double own[3];
       for (vtkIdType i = b; i < e; ++i)
       {
+        const double* v = target.Fixed;
+        if (target.PerPoint)
+        {
+          target.PerPoint->GetTuple(i, own);
+          v = own;
+        }
         T* m = out + 3 * i;
         for (int a = 0; a < 3; ++a)
         {
@@ -105,6 +157,7 @@ void AddNormalArrays(vtkRBFKNNSmoothFilter* self, const DoubleArray& normals,
           {
             facing += static_cast<double>(m[a]) * (v[a] - static_cast<double>(p[a]));
           }
+          facing = std::isfinite(facing) ? facing : 0.0; // a NaN scanner: the sign rule
         }
         if (facing < 0.0)
         {
@@ -154,13 +207,13 @@ void AddDisplacement(const T* points, vtkIdType n, vtkPoints* inPoints, const Po
 template <typename T, typename ArrayT>
 void AddPointArrays(vtkRBFKNNSmoothFilter* self, vtkPoints* outPoints, vtkPoints* inPoints,
   const PointBuffer& cloud, const FlagArray& moved, const DoubleArray& normals,
-  const DoubleArray& curvature, vtkPointData* outPD)
+  const DoubleArray& curvature, const Facing& target, vtkPointData* outPD)
 {
   const T* points = ArrayT::SafeDownCast(outPoints->GetData())->GetPointer(0);
   const vtkIdType n = outPoints->GetNumberOfPoints();
   if (self->GetComputeNormals())
   {
-    AddNormalArrays<T, ArrayT>(self, normals, curvature, points, n, outPD);
+    AddNormalArrays<T, ArrayT>(self, normals, curvature, points, n, target, outPD);
   }
   if (self->GetComputeDisplacement())
   {
@@ -495,15 +548,17 @@ void SmoothRun::WriteOutput(vtkPointSet* input, vtkPolyData* output)
   std::copy(this->Counts.begin(), this->Counts.begin() + kept, countArray->GetPointer(0));
   outPD->AddArray(countArray);
   IntArray().swap(this->Counts);
+  const Facing target = ResolveFacing(self, input->GetFieldData(), outPD);
+  this->FacedViewpoint = target.Source;
   if (points->GetDataType() == VTK_FLOAT)
   {
     AddPointArrays<float, vtkFloatArray>(self, points, input->GetPoints(), this->Cloud, this->Moved,
-      this->NormalValues, this->Curvature, outPD);
+      this->NormalValues, this->Curvature, target, outPD);
   }
   else
   {
     AddPointArrays<double, vtkDoubleArray>(self, points, input->GetPoints(), this->Cloud,
-      this->Moved, this->NormalValues, this->Curvature, outPD);
+      this->Moved, this->NormalValues, this->Curvature, target, outPD);
   }
   if (self->GetComputeOutlierFlags())
   {

@@ -73,6 +73,8 @@ public:
   void WriteOutput(vtkPointSet* input, vtkPolyData* output);
 
   vtkTypeInt64 GetCandidatesExamined() const { return this->CandidatesExamined; }
+  /// After WriteOutput(): what VIEWPOINT normals faced (the filter's GetUsedViewpoint()).
+  const char* GetFacedViewpoint() const { return this->FacedViewpoint; }
 
 private:
   bool Pass(int pass, const SpiralKernel& kernel, const TangentFit& tangent, FeatureFit* features);
@@ -112,6 +114,7 @@ private:
   FlagArray Moved;
   FlagArray Flagged;                   // an outlier in some pass
   DoubleArray NormalValues, Curvature; // ComputeNormals
+  const char* FacedViewpoint = "";
 };
 
 } // namespace detail

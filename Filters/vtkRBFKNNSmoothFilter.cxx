@@ -56,6 +56,7 @@ const char* vtkRBFKNNSmoothFilter::GetNormalOrientationModeAsString()
 int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
+  this->UsedViewpoint = "";
   if (this->OutlierMode == NEIGHBOR_COUNT && this->RemoveOutliers &&
     this->NumberOfNeighbors < this->OutlierThreshold)
   {
@@ -91,6 +92,7 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
     return 1;
   }
   run.WriteOutput(input, output);
+  this->UsedViewpoint = run.GetFacedViewpoint();
   rbfknn::detail::AddFieldArray(output->GetFieldData(), "RBFKNNRadius", &this->ComputedRadius, 1);
   return 1;
 }
@@ -117,6 +119,7 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NormalOrientationMode: " << this->GetNormalOrientationModeAsString() << "\n";
   os << indent << "Viewpoint: (" << this->Viewpoint[0] << ", " << this->Viewpoint[1] << ", "
      << this->Viewpoint[2] << ")\n";
+  os << indent << "UseScannerPosition: " << (this->UseScannerPosition ? "On" : "Off") << "\n";
   os << indent << "ComputeDisplacement: " << (this->ComputeDisplacement ? "On" : "Off") << "\n";
   os << indent << "ComputeOutlierFlags: " << (this->ComputeOutlierFlags ? "On" : "Off") << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";

@@ -291,6 +291,26 @@ public:
 
   ///@{
   /**
+   * In the VIEWPOINT mode, face the scanner position the input carries rather than
+   * Viewpoint: a 3-component point-data array "ScannerPosition" (each point faces its
+   * own scanner, as a cloud merged from several scans needs), else a 3-component
+   * field-data array "ScannerPosition" (the PCD reader makes it from a file's VIEWPOINT).
+   * Without either, Viewpoint. Default on.
+   */
+  vtkSetMacro(UseScannerPosition, bool);
+  vtkGetMacro(UseScannerPosition, bool);
+  vtkBooleanMacro(UseScannerPosition, bool);
+  ///@}
+
+  /**
+   * What the last execution's VIEWPOINT normals faced: "point data ScannerPosition",
+   * "field data ScannerPosition" or "Viewpoint"; "" when no normals were oriented to
+   * a viewpoint.
+   */
+  const char* GetUsedViewpoint() const { return this->UsedViewpoint; }
+
+  ///@{
+  /**
    * Add the point-data array "RBFKNNDisplacement": output position minus input
    * position, in data units (float or double like the output points; exactly 0 for
    * points no pass moved). Default off.
@@ -351,6 +371,8 @@ private:
   bool ComputeNormals = false;
   int NormalOrientationMode = NONE;
   double Viewpoint[3] = { 0.0, 0.0, 0.0 };
+  bool UseScannerPosition = true;
+  const char* UsedViewpoint = "";
   bool ComputeDisplacement = false;
   bool ComputeOutlierFlags = false;
 

@@ -150,6 +150,22 @@ The labels are the paraview.simple names: keep them stable.
         </Hints>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="UseScannerPosition" command="SetUseScannerPosition"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Viewpoint orientation: face the scanner position the data carries instead of the Viewpoint above. A 3-component point array ScannerPosition orients each point towards its own scanner (a cloud merged from several scans); else a 3-component field array ScannerPosition (the PCD reader makes it from the file's VIEWPOINT; the sample has one) is the viewpoint. Without either, the Viewpoint.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="and">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="ComputeNormals" value="1" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="NormalOrientationMode" value="1" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+      </IntVectorProperty>
+
       <IntVectorProperty name="ComputeDisplacement" command="SetComputeDisplacement"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />

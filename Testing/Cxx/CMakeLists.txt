@@ -21,6 +21,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothFeatures.cxx
   TestRBFKNNSmoothStatisticalKept.cxx
   TestRBFKNNSmoothStreamed.cxx
+  TestRBFKNNSmoothScannerPosition.cxx
   TestGridDecimateReference.cxx
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
