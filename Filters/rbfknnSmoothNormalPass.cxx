@@ -50,7 +50,7 @@ void NormalPass::Fit(vtkIdType o, const std::vector<Neighbor>& neighbors)
   }
 }
 
-void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
+OpenParts OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
   const IntArray& degree, DoubleArray& normals)
 {
   const vtkIdType size = search.Size();
@@ -64,7 +64,7 @@ void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
         std::copy_n(&normals[3 * order[o]], 3, &bySlot[3 * o]);
       }
     });
-  OrientConsistently(
+  const OpenParts open = OrientConsistently(
     search.Sorted(), size, graph.data(), stride, degree.data(), order, bySlot.data());
   For(0, size, Grain(size, 3),
     [&](vtkIdType b, vtkIdType e)
@@ -74,6 +74,7 @@ void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
         std::copy_n(&bySlot[3 * o], 3, &normals[3 * order[o]]);
       }
     });
+  return open;
 }
 
 } // namespace detail

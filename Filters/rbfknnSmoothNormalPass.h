@@ -8,6 +8,7 @@
 #ifndef rbfknnSmoothNormalPass_h
 #define rbfknnSmoothNormalPass_h
 
+#include "rbfknnSmoothNormals.h"
 #include "rbfknnSmoothSearch.h"
 
 #include "vtkSMPThreadLocal.h"
@@ -52,8 +53,9 @@ private:
 };
 
 /// The CONSISTENT orientation of `normals` (by working-set slot, 3 a slot) over the
-/// neighbour graph, in slot (spatial) order with the point ids breaking the ties.
-void OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
+/// neighbour graph, in slot (spatial) order with the point ids breaking the ties; what
+/// it found of open parts.
+OpenParts OrientNormals(const PassSearch& search, const IdArray& graph, int stride,
   const IntArray& degree, DoubleArray& normals);
 
 } // namespace detail

@@ -111,9 +111,13 @@ struct Adjacency
   }
 };
 
-/// The sign of one part of the graph: outward at its point farthest from its centroid
-/// (summed in point id order, ties to the smallest id). Sorts `members` by id.
-void OrientOutward(
+/// The sign of one part of the graph: the flux of the position about the part's
+/// centroid c through its normals, sum (p - c) . n, which on a closed surface is three
+/// times the enclosed volume over the area a point stands for, so positive when the
+/// normals point out, whatever the shape (the divergence theorem); every point votes,
+/// none decides alone. Summed in point id order. Sorts `members` by id and returns
+/// |sum n| / |members|, 0 on a closed surface sampled evenly, 1 on a plane.
+double OrientOutward(
   const double* xyz, const vtkIdType* ids, std::vector<vtkIdType>& members, double* normals)
 {
   auto id = [ids](vtkIdType v) { return ids ? ids[v] : v; };
@@ -131,28 +135,17 @@ void OrientOutward(
   {
     c /= static_cast<double>(members.size());
   }
-  vtkIdType farthest = members[0];
-  double farthest2 = -1.0;
+  double flux = 0.0;
+  double sum[3] = { 0.0, 0.0, 0.0 };
   for (const vtkIdType v : members)
   {
-    double d[3];
     for (int a = 0; a < 3; ++a)
     {
-      d[a] = xyz[3 * v + a] - centroid[a];
-    }
-    const double d2 = vtkMath::Dot(d, d);
-    if (d2 > farthest2)
-    {
-      farthest2 = d2;
-      farthest = v;
+      flux += (xyz[3 * v + a] - centroid[a]) * normals[3 * v + a];
+      sum[a] += normals[3 * v + a];
     }
   }
-  double away[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    away[a] = xyz[3 * farthest + a] - centroid[a];
-  }
-  if (vtkMath::Dot(normals + 3 * farthest, away) < 0.0)
+  if (flux < 0.0)
   {
     for (const vtkIdType v : members)
     {
@@ -162,12 +155,15 @@ void OrientOutward(
       }
     }
   }
+  return vtkMath::Norm(sum) / static_cast<double>(members.size());
 }
 } // namespace
 
-void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
+OpenParts OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
   const int* degree, const vtkIdType* ids, double* normals)
 {
+  OpenParts open;
+  const double sizeable = std::max(2.0, OpenPartMinimumShare * static_cast<double>(n));
   const Adjacency adjacency(n, graph, stride, degree);
   auto id = [ids](vtkIdType v) { return ids ? ids[v] : v; };
   auto flip = [&](vtkIdType v)
@@ -246,8 +242,14 @@ void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, 
         }
       }
     }
-    OrientOutward(xyz, ids, members, normals);
+    const double meanNormal = OrientOutward(xyz, ids, members, normals);
+    if (static_cast<double>(members.size()) >= sizeable && meanNormal > OpenPartMeanNormal)
+    {
+      open.Points += static_cast<vtkIdType>(members.size());
+      open.MeanNormal = std::max(open.MeanNormal, meanNormal);
+    }
   }
+  return open;
 }
 
 } // namespace detail

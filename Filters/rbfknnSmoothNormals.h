@@ -23,8 +23,9 @@
  *   the nearest OrientationGraphDegree members of its neighbourhood) with the weights
  *   1 - |n_i . n_j| (Hoppe et al. 1992), grown by Prim's algorithm from the smallest
  *   index of each connected part, every normal flipped to agree with its parent's;
- *   then each part's sign chosen so that the normal at its point farthest from the
- *   part's centroid points away from the centroid.
+ *   then each part's sign chosen so that the flux sum_i (p_i - c) . n_i about the
+ *   part's centroid c is positive (on a closed surface, three times the enclosed
+ *   volume over the area a point stands for: every point votes).
  */
 #ifndef rbfknnSmoothNormals_h
 #define rbfknnSmoothNormals_h
@@ -77,7 +78,22 @@ constexpr int OrientationGraphDegree = 10;
  * the roots, so vertices may be stored in any order (a spatial one is faster) with the
  * same result. Serial and deterministic: no step depends on the order of the lists.
  */
-void OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
+/// What OrientConsistently() found of the parts it signed: the points of the parts that
+/// look open (|mean normal| above OpenPartMeanNormal, among parts of at least
+/// OpenPartMinimumShare of the points), where "outward" means little, and the largest
+/// such mean normal.
+struct OpenParts
+{
+  vtkIdType Points = 0;
+  double MeanNormal = 0.0;
+};
+
+/// A closed surface sampled evenly has a mean normal near 0 (the integral of the normal
+/// over a closed surface is zero), a plane 1, a single range scan about 0.75.
+constexpr double OpenPartMeanNormal = 0.25;
+constexpr double OpenPartMinimumShare = 0.01;
+
+OpenParts OrientConsistently(const double* xyz, vtkIdType n, const vtkIdType* graph, int stride,
   const int* degree, const vtkIdType* ids, double* normals);
 
 } // namespace detail

@@ -446,7 +446,16 @@ bool SmoothRun::Normals()
   }
   if (consistent)
   {
-    OrientNormals(search, graph, stride, degree, normals);
+    const OpenParts open = OrientNormals(search, graph, stride, degree, normals);
+    if (open.Points > 0)
+    {
+      vtkWarningWithObjectMacro(this->Filter,
+        "Consistent orientation: " << open.Points << " of " << search.Size()
+                                   << " points lie on parts that look open (mean normal "
+                                   << open.MeanNormal
+                                   << ", near 0 on a closed surface), where outward is not "
+                                      "defined; for a range scan use the Viewpoint orientation.");
+    }
   }
   set.TakeOwn(normals, 3, this->NormalValues);
   set.TakeOwn(curvature, 1, this->Curvature);

@@ -268,9 +268,11 @@ public:
   /**
    * How the normals are signed (ComputeNormals only; Documentation/Normals.md).
    * NONE (the default): the component of largest magnitude is positive. VIEWPOINT:
-   * n . (Viewpoint - p) >= 0, as for a range scan seen from its scanner. CONSISTENT:
-   * propagated over the neighbour graph so that neighbours agree, each connected part
-   * pointing outward at its point farthest from its centroid; serial runs only.
+   * n . (Viewpoint - p) >= 0, as for a range scan seen from its scanner (see
+   * UseScannerPosition). CONSISTENT: propagated over the neighbour graph so that
+   * neighbours agree, each connected part signed so that its normals' flux about its
+   * centroid is positive (outward on a closed surface); a warning names the points of
+   * parts that look open; serial runs only.
    */
   vtkSetClampMacro(NormalOrientationMode, int, NONE, CONSISTENT);
   vtkGetMacro(NormalOrientationMode, int);

@@ -22,6 +22,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothStatisticalKept.cxx
   TestRBFKNNSmoothStreamed.cxx
   TestRBFKNNSmoothScannerPosition.cxx
+  TestRBFKNNSmoothOrientation.cxx
   TestGridDecimateReference.cxx
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
