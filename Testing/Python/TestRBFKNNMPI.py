@@ -14,7 +14,8 @@ pieces' outputs, gathered, must equal the serial run on the whole cloud (on rank
 controller None), compared after sorting, to 1e-12: smoothing with 1 and 4
 iterations in the default modes, with TangentPlane + Statistical and with
 TangentPlane + FeaturePreserving; the normals
-(NONE and VIEWPOINT orientation), curvature, displacement and outlier flags, with
+(NONE, and VIEWPOINT facing a fixed point or each point's own ScannerPosition),
+curvature, displacement and outlier flags, with
 outliers kept; the CONSISTENT orientation, refused with an error on more than one
 rank (and run on one); decimation on
 10^3 and 40^3 grids, with the grid and the density radius, point data included. A
@@ -52,12 +53,18 @@ def polydata(pts):
     points.SetDataTypeToDouble()
     value = vtkDoubleArray()
     value.SetName("Value")
+    # Two scans merged: the upper half seen from above, the lower from below.
+    scanner = vtkDoubleArray()
+    scanner.SetName("ScannerPosition")
+    scanner.SetNumberOfComponents(3)
     for p in pts:
         points.InsertNextPoint(p)
         value.InsertNextValue(p[0] + 2 * p[1] * p[2])
+        scanner.InsertNextTuple3(0.0, 0.0, 4.0 if p[2] >= 0.0 else -4.0)
     data = vtkPolyData()
     data.SetPoints(points)
     data.GetPointData().AddArray(value)
+    data.GetPointData().AddArray(scanner)
     return data
 
 
@@ -164,7 +171,11 @@ def main():
               dict(normals, SetNormalOrientationMode=0), diagnostics),
              ("normals VIEWPOINT, diagnostics, Distance, 1 iteration", vtkRBFKNNSmoothFilter,
               dict(normals, SetNormalOrientationMode=1, SetViewpoint=(0.3, -4.0, 2.0),
-                   SetMappingMode=0, SetNumberOfIterations=1), diagnostics),
+                   SetUseScannerPosition=0, SetMappingMode=0, SetNumberOfIterations=1),
+              diagnostics),
+             ("normals VIEWPOINT, per-point ScannerPosition, TangentPlane, 1 iteration",
+              vtkRBFKNNSmoothFilter, dict(normals, SetNormalOrientationMode=1,
+                                          SetNumberOfIterations=1), diagnostics),
              ("normals NONE, 0 iterations (estimator)", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 0, "SetComputeNormals": 1}, ("Value", "Normals"))]
     if size == 1:
