@@ -44,6 +44,16 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PluginPCD COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPCD.py"
     ${pcd_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
 endif ()
+# Files other programs wrote through read, smooth, decimate, write and read again.
+set(round_trip_args --source "${PROJECT_SOURCE_DIR}" --temp "${temp_dir}/formats")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(FormatsRoundTripSystem
+    COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNFormatsRoundTrip.py" ${round_trip_args})
+endif ()
+if (RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(FormatsRoundTripPvpython
+    COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNFormatsRoundTrip.py" ${round_trip_args})
+endif ()
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
 endif ()
