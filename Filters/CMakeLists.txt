@@ -6,6 +6,8 @@ set(classes
   vtkRBFKNNPCDWriter
   vtkRBFKNNLASReader
   vtkRBFKNNLASWriter
+  vtkRBFKNNTextReader
+  vtkRBFKNNTextWriter
   vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
@@ -18,6 +20,8 @@ set(sources
   rbfknnIOPCD.cxx
   rbfknnIOPCDHeader.cxx
   rbfknnIOLAS.cxx
+  rbfknnIOText.cxx
+  rbfknnIOTextLayout.cxx
   rbfknnSharedDensityRadius.cxx
   rbfknnSharedDistributed.cxx
   rbfknnSharedInput.cxx
@@ -45,6 +49,8 @@ set(private_headers
   rbfknnIOPCD.h
   rbfknnIOPCDHeader.h
   rbfknnIOLAS.h
+  rbfknnIOText.h
+  rbfknnIOTextLayout.h
   rbfknnSharedDensityRadius.h
   rbfknnSharedDistributed.h
   rbfknnSharedInput.h
