@@ -92,7 +92,14 @@ public:
     if (this->Table.Rows == 0 && this->Table.Names.empty() &&
       ParseTextHeader(line, this->Table.Names))
     {
+      // A header without x y z is refused here, before its rows are parsed.
       this->Table.HeaderLine = number;
+      std::vector<TextArray> layout;
+      if (!TextLayoutFromHeader(this->Table.Names, layout, error))
+      {
+        error = "line " + std::to_string(number) + ": " + error;
+        return false;
+      }
       return true;
     }
     if (IsComment(line))
@@ -351,10 +358,9 @@ bool ReadText(
     {
       layout = TextLayoutWithoutHeader(table.Values, table.Rows, table.Columns);
     }
-    else if (!TextLayoutFromHeader(table.Names, layout, error))
+    else
     {
-      error = "line " + std::to_string(table.HeaderLine) + ": " + error;
-      return false;
+      TextLayoutFromHeader(table.Names, layout, error); // checked by the parser
     }
     Assemble(table, layout, output);
   }

@@ -222,7 +222,7 @@ bool ParseTextHeader(std::string_view line, std::vector<std::string>& names)
   for (std::string_view field : fields)
   {
     double value = 0.0;
-    named = named || !ParseTextNumber(field, false, value);
+    named = named || (!field.empty() && !ParseTextNumber(field, false, value));
     names.push_back(Unquote(field));
     lower.insert(Lower(names.back()));
   }

@@ -45,7 +45,11 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNLASPrecision.cxx
   TestRBFKNNLASRoundTrip.cxx
   TestRBFKNNLASWaveformFormats.cxx
-  TestRBFKNNLASBadInput.cxx)
+  TestRBFKNNLASBadInput.cxx
+  TestRBFKNNTextReadPDAL.cxx
+  TestRBFKNNTextSpellings.cxx
+  TestRBFKNNTextRoundTrip.cxx
+  TestRBFKNNTextBadInput.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -56,13 +60,14 @@ vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
 # The private headers of the module (the SMP scope helper, the search structure) are
 # tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
-# The format tests read files other programs wrote (Testing/Data/PCD and Testing/Data/LAS,
+# The format tests read files other programs wrote (Testing/Data/PCD, LAS and Text,
 # each with its README.md) and write their own into the build tree's temporary folder.
 set(rbfknn_test_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${rbfknn_test_temp}")
 target_compile_definitions(RBFKNNCxxTests PRIVATE
   "RBFKNN_PCD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PCD\""
   "RBFKNN_LAS_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/LAS\""
+  "RBFKNN_TEXT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Text\""
   "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\"")
 
 foreach (test IN LISTS tests)

@@ -1,0 +1,65 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * What the text-cloud tests share: the path of a file of Testing/Data/Text (the folder
+ * RBFKNN_TEXT_DATA_DIR, a compile definition), a small file written into the temporary
+ * folder, and reading a file with the errors and warnings caught.
+ */
+#ifndef rbfknnTestText_h
+#define rbfknnTestText_h
+
+#include "vtkRBFKNNTextReader.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
+
+#include <fstream>
+#include <string>
+
+namespace rbfknn_test
+{
+inline std::string TextPath(const char* name)
+{
+  return std::string(RBFKNN_TEXT_DATA_DIR) + "/" + name;
+}
+
+/// `bytes` written to the file `<test>-<name>` of the temporary folder; its path.
+inline std::string WriteTemporary(
+  const char* test, const std::string& name, const std::string& bytes)
+{
+  const std::string path = std::string(RBFKNN_TEST_TEMP_DIR) + "/" + test + "-" + name;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  return path;
+}
+
+/// The reader's output for `path`; its errors and warnings go to `observer`.
+inline vtkSmartPointer<vtkPolyData> ReadText(
+  const std::string& path, vtkTest::ErrorObserver* observer)
+{
+  vtkNew<vtkRBFKNNTextReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->AddObserver(vtkCommand::WarningEvent, observer);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(reader->GetOutput());
+  return out;
+}
+
+/// The point-data array `name` has `components` components of VTK type `type`.
+inline bool HasArray(vtkPolyData* data, const char* name, int components, int type)
+{
+  vtkDataArray* array = data->GetPointData()->GetArray(name);
+  return array && array->GetNumberOfComponents() == components && array->GetDataType() == type &&
+    array->GetNumberOfTuples() == data->GetNumberOfPoints();
+}
+} // namespace rbfknn_test
+
+#endif
