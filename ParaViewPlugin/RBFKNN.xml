@@ -402,6 +402,32 @@ The labels are the paraview.simple names: keep them stable.
         <ReaderFactory extensions="las" file_description="LAS LiDAR point cloud" />
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="RBFKNNTextReader" class="vtkRBFKNNTextReader" label="Text Point Cloud Reader">
+      <Documentation
+        long_help="Read a point cloud stored as text: XYZ, CSV or Leica PTS, one point a line."
+        short_help="Read an XYZ, CSV or PTS point cloud.">
+        Reads a table of numbers, one point a line, into a point cloud with one vertex per
+        point (unlike ParaView's CSV reader, which makes a table): values separated by
+        commas, semicolons or blanks; a header line (x,y,z, X Y Z, CloudCompare's //X,Y,Z,
+        # x y z, quoted) names the columns: nx ny nz become Normals, r g b (red green blue)
+        the unsigned char colours RGB, intensity Intensity, any other column an array of
+        its name. Without a header, 3 columns are x y z, 4 add Intensity, 6 add Normals
+        (unit vectors) or RGB (integers 0-255), 7 are Leica's x y z intensity r g b. A PTS
+        count line is checked against the points. The points are double when float would
+        change the values (UTM coordinates), else float. A line that is not numbers is an
+        error naming it, with an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The text file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="xyz pts asc txt csv"
+          file_description="Point cloud as text, x y z columns (XYZ, CSV, PTS)" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="writers">
@@ -469,6 +495,42 @@ The labels are the paraview.simple names: keep them stable.
       <Hints>
         <Property name="Input" show="0" />
         <WriterFactory extensions="las" file_description="LAS LiDAR point cloud" />
+      </Hints>
+    </WriterProxy>
+
+    <WriterProxy name="RBFKNNTextWriter" class="vtkRBFKNNTextWriter" label="Text Point Cloud Writer">
+      <Documentation
+        long_help="Write a point set as a text point cloud: a header line and one line a point."
+        short_help="Write an XYZ or CSV point cloud.">
+        Writes the points as x y z, Normals as nx ny nz, unsigned char RGB and RGBA as r g
+        b [a] and every other numeric point-data array as a column of its name (name_0,
+        name_1 .. for several components), after a header line naming the columns, values
+        in the shortest form that reads back to the same bits. The Text Point Cloud Reader
+        reads it back with the same arrays. Cells are not written. Serial: under MPI each
+        rank writes its own piece.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The point set to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        panel_visibility="never">
+        <Documentation>The text file to write.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Separator" command="SetSeparator" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="By extension" />
+          <Entry value="1" text="Comma" />
+          <Entry value="2" text="Space" />
+        </EnumerationDomain>
+        <Documentation>How the values of a line are separated: by the file's extension (commas for .csv, spaces otherwise), commas or spaces.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <WriterFactory extensions="xyz csv" file_description="Point cloud as text, x y z columns" />
       </Hints>
     </WriterProxy>
   </ProxyGroup>

@@ -54,6 +54,16 @@ if (RBFKNN_PVPYTHON)
   rbfknn_add_python_test(FormatsRoundTripPvpython
     COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNFormatsRoundTrip.py" ${round_trip_args})
 endif ()
+# The text-cloud reader and writer from Python and through the plugin.
+set(text_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/Text" --temp "${temp_dir}/text")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(TextSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNText.py"
+    ${text_args})
+endif ()
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(PluginText COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNText.py"
+    ${text_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+endif ()
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
 endif ()
