@@ -6,11 +6,13 @@
   pvbatch Examples/rbfknn_tool.py INPUT OUTPUT [--smooth] [--decimate] [options]
 
 INPUT: .ply, .vtp, .vtk (legacy), .pcd (PCL), .las (LAS 1.0-1.4, uncompressed; a .laz
-file must be decompressed first), .xyz (whitespace-separated x y z [more columns]), .csv
-(a header naming x, y and z columns; other numeric columns become point arrays), or .pts
-(Leica). OUTPUT: .ply (binary), .pcd (binary, every numeric array), .las (LAS 1.4 with
-the LAS point arrays: Intensity, Classification, RGB ...) or .vtp (XML Binary inline
-mode, which Debian 12's VTK reads back; .ply keeps the normals of --normals). With both
+file must be decompressed first), or a text cloud: .xyz .txt .asc .csv .pts (comma,
+semicolon or blank separated; a header such as x,y,z or //X,Y,Z names the columns, normals,
+colours and intensity recognised; without one, the column count decides; Leica PTS count
+lines checked). OUTPUT: .ply (binary), .pcd (binary, every numeric array), .las (LAS 1.4
+with the LAS point arrays: Intensity, Classification, RGB ...), .vtp (XML Binary inline
+mode, which Debian 12's VTK reads back; .ply keeps the normals of --normals), or .xyz /
+.csv (a header line, then x y z and every numeric array, spaces or commas). With both
 --smooth and --decimate the cloud is smoothed, then decimated; with neither, --smooth is
 assumed. Every filter property is an option (see --help). Also runs with pvpython or
 /usr/bin/python3 when the `rbfknn` package is on PYTHONPATH (`. Scripts/env.sh`);
@@ -56,66 +58,9 @@ def fail(code, message):
     sys.exit(code)
 
 
-def read_text_table(path, delimiter):
-    """Columns of a text file as a dict name -> numpy array, names from a CSV header or
-    x, y, z, column3, ... for XYZ files. The file is parsed line by line into one flat
-    array of doubles (8 bytes a value), not held as lines and lists of Python floats
-    (some 300 bytes a point), so a scan of 10^7 points reads in well under 1 GB."""
-    import array
-    import numpy as np
-    values = array.array("d")
-    lengths = array.array("l")
-    names = None
-    with open(path, "r", encoding="utf-8", errors="replace") as handle:
-        for line in handle:
-            text = line.strip()
-            if not text or text.startswith("#"):
-                continue
-            if delimiter == "," and names is None:
-                header = [h.strip().strip('"').lower() for h in text.split(",")]
-                if not {"x", "y", "z"} <= set(header):
-                    fail(2, f"{path}: the CSV header must name x, y and z columns (found {text})")
-                names = header
-                continue
-            try:
-                row = [float(v) for v in (text.split(",") if delimiter == "," else text.split())]
-            except ValueError as error:
-                fail(2, f"{path}: not a table of numbers ({error})")
-            values.extend(row)
-            lengths.append(len(row))
-    if not lengths:
-        return None
-    width = min(lengths)
-    if width < 3:
-        fail(2, f"{path}: each row needs at least x, y and z")
-    flat = np.frombuffer(values, dtype=float)
-    if max(lengths) == width:
-        data = flat.reshape(len(lengths), width)
-    else:
-        starts = np.concatenate(([0], np.cumsum(np.frombuffer(lengths, dtype=np.int_))[:-1]))
-        data = flat[starts[:, None] + np.arange(width)[None, :]]
-    if names is None:
-        names = ["x", "y", "z"] + [f"column{c}" for c in range(3, width)]
-    return {name: np.ascontiguousarray(data[:, c]) for c, name in enumerate(names[:width])}
-
-
-def table_to_cloud(columns):
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-    import numpy as np
-    xyz = np.column_stack([columns["x"], columns["y"], columns["z"]])
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=1))
-    cloud = vtkPolyData()
-    cloud.SetPoints(points)
-    for name, values in columns.items():
-        if name in ("x", "y", "z"):
-            continue
-        array = numpy_to_vtk(np.ascontiguousarray(values), deep=1)
-        array.SetName(name)
-        cloud.GetPointData().AddArray(array)
-    return cloud
+# The text clouds vtkRBFKNNTextReader reads (Documentation/Formats.md#text-clouds).
+TEXT_FORMATS = (".xyz", ".txt", ".asc", ".csv", ".pts")
+OUTPUT_FORMATS = (".ply", ".pcd", ".las", ".vtp", ".xyz", ".csv")
 
 
 def read_cloud(path):
@@ -123,25 +68,21 @@ def read_cloud(path):
     if not os.path.isfile(path):
         fail(2, f"{path}: no such file")
     ext = os.path.splitext(path)[1].lower()
-    if ext in (".xyz", ".txt", ".csv"):
-        columns = read_text_table(path, "," if ext == ".csv" else None)
-        if columns is None:
-            fail(1, f"{path}: no points")
-        return table_to_cloud(columns)
-    if ext == ".ply":
+    if ext in TEXT_FORMATS:
+        Reader = import_filters().vtkRBFKNNTextReader
+    elif ext == ".ply":
         from vtkmodules.vtkIOPLY import vtkPLYReader as Reader
     elif ext == ".vtp":
         from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as Reader
     elif ext == ".vtk":
         from vtkmodules.vtkIOLegacy import vtkDataSetReader as Reader
-    elif ext == ".pts":
-        from vtkmodules.vtkIOGeometry import vtkPTSReader as Reader
     elif ext == ".pcd":
         Reader = import_filters().vtkRBFKNNPCDReader
     elif ext in (".las", ".laz"):
         Reader = import_filters().vtkRBFKNNLASReader
     else:
-        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .pcd, .las, .xyz, .csv or .pts)")
+        fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .pcd, .las, .xyz, .txt, "
+                ".asc, .csv or .pts)")
     from vtkmodules.util.misc import calldata_type
     from vtkmodules.util.vtkConstants import VTK_STRING
     from vtkmodules.vtkCommonCore import vtkCommand
@@ -159,6 +100,9 @@ def read_cloud(path):
     reader.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda *args: None)
     reader.Update()
     data = reader.GetOutputDataObject(0)
+    if errors and ext in TEXT_FORMATS and ("no rows of numbers" in errors[0] or
+                                            "the file is empty" in errors[0]):
+        fail(1, f"{path}: no points ({errors[0]})")
     if errors or data is None or not data.IsA("vtkPointSet"):
         detail = f": {errors[0]}" if errors else ""
         fail(2, f"{path}: could not read a point set from it{detail}")
@@ -182,8 +126,10 @@ def write_cloud(data, path):
         writer.SetDataModeToBinary()
     elif ext == ".las":
         writer = import_filters().vtkRBFKNNLASWriter()
+    elif ext in (".xyz", ".csv"):
+        writer = import_filters().vtkRBFKNNTextWriter()  # commas for .csv, spaces for .xyz
     else:
-        fail(2, f"{path}: unknown output format '{ext}' (use .ply, .pcd, .las or .vtp)")
+        fail(2, f"{path}: unknown output format '{ext}' (use .ply, .pcd, .las, .vtp, .xyz or .csv)")
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
     writer.SetFileName(path)
@@ -314,8 +260,9 @@ def build_parser():
         prog="rbfknn_tool.py", description=__doc__.split("\n")[0],
         epilog="Example: pvbatch Examples/rbfknn_tool.py scan.ply clean.vtp --smooth "
                "--iterations 4 --decimate --grid 50 50 50")
-    parser.add_argument("input", help="input point file (.ply .vtp .vtk .pcd .las .xyz .csv .pts)")
-    parser.add_argument("output", help="output file (.ply, .pcd, .las or .vtp)")
+    parser.add_argument("input", help="input point file (.ply .vtp .vtk .pcd .las .xyz .txt .asc "
+                                      ".csv .pts)")
+    parser.add_argument("output", help="output file (.ply, .pcd, .las, .vtp, .xyz or .csv)")
     parser.add_argument("--smooth", action="store_true", help="denoise with RBF KNN Smooth")
     parser.add_argument("--decimate", action="store_true",
                         help="decimate with Grid Decimate Points (after smoothing, if both)")
@@ -396,8 +343,8 @@ def main(argv=None):
     if args.save_smoothed and not (args.smooth and args.decimate):
         fail(2, "--save-smoothed needs both --smooth and --decimate")
     for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
-        if os.path.splitext(path)[1].lower() not in (".ply", ".pcd", ".las", ".vtp"):
-            fail(2, f"{path}: unknown output format (use .ply, .pcd, .las or .vtp)")
+        if os.path.splitext(path)[1].lower() not in OUTPUT_FORMATS:
+            fail(2, f"{path}: unknown output format (use .ply, .pcd, .las, .vtp, .xyz or .csv)")
     if (args.orientation != "none" or tuple(args.viewpoint) != (0.0, 0.0, 0.0)) and not args.normals:
         fail(2, "--orientation and --viewpoint need --normals")
     data = read_cloud(args.input)

@@ -198,6 +198,23 @@ def main():
     check(code == 0 and count_points(os.path.join(args.temp, "from_csv.ply")) == 3000,
           "CSV input with x, y, z columns (smoothing by default)")
 
+    # Text clouds: a Leica PTS file keeps every point (VTK's vtkPTSReader drops the
+    # first), and .csv / .xyz output has a header and one line a point.
+    pts_file = os.path.join(args.temp, "sphere.pts")
+    with open(pts_file, "w", encoding="utf-8") as handle:
+        handle.write(f"{len(pts)}\r\n")
+        for p in pts:
+            handle.write(f"{p[0]} {p[1]} {p[2]} -100 10 20 30\r\n")
+    code, out = tool(pts_file, os.path.join(args.temp, "from_pts.vtp"), "--iterations", "1")
+    check(code == 0 and "3000 points" in out, f"PTS input keeps its 3000 points ({out.strip()})")
+    for ext, header in ((".csv", "x,y,z,"), (".xyz", "x y z ")):
+        text_out = os.path.join(args.temp, f"to_text{ext}")
+        code, out = tool(pts_file, text_out, "--decimate", "--grid", "10", "10", "10")
+        with open(text_out, encoding="utf-8") as handle:
+            lines = handle.read().splitlines()
+        check(code == 0 and lines[0].startswith(header) and len(lines) > 1,
+              f"{ext} output: a header and one line a point ({out.strip()})")
+
     code, out = tool(os.path.join(args.temp, "missing.ply"), os.path.join(args.temp, "x.vtp"))
     check(code == 2 and "no such file" in out, f"a missing file: exit 2 ({out.strip()})")
 
