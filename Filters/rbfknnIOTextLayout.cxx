@@ -256,9 +256,16 @@ bool TextLayoutFromHeader(
     return false;
   }
   std::vector<bool> used(names.size(), false);
+  std::set<std::string> taken;
   auto add = [&](TextArray::Roles role, const std::string& name)
   {
-    arrays.push_back(TextArray{ role, name, columns });
+    // Point data keeps one array a name: a second `Normals` or `foo` gets a suffix.
+    std::string unique = name;
+    for (int k = 2; !taken.insert(unique).second; ++k)
+    {
+      unique = name + "_" + std::to_string(k);
+    }
+    arrays.push_back(TextArray{ role, unique, columns });
     for (int c : columns)
     {
       used[c] = true;
