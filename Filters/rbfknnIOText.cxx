@@ -119,7 +119,8 @@ private:
   bool Row(std::string_view line, std::size_t number, std::string& error)
   {
     TextTable& t = this->Table;
-    const std::string where = "line " + std::to_string(number) + ": ";
+    // The message's prefix, made only on an error: this runs once a row.
+    const auto where = [number] { return "line " + std::to_string(number) + ": "; };
     if (t.Rows == 0)
     {
       this->Separator = DetectTextSeparator(line);
@@ -130,12 +131,12 @@ private:
     {
       if (n < 3)
       {
-        error = where + std::to_string(n) + " value(s), not the 3 or more of x y z";
+        error = where() + std::to_string(n) + " value(s), not the 3 or more of x y z";
         return false;
       }
       if (!t.Names.empty() && static_cast<int>(t.Names.size()) != n)
       {
-        error = where + std::to_string(n) + " values but the header (line " +
+        error = where() + std::to_string(n) + " values but the header (line " +
           std::to_string(t.HeaderLine) + ") names " + std::to_string(t.Names.size()) + " columns";
         return false;
       }
@@ -144,7 +145,7 @@ private:
     }
     else if (n != t.Columns)
     {
-      error = where + std::to_string(n) + " values but line " + std::to_string(this->FirstRow) +
+      error = where() + std::to_string(n) + " values but line " + std::to_string(this->FirstRow) +
         " has " + std::to_string(t.Columns);
       return false;
     }
@@ -154,7 +155,7 @@ private:
       double value = 0.0;
       if (!ParseTextNumber(field, decimalComma, value))
       {
-        error = where + Quote(field) + " is not a number";
+        error = where() + Quote(field) + " is not a number";
         return false;
       }
       t.Values.push_back(value);
