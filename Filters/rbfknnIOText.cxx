@@ -207,7 +207,9 @@ bool ParseTable(const std::string& text, TextTable& table, std::string& error)
 {
   TextParser parser(table);
   std::size_t number = 1;
-  for (std::size_t start = 0; start < text.size(); ++number)
+  // A UTF-8 byte order mark, as spreadsheets on Windows write it, is not a name.
+  const std::size_t bom = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  for (std::size_t start = bom; start < text.size(); ++number)
   {
     std::size_t stop = text.find('\n', start);
     stop = stop == std::string::npos ? text.size() : stop;

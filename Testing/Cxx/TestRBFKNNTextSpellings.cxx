@@ -71,6 +71,7 @@ std::vector<Case> Cases()
   return {
     { "lower.csv", "x,y,z\n1.5,2,3\n4,5,6\n", 2, F, {} },
     { "upper-crlf.csv", "X,Y,Z\r\n1.5,2,3\r\n4,5,6\r\n", 2, F, {} },
+    { "byte-order-mark.csv", "\xEF\xBB\xBFx,y,z\r\n1.5,2,3\r\n", 1, F, {} },
     { "cloudcompare.csv", "//X,Y,Z,R,G,B,Nx,Ny,Nz\n1.5,2,3,10,20,30,0,0,1\n4,5,6,255,0,7,1,0,0\n",
       2, F, { normals, rgb } },
     { "hash-header.xyz", "# x y z nx ny nz\n1.5 2 3 0 0 1\n4 5 6 0 1 0\n", 2, F, { normals } },
@@ -103,6 +104,18 @@ std::vector<Case> Cases()
     { "exponents.xyz", "1.5e0 +2 3.0E+00\n-1e-3 nan inf\n", 2, F, {} },
   };
 }
+/// The text of the case `name`.
+std::string TextOf(const char* name)
+{
+  for (const Case& c : Cases())
+  {
+    if (std::string(c.Name) == name)
+    {
+      return c.Text;
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 int TestRBFKNNTextSpellings(int, char*[])
@@ -118,12 +131,13 @@ int TestRBFKNNTextSpellings(int, char*[])
     }
   }
   // The values, not only the shapes: the decimal comma, the colours, the normals.
-  auto semi = rbfknn_test::ReadText(
-    rbfknn_test::WriteTemporary("TestRBFKNNTextSpellings", "quoted-semicolon.csv", Cases()[4].Text),
+  auto semi = rbfknn_test::ReadText(rbfknn_test::WriteTemporary("TestRBFKNNTextSpellings",
+                                      "quoted-semicolon.csv", TextOf("quoted-semicolon.csv")),
     o);
   RBFKNN_CHECK(semi->GetPoint(1)[1] == 5.25);
-  auto cc = rbfknn_test::ReadText(
-    rbfknn_test::WriteTemporary("TestRBFKNNTextSpellings", "cloudcompare.csv", Cases()[2].Text), o);
+  auto cc = rbfknn_test::ReadText(rbfknn_test::WriteTemporary("TestRBFKNNTextSpellings",
+                                    "cloudcompare.csv", TextOf("cloudcompare.csv")),
+    o);
   vtkDataArray* colors = cc->GetPointData()->GetScalars();
   vtkDataArray* normals = cc->GetPointData()->GetNormals();
   RBFKNN_CHECK(colors && colors->GetComponent(1, 0) == 255 && colors->GetComponent(1, 2) == 7);
