@@ -393,26 +393,73 @@ struct OutColumn
   int Component = 0;
 };
 
-/// A column name for an array name: no blanks, separators or quotes, not taken.
-std::string ColumnName(std::string name, std::set<std::string>& taken)
+/// An array name as a header can hold it: no blanks, separators, quotes or slashes.
+std::string CleanName(std::string name)
 {
   name = name.empty() ? "array" : name;
   for (char& c : name)
   {
-    c = std::isgraph(static_cast<unsigned char>(c)) && !std::strchr(",;\"'#/", c) ? c : '_';
+    const auto u = static_cast<unsigned char>(c);
+    c = (u >= 128 || std::isgraph(u)) && !std::strchr(",;\"'#/", c) ? c : '_';
   }
   double number = 0.0;
   if (ParseTextNumber(name, false, number))
   {
     name = "_" + name; // a name that reads as a number would make the header a row
   }
-  std::string unique = name;
-  for (int k = 2; taken.count(unique); ++k)
+  return name;
+}
+
+/// The names the reader matches, lower case: they stay the writer's own.
+std::set<std::string> ReservedNames()
+{
+  return { "x", "y", "z", "nx", "ny", "nz", "normal_x", "normal_y", "normal_z", "normalx",
+    "normaly", "normalz", "n_x", "n_y", "n_z", "r", "g", "b", "a", "red", "green", "blue", "alpha",
+    "i" };
+}
+
+/**
+ * The column names of `array`: its name for one component, name_0 name_1 .. for more,
+ * so that the reader makes the same arrays again. A name is not taken if the reader
+ * would match it to a taken one (TextMatchName()), and a one-component name never
+ * looks like a component (`v_0`, `v_1`), which the reader would join; `-2`, `-3` ..
+ * make a name unique without looking like one.
+ */
+std::vector<std::string> ColumnNames(vtkDataArray* array, std::set<std::string>& taken)
+{
+  std::string base = CleanName(array->GetName() ? array->GetName() : "");
+  const int components = array->GetNumberOfComponents();
+  std::string prefix;
+  int k = 0;
+  while (components == 1 && TextComponentName(base, prefix, k))
   {
-    unique = name + "_" + std::to_string(k);
+    base += "_";
   }
-  taken.insert(unique);
-  return unique;
+  auto name = [&](const std::string& stem, int c)
+  { return components == 1 ? stem : stem + "_" + std::to_string(c); };
+  auto free = [&](const std::string& stem)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      if (taken.count(TextMatchName(name(stem, c))))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::string stem = base;
+  for (int n = 2; !free(stem); ++n)
+  {
+    stem = base + "-" + std::to_string(n);
+  }
+  std::vector<std::string> names;
+  for (int c = 0; c < components; ++c)
+  {
+    names.push_back(name(stem, c));
+    taken.insert(TextMatchName(names.back()));
+  }
+  return names;
 }
 
 void AddColumns(std::vector<OutColumn>& columns, std::vector<std::string>& names,
@@ -453,7 +500,7 @@ vtkSmartPointer<vtkDataArray> OutColumns(vtkPointSet* input, std::vector<OutColu
     points = copy;
   }
   AddColumns(columns, names, points, { "x", "y", "z" });
-  std::set<std::string> taken = { "x", "y", "z", "nx", "ny", "nz", "r", "g", "b", "a" };
+  std::set<std::string> taken = ReservedNames();
   vtkPointData* pd = input->GetPointData();
   vtkDataArray* normals = pd->GetNormals() ? pd->GetNormals() : pd->GetArray("Normals");
   bool haveNormals = false;
@@ -486,11 +533,11 @@ vtkSmartPointer<vtkDataArray> OutColumns(vtkPointSet* input, std::vector<OutColu
       haveColors = true;
       continue;
     }
-    const std::string name = array->GetName() ? array->GetName() : "";
+    const std::vector<std::string> arrayNames = ColumnNames(array, taken);
     for (int c = 0; c < components; ++c)
     {
       columns.push_back(OutColumn{ array, c });
-      names.push_back(ColumnName(components == 1 ? name : name + "_" + std::to_string(c), taken));
+      names.push_back(arrayNames[c]);
     }
   }
   return points;

@@ -55,8 +55,9 @@ std::string Unquote(std::string_view s)
   return std::string(s);
 }
 
-/// The name a header column is matched by: lower case, CloudCompare's `scalar_` off.
-std::string MatchName(const std::string& name)
+} // namespace
+
+std::string TextMatchName(const std::string& name)
 {
   std::string lower = Lower(name);
   if (lower.rfind("scalar_", 0) == 0 && lower.size() > 7)
@@ -66,8 +67,7 @@ std::string MatchName(const std::string& name)
   return lower;
 }
 
-/// `name_<k>` with k a small integer: the prefix and k, else false.
-bool ComponentName(const std::string& name, std::string& prefix, int& k)
+bool TextComponentName(const std::string& name, std::string& prefix, int& k)
 {
   const std::size_t underscore = name.rfind('_');
   if (underscore == std::string::npos || underscore == 0 || underscore + 1 == name.size() ||
@@ -82,6 +82,8 @@ bool ComponentName(const std::string& name, std::string& prefix, int& k)
   return result.ec == std::errc() && result.ptr == end;
 }
 
+namespace
+{
 /// Finds the first of the spelling groups whose names are all in `index`.
 bool FindGroup(const std::map<std::string, int>& index,
   std::initializer_list<std::initializer_list<const char*>> spellings, std::vector<int>& columns)
@@ -242,7 +244,7 @@ bool TextLayoutFromHeader(
   std::map<std::string, int> index;
   for (int c = 0; c < static_cast<int>(names.size()); ++c)
   {
-    const std::string match = MatchName(names[c]);
+    const std::string match = TextMatchName(names[c]);
     if (!match.empty() && !index.emplace(match, c).second)
     {
       error = "the header names the column '" + names[c] + "' twice";
@@ -302,11 +304,11 @@ bool TextLayoutFromHeader(
     std::string prefix;
     int k = 0;
     columns = { c };
-    if (ComponentName(names[c], prefix, k) && k == 0)
+    if (TextComponentName(names[c], prefix, k) && k == 0)
     {
       std::string next;
       while (c + static_cast<int>(columns.size()) < static_cast<int>(names.size()) &&
-        !used[c + columns.size()] && ComponentName(names[c + columns.size()], next, k) &&
+        !used[c + columns.size()] && TextComponentName(names[c + columns.size()], next, k) &&
         next == prefix && k == static_cast<int>(columns.size()))
       {
         columns.push_back(c + static_cast<int>(columns.size()));

@@ -50,6 +50,12 @@ bool IsTextCountLine(std::string_view line, std::size_t& count);
  */
 bool ParseTextHeader(std::string_view line, std::vector<std::string>& names);
 
+/// The name a header column is matched by: lower case, CloudCompare's `scalar_` off.
+std::string TextMatchName(const std::string& name);
+
+/// `name` is `prefix_<k>`, k an integer of one or two digits: a component's column.
+bool TextComponentName(const std::string& name, std::string& prefix, int& k);
+
 /// What one output array is made of.
 struct TextArray
 {

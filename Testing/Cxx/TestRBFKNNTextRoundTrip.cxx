@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkRBFKNNTextWriter then vtkRBFKNNTextReader, as CSV and as XYZ: the same points to the
 // bit, the same array names and values, and the same types where the text tells them
-// (float and double by the values, unsigned char colours); names that would clash or
-// break a line are changed, arrays that are not numeric left out with a warning.
+// (float and double by the values, unsigned char colours); names that would clash (in
+// any case), break a line or be joined as components (v_0 v_1) are changed, arrays that
+// are not numeric left out with a warning.
 #include "rbfknnTestHelpers.h"
 #include "rbfknnTestText.h"
 
@@ -48,8 +49,14 @@ vtkSmartPointer<vtkPolyData> MakeInput(bool doublePoints)
   vtkNew<vtkDoubleArray> velocity; // values only double keeps
   velocity->SetName("my velocity");
   velocity->SetNumberOfComponents(2);
-  vtkNew<vtkIntArray> x; // a name the points take
-  x->SetName("x");
+  vtkNew<vtkIntArray> x; // a name the points take, in the reader's eyes
+  x->SetName("X");
+  vtkNew<vtkFloatArray> v0; // two arrays the reader would join into one
+  v0->SetName("v_0");
+  vtkNew<vtkFloatArray> v1;
+  v1->SetName("v_1");
+  vtkNew<vtkFloatArray> utf8;
+  utf8->SetName("Temp\xC3\xA9rature");
   vtkNew<vtkStringArray> text;
   text->SetName("Label");
   for (int i = 0; i < n; ++i)
@@ -61,6 +68,9 @@ vtkSmartPointer<vtkPolyData> MakeInput(bool doublePoints)
     intensity->InsertNextValue(static_cast<float>(u(random) * 1000));
     velocity->InsertNextTuple2(a / 3.0, b / 7.0);
     x->InsertNextValue(i - 100);
+    v0->InsertNextValue(i * 0.25f);
+    v1->InsertNextValue(i * 0.5f);
+    utf8->InsertNextValue(20.5f);
     text->InsertNextValue("point");
   }
   vtkPointData* pd = cloud->GetPointData();
@@ -69,6 +79,9 @@ vtkSmartPointer<vtkPolyData> MakeInput(bool doublePoints)
   pd->AddArray(intensity);
   pd->AddArray(velocity);
   pd->AddArray(x);
+  pd->AddArray(v0);
+  pd->AddArray(v1);
+  pd->AddArray(utf8);
   pd->AddArray(text);
   return cloud;
 }
@@ -122,26 +135,30 @@ int RoundTrip(bool doublePoints, const char* name, int separator, const char* he
   RBFKNN_CHECK(out->GetPoints()->GetDataType() == input->GetPoints()->GetDataType());
   RBFKNN_CHECK(SameValues(out->GetPoints()->GetData(), input->GetPoints()->GetData()));
   vtkPointData* pd = out->GetPointData();
-  RBFKNN_CHECK(pd->GetNumberOfArrays() == 5);
+  RBFKNN_CHECK(pd->GetNumberOfArrays() == 8);
   RBFKNN_CHECK(HasArray(out, "Normals", 3, VTK_FLOAT) && pd->GetNormals());
   RBFKNN_CHECK(HasArray(out, "RGB", 3, VTK_UNSIGNED_CHAR) && pd->GetScalars());
   RBFKNN_CHECK(HasArray(out, "Intensity", 1, VTK_FLOAT));
   RBFKNN_CHECK(HasArray(out, "my_velocity", 2, VTK_DOUBLE));
-  RBFKNN_CHECK(HasArray(out, "x_2", 1, VTK_FLOAT)); // integers come back as float
+  RBFKNN_CHECK(HasArray(out, "X-2", 1, VTK_FLOAT)); // integers come back as float
+  RBFKNN_CHECK(HasArray(out, "v_0_", 1, VTK_FLOAT) && HasArray(out, "v_1_", 1, VTK_FLOAT));
+  RBFKNN_CHECK(HasArray(out, "Temp\xC3\xA9rature", 1, VTK_FLOAT));
   vtkPointData* in = input->GetPointData();
   for (const char* array : { "Normals", "RGB", "Intensity" })
   {
     RBFKNN_CHECK(SameValues(pd->GetArray(array), in->GetArray(array)));
   }
   RBFKNN_CHECK(SameValues(pd->GetArray("my_velocity"), in->GetArray("my velocity")));
-  RBFKNN_CHECK(SameValues(pd->GetArray("x_2"), in->GetArray("x")));
+  RBFKNN_CHECK(SameValues(pd->GetArray("X-2"), in->GetArray("X")));
+  RBFKNN_CHECK(SameValues(pd->GetArray("v_1_"), in->GetArray("v_1")));
   return EXIT_SUCCESS;
 }
 } // namespace
 
 int TestRBFKNNTextRoundTrip(int, char*[])
 {
-  const char* header = "x,y,z,nx,ny,nz,r,g,b,Intensity,my_velocity_0,my_velocity_1,x_2";
+  const char* header = "x,y,z,nx,ny,nz,r,g,b,Intensity,my_velocity_0,my_velocity_1,X-2,v_0_,"
+                       "v_1_,Temp\xC3\xA9rature";
   std::string spaced = header;
   for (char& c : spaced)
   {
