@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Denoise and/or decimate a point cloud file with RBFKNN.
 
-  pvbatch Examples/rbfknn_tool.py INPUT OUTPUT [--smooth] [--decimate] [options]
+  pvbatch Examples/rbfknn_tool.py INPUT [OUTPUT] [--smooth] [--decimate] [--info] [options]
 
 INPUT: .ply, .vtp, .vtk (legacy), .pcd (PCL), .las (LAS 1.0-1.4, uncompressed; a .laz
 file must be decompressed first), .xyz (whitespace-separated x y z [more columns]), .csv
@@ -12,9 +12,17 @@ file must be decompressed first), .xyz (whitespace-separated x y z [more columns
 the LAS point arrays: Intensity, Classification, RGB ...) or .vtp (XML Binary inline
 mode, which Debian 12's VTK reads back; .ply keeps the normals of --normals). With both
 --smooth and --decimate the cloud is smoothed, then decimated; with neither, --smooth is
-assumed. Every filter property is an option (see --help). Also runs with pvpython or
-/usr/bin/python3 when the `rbfknn` package is on PYTHONPATH (`. Scripts/env.sh`);
-without it, the build tree next to this script is tried.
+assumed. Every filter property is an option (see --help). --save-outliers writes the
+points the smoothing removed; --info prints the cloud and the radius and grid the options
+give, and writes nothing. Also runs with pvpython or /usr/bin/python3 when the `rbfknn`
+package is on PYTHONPATH (`. Scripts/env.sh`); without it, the build tree next to this
+script is tried.
+
+Every option is checked before a file is read: a value out of its range (the message
+gives it), a non-finite number, and an option given where it has no effect (--grid
+without --decimate, --feature-angle without --feature-preserving ...) are usage errors.
+The output never replaces the input without --overwrite, and files are written only
+once every stage has succeeded.
 
 In parallel, `mpirun -np N pvbatch --mpi --symmetric Examples/rbfknn_tool.py ...`:
 every rank reads the file and keeps its share of the points (contiguous, in file
@@ -23,11 +31,12 @@ result, and the first rank writes it (the pieces in rank order). Add
 `--bind-to none` to let each rank use several threads: with --threading all-cores
 (the default) the ranks on a node share its cores.
 
-Exit status: 0 on success, 1 when the input holds no points or a filter fails,
-2 for a usage error or an unreadable file.
+Exit status: 0 on success, 1 when the input holds no points or a filter fails (with the
+filter's message), 2 for a usage error or an unreadable file; nothing is written unless 0.
 """
 import argparse
 import glob
+import math
 import os
 import sys
 import time
@@ -118,10 +127,67 @@ def table_to_cloud(columns):
     return cloud
 
 
+PLY_SIZES = {"char": 1, "int8": 1, "uchar": 1, "uint8": 1, "short": 2, "int16": 2,
+             "ushort": 2, "uint16": 2, "int": 4, "int32": 4, "uint": 4, "uint32": 4,
+             "float": 4, "float32": 4, "double": 8, "float64": 8}
+
+
+def check_ply(path):
+    """Why a PLY file cannot be read whole, or None: VTK's PLY reader takes a truncated
+    file for a complete one (it warns once a value, then fills the rest with zeros)."""
+    elements, form = [], None
+    with open(path, "rb") as handle:
+        if handle.readline().strip() != b"ply":
+            return "not a PLY file (it does not start with 'ply')"
+        for line in handle:
+            words = line.split()
+            if words[:1] == [b"format"] and len(words) > 1:
+                form = words[1]
+            elif words[:1] == [b"element"] and len(words) > 2 and words[2].isdigit():
+                elements.append([int(words[2]), 0, False])  # count, record size, has lists
+            elif words[:1] == [b"property"] and elements and len(words) > 1:
+                elements[-1][2] |= words[1] == b"list"
+                elements[-1][1] += PLY_SIZES.get(words[1].decode(errors="replace"), 0)
+            elif words[:1] == [b"end_header"]:
+                break
+        else:
+            return "not a PLY file (no end_header line)"
+        if form == b"ascii":
+            need = sum(count for count, _, _ in elements)
+            have = sum(1 for line in handle if line.strip())
+            unit = "lines"
+        else:
+            need = 0
+            for count, size, lists in elements:  # list records have no fixed size
+                if lists:
+                    break
+                need += count * size
+            have = os.path.getsize(path) - handle.tell()
+            unit = "bytes"
+    if have < need:
+        return f"truncated: the header announces {need} {unit} of data, the file has {have}"
+    return None
+
+
+def check_signature(path, ext):
+    """Why the file is not of the format its extension names, or None."""
+    if ext == ".ply":
+        return check_ply(path)
+    with open(path, "rb") as handle:
+        start = handle.read(64).lstrip()
+    if ext == ".vtk" and not start.startswith(b"# vtk DataFile"):
+        return "not a legacy VTK file (no '# vtk DataFile' line)"
+    if ext == ".vtp" and not start.startswith(b"<"):
+        return "not a VTK XML file"
+    return None
+
+
 def read_cloud(path):
     """A vtkPointSet with the file's points and point data."""
     if not os.path.isfile(path):
         fail(2, f"{path}: no such file")
+    if os.path.getsize(path) == 0:
+        fail(2, f"{path}: the file is empty")
     ext = os.path.splitext(path)[1].lower()
     if ext in (".xyz", ".txt", ".csv"):
         columns = read_text_table(path, "," if ext == ".csv" else None)
@@ -142,21 +208,13 @@ def read_cloud(path):
         Reader = import_filters().vtkRBFKNNLASReader
     else:
         fail(2, f"{path}: unknown format '{ext}' (use .ply, .vtp, .vtk, .pcd, .las, .xyz, .csv or .pts)")
-    from vtkmodules.util.misc import calldata_type
-    from vtkmodules.util.vtkConstants import VTK_STRING
-    from vtkmodules.vtkCommonCore import vtkCommand
+    problem = check_signature(path, ext)
+    if problem:
+        fail(2, f"{path}: {problem}")
     reader = Reader()
     reader.SetFileName(path)
     errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(caller, event, message):
-        # "ERROR: In file, line n\nvtkClass (0x...): text": the text is what the user reads.
-        errors.append(message.split("): ", 1)[-1].strip())
-
-    reader.AddObserver(vtkCommand.ErrorEvent, on_error)
-    # The executive's "returned failure" dump adds nothing to the reader's own message.
-    reader.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda *args: None)
+    observe_messages(reader, path, errors)
     reader.Update()
     data = reader.GetOutputDataObject(0)
     if errors or data is None or not data.IsA("vtkPointSet"):
@@ -208,22 +266,9 @@ def mpi_controller():
 
 def share(data, controller):
     """This rank's contiguous share of the points of `data`, with their point data."""
-    from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
     rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
     n = data.GetNumberOfPoints()
-    lo, hi = n * rank // size, n * (rank + 1) // size
-    ids = vtkIdList()
-    for i in range(lo, hi):
-        ids.InsertNextId(i)
-    points = vtkPoints()
-    points.SetDataType(data.GetPoints().GetDataType())
-    data.GetPoints().GetPoints(ids, points)
-    piece = vtkPolyData()
-    piece.SetPoints(points)
-    piece.GetPointData().CopyAllocate(data.GetPointData(), hi - lo)
-    piece.GetPointData().CopyData(data.GetPointData(), ids, 0)
-    return piece
+    return subset(data, range(n * rank // size, n * (rank + 1) // size))
 
 
 def gather(data, controller):
@@ -245,13 +290,23 @@ def gather(data, controller):
     return append.GetOutput()
 
 
+def seconds_text(seconds):
+    """A duration as a person reads it: 0.4 s, 12 s, 3 min 5 s."""
+    if seconds < 10:
+        return f"{seconds:.1f} s"
+    if seconds < 120:
+        return f"{seconds:.0f} s"
+    return f"{int(seconds) // 60} min {int(seconds) % 60} s"
+
+
 class Progress:
     """Progress of one stage on standard error, once it has run `delay` seconds: a
-    percentage updated in place on a terminal, a plain line every 10% otherwise.
-    `stages` names the equal parts of the filter's progress (the smoothing's passes,
-    then its normals), shown beside the percentage when there are several.
-    The filters fire progress from the calling thread only, so this Python observer
-    is safe on every ParaView."""
+    percentage with the time elapsed and an estimate of the time left, updated in place
+    on a terminal, a plain line every 10% otherwise. `stages` names the equal parts of
+    the filter's progress (the smoothing's passes, then its normals), shown beside the
+    percentage when there are several. The estimate assumes the rest runs at the pace
+    so far. The filters fire progress from the calling thread only, so this Python
+    observer is safe on every ParaView."""
 
     def __init__(self, label, stages=(), enabled=True, delay=1.0):
         self.label = label
@@ -264,15 +319,19 @@ class Progress:
         self.last = -1
 
     def __call__(self, algorithm, event):
-        percent = int(100 * algorithm.GetProgress())
-        if (not self.enabled or percent < self.last + self.step or
-                time.perf_counter() - self.start < self.delay):
+        fraction = algorithm.GetProgress()
+        percent = int(100 * fraction)
+        elapsed = time.perf_counter() - self.start
+        if not self.enabled or percent < self.last + self.step or elapsed < self.delay:
             return
         self.last = percent - percent % self.step
         text = f"{self.label}: {percent:3d}%"
         if len(self.stages) > 1:
-            current = min(len(self.stages) - 1, int(algorithm.GetProgress() * len(self.stages)))
+            current = min(len(self.stages) - 1, int(fraction * len(self.stages)))
             text += f" ({self.stages[current]})"
+        text += f", {seconds_text(elapsed)}"
+        if 0.0 < fraction < 1.0:
+            text += f", about {seconds_text(elapsed * (1.0 - fraction) / fraction)} left"
         if self.terminal:
             print(f"\r{text}\033[K", end="", file=sys.stderr, flush=True)
         else:
@@ -280,26 +339,60 @@ class Progress:
 
     def done(self):
         if self.last >= 0:
-            text = f"{self.label}: done"
+            text = f"{self.label}: done in {seconds_text(time.perf_counter() - self.start)}"
             print(f"\r{text}\033[K" if self.terminal else text, file=sys.stderr)
 
 
 PROGRESS_DELAY = {"auto": 1.0, "always": 0.0, "never": None}
 
 
+def message_text(message):
+    """The text of a VTK error or warning event, without its "ERROR: In file, line n" and
+    "vtkClass (0x...): " prefixes."""
+    import re
+    return re.split(r"\(0x[0-9a-fA-F]+\): ", message, maxsplit=1)[-1].strip()
+
+
+def observe_messages(algorithm, label, errors, show_warnings=True):
+    """Collect the algorithm's error texts into `errors`, print its warnings once as the
+    tool's own, and silence its executive, whose "returned failure" dump only repeats
+    that the algorithm failed."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    from vtkmodules.vtkCommonCore import vtkCommand
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        errors.append(message_text(message))
+
+    @calldata_type(VTK_STRING)
+    def on_warning(caller, event, message):
+        if show_warnings:
+            print(f"rbfknn_tool: warning: {label}: {message_text(message)}", file=sys.stderr)
+
+    algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+    algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
+    algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda *args: None)
+
+
 def run(algorithm, data, label, args, stages=(), report=True):
+    """Run `algorithm` on `data`: its output and the seconds it took. A filter error ends
+    the tool with exit code 1 and the filter's own message (printed by the first rank
+    only, as every rank meets the same error)."""
     from vtkmodules.vtkCommonCore import vtkCommand
     delay = PROGRESS_DELAY[args.progress]
     progress = Progress(label, stages, report and delay is not None, delay or 0.0)
     algorithm.AddObserver(vtkCommand.ProgressEvent, progress)
     errors = []
-    algorithm.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+    observe_messages(algorithm, label, errors, report)
     algorithm.SetInputData(data)
     start = time.perf_counter()
     algorithm.Update()
     progress.done()
     if errors:
-        fail(1, f"{label} failed (see the message above)")
+        if report:
+            print(f"rbfknn_tool: {label} failed: {errors[0]}", file=sys.stderr)
+        sys.exit(1)
     output = algorithm.GetOutputDataObject(0)
     return output, time.perf_counter() - start
 
@@ -307,101 +400,500 @@ def run(algorithm, data, label, args, stages=(), report=True):
 PRECISION = {"single": 0, "double": 1, "input": 2}
 THREADING = {"all-cores": 0, "as-configured": 1}
 ORIENTATION = {"none": 0, "viewpoint": 1, "consistent": 2}
+INT_MAX = 2 ** 31 - 1
+OUTPUT_FORMATS = (".ply", ".pcd", ".las", ".vtp")
+
+
+def integer(text):
+    """An int option's value; 1e7 is accepted as 10000000, 2.5 is not an integer."""
+    try:
+        return int(text)
+    except ValueError:
+        value = float(text)  # a ValueError here is argparse's "invalid integer value"
+        if not math.isfinite(value) or value != int(value):
+            raise
+        return int(value)
+
+
+integer.__name__ = "integer"  # argparse names the type in its message
+
+# The real defaults of the options whose parser default is None, so that "given on the
+# command line" is known (an option given where it has no effect is an error).
+DEFAULTS = {
+    "precision": "input", "threading": "all-cores", "progress": "auto",
+    "neighbors": 25, "iterations": 1, "kernel_size": 5, "sigma_scale": 1.0, "radius": 0.0,
+    "initial_radius": 1e-6, "radius_step": 0.1, "mapping": "tangent-plane",
+    "feature_angle": 20.0, "outliers": "count", "outlier_threshold": 3,
+    "outlier_deviations": 3.0, "orientation": "none", "viewpoint": (0.0, 0.0, 0.0),
+    "grid": (50, 50, 50), "support_neighbors": 25, "support_radius": 0.0,
+    "radius_mode": "grid", "minimum_support": 1, "search_strategy": "binning",
+}
+
+# The valid range of each numeric option: the clamp of the filter property it sets
+# (vtkRBFKNNSmoothFilter.h, vtkGridDecimatePoints.h), which would otherwise clamp a
+# value out of range silently. None: no bound but finite.
+RANGES = {
+    "neighbors": (1, INT_MAX), "iterations": (0, 1000), "kernel_size": (1, 99),
+    "sigma_scale": (1e-6, 1e6), "radius": (0.0, None), "initial_radius": (0.0, None),
+    "radius_step": (1e-9, None), "feature_angle": (1.0, 89.0),
+    "outlier_threshold": (0, INT_MAX), "outlier_deviations": (0.0, 1e6),
+    "viewpoint": (None, None), "grid": (1, INT_MAX), "support_neighbors": (1, INT_MAX),
+    "support_radius": (0.0, None), "minimum_support": (1, INT_MAX),
+}
+
+SMOOTHING_OPTIONS = (
+    "neighbors", "iterations", "kernel_size", "sigma_scale", "radius", "mapping",
+    "feature_preserving", "feature_angle", "outliers", "outlier_threshold",
+    "outlier_deviations", "keep_outliers", "normals", "orientation", "viewpoint",
+    "displacement", "outlier_flags", "save_outliers")
+# A new decimation option joins this tuple, RANGES and DEFAULTS.
+DECIMATION_OPTIONS = (
+    "grid", "support_neighbors", "support_radius", "radius_mode", "minimum_support",
+    "search_strategy")
+
+
+class Plan:
+    """What a command line does: the stages it runs and the modes they run in."""
+
+    def __init__(self, args):
+        a = args
+        self.smooth, self.decimate = a.smooth, a.decimate
+        self.moves = a.smooth and a.iterations > 0
+        self.removes = self.moves and not a.keep_outliers
+        self.count = a.outliers == "count"
+        self.flags_outliers = self.moves or a.outlier_flags
+        self.estimates = ((a.smooth and a.radius == 0.0) or
+                          (a.decimate and a.support_radius == 0.0 and a.radius_mode == "density"))
+
+
+# Each option given explicitly must pass every rule naming it, in this order: (options,
+# whether they have an effect in the plan, what the message says when they have none).
+RULES = [
+    (SMOOTHING_OPTIONS, lambda p, a: p.smooth, "is a smoothing option: add --smooth"),
+    (DECIMATION_OPTIONS, lambda p, a: p.decimate, "is a decimation option: add --decimate"),
+    (("initial_radius", "radius_step"), lambda p, a: p.estimates,
+     "has no effect: no density radius is estimated (the smoothing's needs --radius 0, "
+     "the decimation's --radius-mode density and --support-radius 0)"),
+    (("kernel_size", "sigma_scale", "mapping"), lambda p, a: p.moves,
+     "has no effect with --iterations 0 (no point moves)"),
+    (("feature_preserving",), lambda p, a: p.moves and a.mapping == "tangent-plane",
+     "needs --mapping tangent-plane and --iterations 1 or more"),
+    (("feature_angle",), lambda p, a: a.feature_preserving, "needs --feature-preserving"),
+    (("outlier_threshold",), lambda p, a: p.count, "needs --outliers count (the default)"),
+    (("outlier_deviations",), lambda p, a: not p.count, "needs --outliers statistical"),
+    (("outliers", "outlier_threshold", "outlier_deviations"), lambda p, a: p.flags_outliers,
+     "has no effect with --iterations 0 unless --outlier-flags shows the outliers"),
+    (("keep_outliers",), lambda p, a: p.moves,
+     "has no effect with --iterations 0 (no outlier is removed)"),
+    (("outlier_flags",), lambda p, a: a.keep_outliers or not p.moves,
+     "needs --keep-outliers (with the outliers removed, every kept point's flag is 0)"),
+    (("orientation",), lambda p, a: a.normals, "needs --normals"),
+    (("viewpoint",), lambda p, a: a.orientation == "viewpoint", "needs --orientation viewpoint"),
+    (("radius_mode",), lambda p, a: a.support_radius == 0.0,
+     "has no effect with --support-radius above 0"),
+    (("save_smoothed",), lambda p, a: p.smooth and p.decimate,
+     "needs both --smooth and --decimate"),
+    (("save_outliers",), lambda p, a: p.removes,
+     "needs outliers removed: --iterations 1 or more and no --keep-outliers"),
+]
+
+
+def option(dest):
+    return "--" + dest.replace("_", "-")
+
+
+def fill_defaults(args):
+    """The set of options given on the command line; the others get their defaults."""
+    given = set()
+    for dest, value in vars(args).items():
+        if dest in DEFAULTS and value is None:
+            setattr(args, dest, DEFAULTS[dest])
+        elif value is not None and value is not False:
+            given.add(dest)
+    return given
+
+
+def bound(value):
+    return str(value) if isinstance(value, int) else f"{value:g}"
+
+
+def check_ranges(args, given):
+    for dest, (low, high) in RANGES.items():
+        if dest not in given:
+            continue
+        values = getattr(args, dest)
+        for value in values if isinstance(values, (list, tuple)) else [values]:
+            kind = "an integer" if isinstance(value, int) else "a number"
+            if isinstance(value, float) and not math.isfinite(value):
+                fail(2, f"{option(dest)} {value}: must be a finite number")
+            if (low is not None and value < low) or (high is not None and value > high):
+                span = (f"from {bound(low)} to {bound(high)}" if high is not None else
+                        f"of at least {bound(low)}")
+                fail(2, f"{option(dest)} {value}: out of range, must be {kind} {span}")
+
+
+def check_values(args, given, plan, matrix_side):
+    """The options that limit each other: the cases the filters would clamp, warn about
+    or turn into an empty output."""
+    if "kernel_size" in given and args.kernel_size % 2 == 0:
+        fail(2, f"--kernel-size {args.kernel_size}: must be odd (the mask has a centre cell)")
+    side = matrix_side(args.neighbors)
+    if "kernel_size" not in given:
+        args.kernel_size = min(args.kernel_size, side)  # the default fits any k, unwarned
+    elif args.kernel_size > side:
+        fail(2, f"--kernel-size {args.kernel_size}: at most the mapping matrix side {side} "
+                f"of --neighbors {args.neighbors}")
+    if plan.removes and plan.count and args.neighbors < args.outlier_threshold:
+        fail(2, f"--neighbors {args.neighbors} is below --outlier-threshold "
+                f"{args.outlier_threshold}: every point would be removed as an outlier")
+    if plan.decimate and args.minimum_support > args.support_neighbors:
+        fail(2, f"--minimum-support {args.minimum_support} is above --support-neighbors "
+                f"{args.support_neighbors}: no node could keep a point")
+
+
+def same_file(a, b):
+    if os.path.exists(a) and os.path.exists(b):
+        return os.path.samefile(a, b)
+    return os.path.realpath(a) == os.path.realpath(b)
+
+
+def check_paths(args, given):
+    """The output files: a known format, none the same as another, and the input replaced
+    only with --overwrite."""
+    if args.output is None and not args.info:
+        fail(2, "the output file is missing (only --info runs without one)")
+    outputs = [(name, path) for name, path in (("output", args.output),
+                                               ("--save-smoothed", args.save_smoothed),
+                                               ("--save-outliers", args.save_outliers)) if path]
+    for name, path in outputs:
+        if os.path.splitext(path)[1].lower() not in OUTPUT_FORMATS:
+            fail(2, f"{path}: unknown output format (use .ply, .pcd, .las or .vtp)")
+    for i, (name, path) in enumerate(outputs):
+        for other, other_path in outputs[i + 1:]:
+            if same_file(path, other_path):
+                fail(2, f"{path}: {name} and {other} name the same file")
+    replaces = args.output is not None and same_file(args.input, args.output)
+    if replaces and "overwrite" not in given:
+        fail(2, f"{args.output}: the output is the input file; add --overwrite to replace it")
+    if "overwrite" in given and not replaces:
+        fail(2, "--overwrite has no effect: the output is not the input file")
+    for name, path in outputs[1:]:
+        if same_file(args.input, path):
+            fail(2, f"{path}: {name} names the input file")
+
+
+def validate(args, matrix_side):
+    """Every option checked before anything is read or written; a usage error exits 2."""
+    given = fill_defaults(args)
+    if not args.smooth and not args.decimate:
+        # With neither stage named, smoothing runs; --info reports on both.
+        args.smooth = True
+        args.decimate = args.info
+    plan = Plan(args)
+    check_ranges(args, given)
+    for options, effective, reason in RULES:
+        for dest in options:
+            if dest in given and not effective(plan, args):
+                fail(2, f"{option(dest)} {reason}")
+    check_values(args, given, plan, matrix_side)
+    check_paths(args, given)
+    return plan
 
 
 def build_parser():
     parser = argparse.ArgumentParser(
         prog="rbfknn_tool.py", description=__doc__.split("\n")[0],
-        epilog="Example: pvbatch Examples/rbfknn_tool.py scan.ply clean.vtp --smooth "
+        epilog="An option given where it has no effect (e.g. --grid without --decimate) is "
+               "an error. Example: pvbatch Examples/rbfknn_tool.py scan.ply clean.vtp --smooth "
                "--iterations 4 --decimate --grid 50 50 50")
     parser.add_argument("input", help="input point file (.ply .vtp .vtk .pcd .las .xyz .csv .pts)")
-    parser.add_argument("output", help="output file (.ply, .pcd, .las or .vtp)")
+    parser.add_argument("output", nargs="?",
+                        help="output file (.ply, .pcd, .las or .vtp); optional with --info")
     parser.add_argument("--smooth", action="store_true", help="denoise with RBF KNN Smooth")
     parser.add_argument("--decimate", action="store_true",
                         help="decimate with Grid Decimate Points (after smoothing, if both)")
     parser.add_argument("--save-smoothed", metavar="FILE",
                         help="with --smooth --decimate: also write the smoothed cloud")
-    parser.add_argument("--precision", choices=PRECISION, default="input",
+    parser.add_argument("--save-outliers", metavar="FILE",
+                        help="with --smooth: also write the points removed as outliers, at "
+                             "their input positions with their input arrays")
+    parser.add_argument("--overwrite", action="store_true",
+                        help="let the output replace the input file (refused otherwise)")
+    parser.add_argument("--info", action="store_true",
+                        help="print the cloud's point count, bounds and arrays, the density "
+                             "radius of the smoothing and the grid of the decimation, then "
+                             "exit without writing (the other options are checked as for a run)")
+    parser.add_argument("--precision", choices=PRECISION,
                         help="output point precision (default: input)")
-    parser.add_argument("--threading", choices=THREADING, default="all-cores",
+    parser.add_argument("--threading", choices=THREADING,
                         help="ThreadingPolicy: all-cores (a parallel backend on this process's "
                              "share of the cores, under MPI the node's cores divided among its "
                              "ranks) or as-configured (vtkSMPTools as VTK_SMP_BACKEND_IN_USE and "
                              "VTK_SMP_MAX_THREADS set it) (all-cores)")
-    parser.add_argument("--progress", choices=PROGRESS_DELAY, default="auto",
-                        help="progress of each stage on standard error, in place on a "
-                             "terminal, a line every 10%% otherwise: for stages longer than "
-                             "a second (auto), always, or never (default: auto)")
+    parser.add_argument("--progress", choices=PROGRESS_DELAY,
+                        help="progress of each stage on standard error with the time elapsed "
+                             "and left, in place on a terminal, a line every 10%% otherwise: "
+                             "for stages longer than a second (auto), always, or never "
+                             "(default: auto)")
     s = parser.add_argument_group("smoothing (vtkRBFKNNSmoothFilter)")
-    s.add_argument("--neighbors", type=int, default=25, help="NumberOfNeighbors k (25)")
-    s.add_argument("--iterations", type=int, default=1, help="NumberOfIterations (1)")
-    s.add_argument("--kernel-size", type=int, default=5, help="KernelSize, odd (5)")
-    s.add_argument("--sigma-scale", type=float, default=1.0, help="SigmaScale (1)")
-    s.add_argument("--radius", type=float, default=0.0,
-                   help="Radius in data units; 0 estimates it (0)")
-    s.add_argument("--initial-radius", type=float, default=1e-6, help="InitialRadius (1e-6)")
-    s.add_argument("--radius-step", type=float, default=0.1, help="RadiusStep (0.1)")
-    s.add_argument("--mapping", choices=("distance", "tangent-plane"), default="tangent-plane",
+    s.add_argument("--neighbors", type=integer, help="NumberOfNeighbors k, at least 1 (25)")
+    s.add_argument("--iterations", type=integer, help="NumberOfIterations, 0 to 1000 (1)")
+    s.add_argument("--kernel-size", type=integer,
+                   help="KernelSize, odd, at most the matrix side of k (5)")
+    s.add_argument("--sigma-scale", type=float, help="SigmaScale, 1e-6 to 1e6 (1)")
+    s.add_argument("--radius", type=float, help="Radius in data units; 0 estimates it (0)")
+    s.add_argument("--initial-radius", type=float,
+                   help="InitialRadius of the density radius estimation, at least 0 (1e-6)")
+    s.add_argument("--radius-step", type=float,
+                   help="RadiusStep of the density radius estimation, at least 1e-9 (0.1)")
+    s.add_argument("--mapping", choices=("distance", "tangent-plane"),
                    help="MappingMode: the paper's distance ranks, or tangent-plane positions "
                         "with motion along the normal only (tangent-plane)")
     s.add_argument("--feature-preserving", action="store_true",
                    help="FeaturePreserving, --mapping tangent-plane: filter the normals and move "
                         "points near a crease onto their own face, so sharp edges stay sharp")
-    s.add_argument("--feature-angle", type=float, default=20.0,
-                   help="FeatureAngle, --feature-preserving: the crease angle in degrees (20)")
-    s.add_argument("--outliers", choices=("count", "statistical"), default="count",
+    s.add_argument("--feature-angle", type=float,
+                   help="FeatureAngle, --feature-preserving: the crease angle in degrees, "
+                        "1 to 89 (20)")
+    s.add_argument("--outliers", choices=("count", "statistical"),
                    help="OutlierMode: fewer than --outlier-threshold neighbours, or a mean "
                         "neighbour distance beyond --outlier-deviations sd (count)")
-    s.add_argument("--outlier-threshold", type=int, default=3,
-                   help="OutlierThreshold, --outliers count (3)")
-    s.add_argument("--outlier-deviations", type=float, default=3.0,
-                   help="OutlierDeviations, --outliers statistical (3)")
+    s.add_argument("--outlier-threshold", type=integer,
+                   help="OutlierThreshold, --outliers count, at least 0 (3)")
+    s.add_argument("--outlier-deviations", type=float,
+                   help="OutlierDeviations, --outliers statistical, 0 to 1e6 (3)")
     s.add_argument("--keep-outliers", action="store_true",
                    help="RemoveOutliers off: pass outliers through unmoved")
     s.add_argument("--normals", action="store_true",
                    help="ComputeNormals: add Normals and Curvature (with --iterations 0, only "
                         "estimate normals)")
-    s.add_argument("--orientation", choices=ORIENTATION, default="none",
+    s.add_argument("--orientation", choices=ORIENTATION,
                    help="NormalOrientationMode, with --normals: none (largest component "
                         "positive), viewpoint (facing --viewpoint), consistent (neighbours "
                         "agree, outward; one process only) (none)")
-    s.add_argument("--viewpoint", type=float, nargs=3, default=(0.0, 0.0, 0.0),
-                   metavar=("X", "Y", "Z"),
+    s.add_argument("--viewpoint", type=float, nargs=3, metavar=("X", "Y", "Z"),
                    help="Viewpoint, with --orientation viewpoint: the scanner position (0 0 0)")
     s.add_argument("--displacement", action="store_true",
                    help="ComputeDisplacement: add RBFKNNDisplacement (output - input position)")
     s.add_argument("--outlier-flags", action="store_true",
                    help="ComputeOutlierFlags: add RBFKNNOutlier (1 for outliers; with "
-                        "--keep-outliers)")
+                        "--keep-outliers or --iterations 0)")
     d = parser.add_argument_group("decimation (vtkGridDecimatePoints)")
-    d.add_argument("--grid", type=int, nargs=3, default=(50, 50, 50), metavar=("U", "V", "W"),
-                   help="GridResolution (50 50 50)")
-    d.add_argument("--support-neighbors", type=int, default=25,
-                   help="NumberOfNeighbors of the decimation (25)")
-    d.add_argument("--support-radius", type=float, default=0.0,
+    d.add_argument("--grid", type=integer, nargs=3, metavar=("U", "V", "W"),
+                   help="GridResolution, each at least 1 (50 50 50)")
+    d.add_argument("--support-neighbors", type=integer,
+                   help="NumberOfNeighbors of the decimation, at least 1 (25)")
+    d.add_argument("--support-radius", type=float,
                    help="Radius of the decimation in data units; 0: --radius-mode (0)")
-    d.add_argument("--radius-mode", choices=("grid", "density"), default="grid",
-                   help="RadiusMode: grid |h|/3 or the density radius (grid)")
-    d.add_argument("--minimum-support", type=int, default=1, help="MinimumSupport (1)")
-    d.add_argument("--search-strategy", choices=("binning", "locator"), default="binning",
+    d.add_argument("--radius-mode", choices=("grid", "density"),
+                   help="RadiusMode, with --support-radius 0: grid |h|/3 or the density "
+                        "radius (grid)")
+    d.add_argument("--minimum-support", type=integer,
+                   help="MinimumSupport, 1 to --support-neighbors (1)")
+    d.add_argument("--search-strategy", choices=("binning", "locator"),
                    help="SearchStrategy: bin the points to the nodes, or query a k-d tree at "
                         "each node; the same output either way (binning)")
     return parser
 
 
+INPUT_INDEX = "rbfknn_tool InputIndex"  # tags the points to find the removed ones
+
+
+def subset(data, positions):
+    """A vtkPolyData of the points of `data` at `positions`, with their point data."""
+    from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    ids = vtkIdList()
+    ids.SetNumberOfIds(len(positions))
+    for i, position in enumerate(positions):
+        ids.SetId(i, int(position))
+    points = vtkPoints()
+    points.SetDataType(data.GetPoints().GetDataType())
+    data.GetPoints().GetPoints(ids, points)
+    piece = vtkPolyData()
+    piece.SetPoints(points)
+    piece.GetPointData().CopyAllocate(data.GetPointData(), len(positions))
+    piece.GetPointData().CopyData(data.GetPointData(), ids, 0)
+    return piece
+
+
+def tag_points(data):
+    """Number the points in a point-data array the smoothing copies to its kept points."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.util.vtkConstants import VTK_ID_TYPE
+    index = numpy_to_vtk(np.arange(data.GetNumberOfPoints(), dtype=np.int64), deep=1,
+                         array_type=VTK_ID_TYPE)
+    index.SetName(INPUT_INDEX)
+    data.GetPointData().AddArray(index)
+
+
+def removed_points(piece, smoothed):
+    """The points of `piece` (tagged) missing from `smoothed`, with the input's arrays; the
+    tag removed from both clouds."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    before = vtk_to_numpy(piece.GetPointData().GetArray(INPUT_INDEX))
+    after = vtk_to_numpy(smoothed.GetPointData().GetArray(INPUT_INDEX))
+    positions = np.nonzero(~np.isin(before, after, assume_unique=True))[0]
+    smoothed.GetPointData().RemoveArray(INPUT_INDEX)
+    piece.GetPointData().RemoveArray(INPUT_INDEX)
+    return subset(piece, positions)
+
+
+def configure_smoothing(f, args):
+    f.SetNumberOfNeighbors(args.neighbors)
+    f.SetNumberOfIterations(args.iterations)
+    f.SetKernelSize(args.kernel_size)
+    f.SetSigmaScale(args.sigma_scale)
+    f.SetRadius(args.radius)
+    f.SetInitialRadius(args.initial_radius)
+    f.SetRadiusStep(args.radius_step)
+    f.SetMappingMode(1 if args.mapping == "tangent-plane" else 0)
+    f.SetFeaturePreserving(args.feature_preserving)
+    f.SetFeatureAngle(args.feature_angle)
+    f.SetOutlierMode(1 if args.outliers == "statistical" else 0)
+    f.SetOutlierThreshold(args.outlier_threshold)
+    f.SetOutlierDeviations(args.outlier_deviations)
+    f.SetRemoveOutliers(not args.keep_outliers)
+    f.SetOutputPointsPrecision(PRECISION[args.precision])
+    f.SetThreadingPolicy(THREADING[args.threading])
+    f.SetComputeNormals(args.normals)
+    f.SetNormalOrientationMode(ORIENTATION[args.orientation])
+    f.SetViewpoint(*args.viewpoint)
+    f.SetComputeDisplacement(args.displacement)
+    f.SetComputeOutlierFlags(args.outlier_flags)
+
+
+def configure_decimation(f, args):
+    f.SetGridResolution(*args.grid)
+    f.SetNumberOfNeighbors(args.support_neighbors)
+    f.SetRadius(args.support_radius)
+    f.SetRadiusMode(1 if args.radius_mode == "density" else 0)
+    f.SetInitialRadius(args.initial_radius)
+    f.SetRadiusStep(args.radius_step)
+    f.SetMinimumSupport(args.minimum_support)
+    f.SetSearchStrategy(1 if args.search_strategy == "locator" else 0)
+    f.SetOutputPointsPrecision(PRECISION[args.precision])
+    f.SetThreadingPolicy(THREADING[args.threading])
+
+
+def density_radius(data, neighbors, args, rbfknn):
+    """The smoothing's density radius for `neighbors` neighbours, in data units. The
+    filter sets GetComputedRadius() before its first pass: the run is aborted at the first
+    progress report after that, so the passes cost next to nothing."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    f = rbfknn.vtkRBFKNNSmoothFilter()
+    f.SetController(None)
+    f.SetNumberOfNeighbors(neighbors)
+    f.SetInitialRadius(args.initial_radius)
+    f.SetRadiusStep(args.radius_step)
+    f.SetNumberOfIterations(0)
+    f.SetThreadingPolicy(THREADING[args.threading])
+
+    def stop(caller, event):
+        if caller.GetComputedRadius() > 0.0:
+            caller.SetAbortExecute(1)
+
+    f.AddObserver(vtkCommand.ProgressEvent, stop)
+    errors = []
+    observe_messages(f, "radius estimation", errors)
+    f.SetInputData(data)
+    f.Update()
+    if errors:
+        fail(1, f"radius estimation failed: {errors[0]}")
+    return f.GetComputedRadius()
+
+
+def print_info(data, args, plan, rbfknn):
+    """--info: what the cloud holds and what the options would make of it."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    xyz = vtk_to_numpy(data.GetPoints().GetData()).reshape(-1, 3)
+    finite = xyz[np.isfinite(xyz).all(axis=1)]
+    lo, hi = finite.min(axis=0), finite.max(axis=0)
+    print(f"points    {data.GetNumberOfPoints()} ({data.GetPoints().GetData().GetDataTypeAsString()}"
+          f" coordinates, {len(xyz) - len(finite)} not finite)")
+    print("bounds    " + ", ".join(f"{axis} {a:.6g} to {b:.6g}" for axis, a, b in zip("xyz", lo, hi)))
+    pd = data.GetPointData()
+    arrays = [pd.GetAbstractArray(i) for i in range(pd.GetNumberOfArrays())]
+    print("arrays    " + (", ".join(f"{a.GetName()} ({a.GetDataTypeAsString()}, "
+                                    f"{a.GetNumberOfComponents()} component"
+                                    f"{'s' if a.GetNumberOfComponents() > 1 else ''})"
+                                    for a in arrays) or "none"))
+    if plan.smooth:
+        if args.radius > 0.0:
+            print(f"smoothing radius {args.radius:.6g} (--radius)")
+        else:
+            print(f"smoothing density radius {density_radius(data, args.neighbors, args, rbfknn):.6g}"
+                  f" (k = {args.neighbors})")
+    if plan.decimate:
+        extent = hi - lo
+        spacing = [e / r if e > 0 else 0.0 for e, r in zip(extent, args.grid)]
+        nodes = 1
+        for e, r in zip(extent, args.grid):
+            nodes *= r + 1 if e > 0 else 1
+        if args.support_radius > 0.0:
+            radius = f"{args.support_radius:.6g} (--support-radius)"
+        elif args.radius_mode == "density":
+            radius = (f"{density_radius(data, args.support_neighbors, args, rbfknn):.6g} "
+                      f"(density, k = {args.support_neighbors})")
+        else:
+            radius = f"{math.sqrt(sum(h * h for h in spacing)) / 3.0:.6g} (|h|/3)"
+        print(f"grid      {' x '.join(str(r) for r in args.grid)} intervals, spacing "
+              f"{' x '.join(f'{h:.6g}' for h in spacing)}, {nodes} nodes, support radius {radius}")
+
+
+def smooth(data, args, rbfknn, say, total, rank0):
+    """The smoothing stage: the smoothed cloud and, with --save-outliers, the outliers."""
+    f = rbfknn.vtkRBFKNNSmoothFilter()
+    configure_smoothing(f, args)
+    count = total(data.GetNumberOfPoints())
+    passes = max(1, args.iterations)
+    stages = [f"pass {i} of {passes}" for i in range(1, passes + 1)]
+    stages += ["normals"] if args.normals else []
+    smoothed, seconds = run(f, data, "smoothing", args, stages, rank0)
+    outliers = removed_points(data, smoothed) if args.save_outliers else None
+    kept = total(smoothed.GetNumberOfPoints())
+    say(f"smoothed  {kept} points ({count - kept} "
+        f"outliers removed), {args.iterations} iteration(s), "
+        f"{f.GetMappingModeAsString()} mapping" +
+        (" (feature-preserving)" if f.GetFeaturePreserving() else "") +
+        f", {f.GetOutlierModeAsString()} outliers, radius "
+        f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms" +
+        (f", normals ({f.GetNormalOrientationModeAsString()} orientation)"
+         if args.normals else ""))
+    return smoothed, outliers
+
+
+def decimate(data, args, rbfknn, say, total, rank0):
+    f = rbfknn.vtkGridDecimatePoints()
+    configure_decimation(f, args)
+    decimated, seconds = run(f, data, "decimating", args, (), rank0)
+    grid = " x ".join(str(v) for v in f.GetGridResolution())
+    say(f"decimated {total(decimated.GetNumberOfPoints())} points on a {grid} grid, radius "
+        f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+    return decimated
+
+
+def write_replacing(data, path):
+    """Write through a temporary file beside `path`, renamed over it once complete, so a
+    failed write leaves no file and an overwritten input stays whole until then."""
+    stem, ext = os.path.splitext(path)
+    temporary = f"{stem}.rbfknn-partial-{os.getpid()}{ext}"
+    try:
+        write_cloud(data, temporary)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)
-    if not args.smooth and not args.decimate:
-        args.smooth = True
-    if args.save_smoothed and not (args.smooth and args.decimate):
-        fail(2, "--save-smoothed needs both --smooth and --decimate")
-    for path in [args.output] + ([args.save_smoothed] if args.save_smoothed else []):
-        if os.path.splitext(path)[1].lower() not in (".ply", ".pcd", ".las", ".vtp"):
-            fail(2, f"{path}: unknown output format (use .ply, .pcd, .las or .vtp)")
-    if (args.orientation != "none" or tuple(args.viewpoint) != (0.0, 0.0, 0.0)) and not args.normals:
-        fail(2, "--orientation and --viewpoint need --normals")
-    data = read_cloud(args.input)
     rbfknn = import_filters()
+    plan = validate(args, rbfknn.vtkRBFKNNSmoothFilter.GetMappingMatrixSide)
+    data = read_cloud(args.input)
     if data.GetNumberOfPoints() == 0:
         fail(1, f"{args.input}: no points")
     controller = mpi_controller()
@@ -409,8 +901,14 @@ def main(argv=None):
     say = print if rank0 else (lambda *a, **k: None)
     say(f"read      {args.input}: {data.GetNumberOfPoints()} points" +
         (f", {controller.GetNumberOfProcesses()} MPI ranks" if controller else ""))
+    if args.info:
+        if rank0:
+            print_info(data, args, plan, rbfknn)
+        return 0
     if controller and args.normals and args.orientation == "consistent":
         fail(2, "--orientation consistent needs the whole cloud: run it on one process")
+    if args.save_outliers:
+        tag_points(data)
     if controller:
         data = share(data, controller)
 
@@ -424,68 +922,22 @@ def main(argv=None):
         controller.AllReduce(local, summed, 2)  # vtkCommunicator.SUM_OP
         return int(summed.GetValue(0))
 
-    def write(cloud, path):
+    # Written once every stage has succeeded, so a failing stage leaves no file.
+    outputs = []
+    if args.smooth:
+        data, outliers = smooth(data, args, rbfknn, say, total, rank0)
+        if args.save_smoothed:
+            outputs.append((data, args.save_smoothed))
+        if args.save_outliers:
+            outputs.append((outliers, args.save_outliers))
+    if args.decimate:
+        data = decimate(data, args, rbfknn, say, total, rank0)
+    outputs.append((data, args.output))
+    for cloud, path in outputs:
         whole = gather(cloud, controller) if controller else cloud
         if whole is not None:
-            write_cloud(whole, path)
-            print(f"wrote     {path}")
-
-    if args.smooth:
-        f = rbfknn.vtkRBFKNNSmoothFilter()
-        f.SetNumberOfNeighbors(args.neighbors)
-        f.SetNumberOfIterations(args.iterations)
-        f.SetKernelSize(args.kernel_size)
-        f.SetSigmaScale(args.sigma_scale)
-        f.SetRadius(args.radius)
-        f.SetInitialRadius(args.initial_radius)
-        f.SetRadiusStep(args.radius_step)
-        f.SetMappingMode(1 if args.mapping == "tangent-plane" else 0)
-        f.SetFeaturePreserving(args.feature_preserving)
-        f.SetFeatureAngle(args.feature_angle)
-        f.SetOutlierMode(1 if args.outliers == "statistical" else 0)
-        f.SetOutlierThreshold(args.outlier_threshold)
-        f.SetOutlierDeviations(args.outlier_deviations)
-        f.SetRemoveOutliers(not args.keep_outliers)
-        f.SetOutputPointsPrecision(PRECISION[args.precision])
-        f.SetThreadingPolicy(THREADING[args.threading])
-        f.SetComputeNormals(args.normals)
-        f.SetNormalOrientationMode(ORIENTATION[args.orientation])
-        f.SetViewpoint(*args.viewpoint)
-        f.SetComputeDisplacement(args.displacement)
-        f.SetComputeOutlierFlags(args.outlier_flags)
-        count = total(data.GetNumberOfPoints())
-        passes = max(1, args.iterations)
-        stages = [f"pass {i} of {passes}" for i in range(1, passes + 1)]
-        stages += ["normals"] if args.normals else []
-        data, seconds = run(f, data, "smoothing", args, stages, rank0)
-        kept = total(data.GetNumberOfPoints())
-        say(f"smoothed  {kept} points ({count - kept} "
-            f"outliers removed), {args.iterations} iteration(s), "
-            f"{f.GetMappingModeAsString()} mapping" +
-            (" (feature-preserving)" if f.GetFeaturePreserving() else "") +
-            f", {f.GetOutlierModeAsString()} outliers, radius "
-            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms" +
-            (f", normals ({f.GetNormalOrientationModeAsString()} orientation)"
-             if args.normals else ""))
-        if args.save_smoothed:
-            write(data, args.save_smoothed)
-    if args.decimate:
-        f = rbfknn.vtkGridDecimatePoints()
-        f.SetGridResolution(*args.grid)
-        f.SetNumberOfNeighbors(args.support_neighbors)
-        f.SetRadius(args.support_radius)
-        f.SetRadiusMode(1 if args.radius_mode == "density" else 0)
-        f.SetInitialRadius(args.initial_radius)
-        f.SetRadiusStep(args.radius_step)
-        f.SetMinimumSupport(args.minimum_support)
-        f.SetSearchStrategy(1 if args.search_strategy == "locator" else 0)
-        f.SetOutputPointsPrecision(PRECISION[args.precision])
-        f.SetThreadingPolicy(THREADING[args.threading])
-        data, seconds = run(f, data, "decimating", args, (), rank0)
-        grid = " x ".join(str(v) for v in f.GetGridResolution())
-        say(f"decimated {total(data.GetNumberOfPoints())} points on a {grid} grid, radius "
-            f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
-    write(data, args.output)
+            write_replacing(whole, path)
+            print(f"wrote     {path}: {whole.GetNumberOfPoints()} points")
     return 0
 
 

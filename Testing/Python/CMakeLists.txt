@@ -62,6 +62,11 @@ if (RBFKNN_PVBATCH)
     rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
       --pvbatch "${RBFKNN_PVBATCH}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
       --temp "${temp_dir}/tool" ${tool_mpi})
+    # Every bad option, option combination and input file: refused, nothing written.
+    rbfknn_add_python_test(ToolBadInput COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+      "${here}/TestRBFKNNToolBadInput.py" --pvbatch "${RBFKNN_PVBATCH}"
+      --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
+      PROPERTIES TIMEOUT 900)
   endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
@@ -88,6 +93,10 @@ elseif (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
     --pvbatch "${RBFKNN_SYSTEM_PYTHON}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
     --temp "${temp_dir}/tool")
+  rbfknn_add_python_test(ToolBadInput COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+    "${here}/TestRBFKNNToolBadInput.py" --pvbatch "${RBFKNN_SYSTEM_PYTHON}"
+    --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
+    PROPERTIES TIMEOUT 900)
 endif ()
 
 # Both filters under MPI, 1 to 4 pvbatch ranks (more ranks than cores: oversubscribed),

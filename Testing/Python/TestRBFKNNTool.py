@@ -112,9 +112,11 @@ def main():
 
     code, out = tool(ply, smoothed, "--iterations", "2", "--progress", "always")
     lines = [line for line in out.splitlines() if line.startswith("smoothing: ")]
-    check(code == 0 and "smoothing: done" in lines and
-          any(line.endswith("(pass 2 of 2)") for line in lines) and "\r" not in out,
-          f"--progress always: plain lines when not on a terminal ({len(lines)} lines)")
+    check(code == 0 and any(line.startswith("smoothing: done in ") for line in lines) and
+          any("(pass 2 of 2), " in line and line.endswith(" s left") for line in lines) and
+          "\r" not in out,
+          f"--progress always: plain lines with the time elapsed and left when not on a "
+          f"terminal ({len(lines)} lines, {lines[len(lines) // 2] if lines else ''})")
     code, out = tool(ply, smoothed, "--iterations", "2", "--progress", "never")
     check(code == 0 and "smoothing: " not in out, "--progress never: no progress lines")
 
@@ -179,7 +181,7 @@ def main():
           "--displacement --outlier-flags --keep-outliers")
 
     code, out = tool(ply, os.path.join(args.temp, "x.vtp"), "--orientation", "consistent")
-    check(code == 2 and "need --normals" in out, f"--orientation without --normals: exit 2")
+    check(code == 2 and "needs --normals" in out, f"--orientation without --normals: exit 2")
 
     xyz = os.path.join(args.temp, "sphere.xyz")
     with open(xyz, "w", encoding="utf-8") as handle:
