@@ -41,6 +41,9 @@ import os
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for pvbatch and pvpython
+from rbfknn_tool_options import UsageError, integer, validate  # noqa: E402
+
 
 def import_filters():
     """The rbfknn package: from PYTHONPATH, else from the build tree next to this script."""
@@ -133,8 +136,9 @@ PLY_SIZES = {"char": 1, "int8": 1, "uchar": 1, "uint8": 1, "short": 2, "int16": 
 
 
 def check_ply(path):
-    """Why a PLY file cannot be read whole, or None: VTK's PLY reader takes a truncated
-    file for a complete one (it warns once a value, then fills the rest with zeros)."""
+    """Why a PLY file cannot be read whole, or None: VTK's PLY reader fills a truncated
+    binary file with zeros (warning once a value) and aborts the process on a truncated
+    ASCII one (an assertion)."""
     elements, form = [], None
     with open(path, "rb") as handle:
         if handle.readline().strip() != b"ply":
@@ -167,6 +171,33 @@ def check_ply(path):
     if have < need:
         return f"truncated: the header announces {need} {unit} of data, the file has {have}"
     return None
+
+
+class CapturedMessages:
+    """VTK's messages from objects the tool does not observe (a reader's parser, the
+    legacy reader's inner reader, the PLY and legacy readers' static helpers, which warn
+    and read on when a file ends early), kept in `messages` instead of printed. Under
+    pvbatch, Python's standard output goes through the output window too: print nothing
+    inside."""
+
+    def __enter__(self):
+        from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+        self.previous = vtkOutputWindow.GetInstance()
+        # VTK logs a message to standard error itself unless its stderr verbosity is off.
+        self.cutoff = vtkLogger.GetCurrentVerbosityCutoff()
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+        self.window = vtkStringOutputWindow()
+        vtkOutputWindow.SetInstance(self.window)
+        return self
+
+    def __exit__(self, *exception):
+        from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow
+        vtkOutputWindow.SetInstance(self.previous)
+        vtkLogger.SetStderrVerbosity(self.cutoff)
+        # Each message: "ERROR: In file, line n" or "Generic Warning: ...", then its text.
+        blocks = [b.split("\n", 1) for b in self.window.GetOutput().split("\n\n") if b.strip()]
+        self.messages = [message_text(b[-1]) for b in blocks]
+        return False
 
 
 def check_signature(path, ext):
@@ -213,9 +244,12 @@ def read_cloud(path):
         fail(2, f"{path}: {problem}")
     reader = Reader()
     reader.SetFileName(path)
-    errors = []
-    observe_messages(reader, path, errors)
-    reader.Update()
+    errors, warnings = [], []
+    observe_messages(reader, errors, warnings)
+    with CapturedMessages() as captured:
+        reader.Update()
+    errors = captured.messages + errors  # a helper's message is the more precise one
+    warn(path, warnings)
     data = reader.GetOutputDataObject(0)
     if errors or data is None or not data.IsA("vtkPointSet"):
         detail = f": {errors[0]}" if errors else ""
@@ -353,10 +387,9 @@ def message_text(message):
     return re.split(r"\(0x[0-9a-fA-F]+\): ", message, maxsplit=1)[-1].strip()
 
 
-def observe_messages(algorithm, label, errors, show_warnings=True):
-    """Collect the algorithm's error texts into `errors`, print its warnings once as the
-    tool's own, and silence its executive, whose "returned failure" dump only repeats
-    that the algorithm failed."""
+def observe_messages(algorithm, errors, warnings):
+    """Collect the algorithm's error and warning texts, and silence its executive, whose
+    "returned failure" dump only repeats that the algorithm failed."""
     from vtkmodules.util.misc import calldata_type
     from vtkmodules.util.vtkConstants import VTK_STRING
     from vtkmodules.vtkCommonCore import vtkCommand
@@ -367,12 +400,16 @@ def observe_messages(algorithm, label, errors, show_warnings=True):
 
     @calldata_type(VTK_STRING)
     def on_warning(caller, event, message):
-        if show_warnings:
-            print(f"rbfknn_tool: warning: {label}: {message_text(message)}", file=sys.stderr)
+        warnings.append(message_text(message))
 
     algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
     algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
     algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda *args: None)
+
+
+def warn(label, warnings):
+    for text in warnings:
+        print(f"rbfknn_tool: warning: {label}: {text}", file=sys.stderr)
 
 
 def run(algorithm, data, label, args, stages=(), report=True):
@@ -383,12 +420,13 @@ def run(algorithm, data, label, args, stages=(), report=True):
     delay = PROGRESS_DELAY[args.progress]
     progress = Progress(label, stages, report and delay is not None, delay or 0.0)
     algorithm.AddObserver(vtkCommand.ProgressEvent, progress)
-    errors = []
-    observe_messages(algorithm, label, errors, report)
+    errors, warnings = [], []
+    observe_messages(algorithm, errors, warnings)
     algorithm.SetInputData(data)
     start = time.perf_counter()
     algorithm.Update()
     progress.done()
+    warn(label, warnings if report else [])
     if errors:
         if report:
             print(f"rbfknn_tool: {label} failed: {errors[0]}", file=sys.stderr)
@@ -400,206 +438,6 @@ def run(algorithm, data, label, args, stages=(), report=True):
 PRECISION = {"single": 0, "double": 1, "input": 2}
 THREADING = {"all-cores": 0, "as-configured": 1}
 ORIENTATION = {"none": 0, "viewpoint": 1, "consistent": 2}
-INT_MAX = 2 ** 31 - 1
-OUTPUT_FORMATS = (".ply", ".pcd", ".las", ".vtp")
-
-
-def integer(text):
-    """An int option's value; 1e7 is accepted as 10000000, 2.5 is not an integer."""
-    try:
-        return int(text)
-    except ValueError:
-        value = float(text)  # a ValueError here is argparse's "invalid integer value"
-        if not math.isfinite(value) or value != int(value):
-            raise
-        return int(value)
-
-
-integer.__name__ = "integer"  # argparse names the type in its message
-
-# The real defaults of the options whose parser default is None, so that "given on the
-# command line" is known (an option given where it has no effect is an error).
-DEFAULTS = {
-    "precision": "input", "threading": "all-cores", "progress": "auto",
-    "neighbors": 25, "iterations": 1, "kernel_size": 5, "sigma_scale": 1.0, "radius": 0.0,
-    "initial_radius": 1e-6, "radius_step": 0.1, "mapping": "tangent-plane",
-    "feature_angle": 20.0, "outliers": "count", "outlier_threshold": 3,
-    "outlier_deviations": 3.0, "orientation": "none", "viewpoint": (0.0, 0.0, 0.0),
-    "grid": (50, 50, 50), "support_neighbors": 25, "support_radius": 0.0,
-    "radius_mode": "grid", "minimum_support": 1, "search_strategy": "binning",
-}
-
-# The valid range of each numeric option: the clamp of the filter property it sets
-# (vtkRBFKNNSmoothFilter.h, vtkGridDecimatePoints.h), which would otherwise clamp a
-# value out of range silently. None: no bound but finite.
-RANGES = {
-    "neighbors": (1, INT_MAX), "iterations": (0, 1000), "kernel_size": (1, 99),
-    "sigma_scale": (1e-6, 1e6), "radius": (0.0, None), "initial_radius": (0.0, None),
-    "radius_step": (1e-9, None), "feature_angle": (1.0, 89.0),
-    "outlier_threshold": (0, INT_MAX), "outlier_deviations": (0.0, 1e6),
-    "viewpoint": (None, None), "grid": (1, INT_MAX), "support_neighbors": (1, INT_MAX),
-    "support_radius": (0.0, None), "minimum_support": (1, INT_MAX),
-}
-
-SMOOTHING_OPTIONS = (
-    "neighbors", "iterations", "kernel_size", "sigma_scale", "radius", "mapping",
-    "feature_preserving", "feature_angle", "outliers", "outlier_threshold",
-    "outlier_deviations", "keep_outliers", "normals", "orientation", "viewpoint",
-    "displacement", "outlier_flags", "save_outliers")
-# A new decimation option joins this tuple, RANGES and DEFAULTS.
-DECIMATION_OPTIONS = (
-    "grid", "support_neighbors", "support_radius", "radius_mode", "minimum_support",
-    "search_strategy")
-
-
-class Plan:
-    """What a command line does: the stages it runs and the modes they run in."""
-
-    def __init__(self, args):
-        a = args
-        self.smooth, self.decimate = a.smooth, a.decimate
-        self.moves = a.smooth and a.iterations > 0
-        self.removes = self.moves and not a.keep_outliers
-        self.count = a.outliers == "count"
-        self.flags_outliers = self.moves or a.outlier_flags
-        self.estimates = ((a.smooth and a.radius == 0.0) or
-                          (a.decimate and a.support_radius == 0.0 and a.radius_mode == "density"))
-
-
-# Each option given explicitly must pass every rule naming it, in this order: (options,
-# whether they have an effect in the plan, what the message says when they have none).
-RULES = [
-    (SMOOTHING_OPTIONS, lambda p, a: p.smooth, "is a smoothing option: add --smooth"),
-    (DECIMATION_OPTIONS, lambda p, a: p.decimate, "is a decimation option: add --decimate"),
-    (("initial_radius", "radius_step"), lambda p, a: p.estimates,
-     "has no effect: no density radius is estimated (the smoothing's needs --radius 0, "
-     "the decimation's --radius-mode density and --support-radius 0)"),
-    (("kernel_size", "sigma_scale", "mapping"), lambda p, a: p.moves,
-     "has no effect with --iterations 0 (no point moves)"),
-    (("feature_preserving",), lambda p, a: p.moves and a.mapping == "tangent-plane",
-     "needs --mapping tangent-plane and --iterations 1 or more"),
-    (("feature_angle",), lambda p, a: a.feature_preserving, "needs --feature-preserving"),
-    (("outlier_threshold",), lambda p, a: p.count, "needs --outliers count (the default)"),
-    (("outlier_deviations",), lambda p, a: not p.count, "needs --outliers statistical"),
-    (("outliers", "outlier_threshold", "outlier_deviations"), lambda p, a: p.flags_outliers,
-     "has no effect with --iterations 0 unless --outlier-flags shows the outliers"),
-    (("keep_outliers",), lambda p, a: p.moves,
-     "has no effect with --iterations 0 (no outlier is removed)"),
-    (("outlier_flags",), lambda p, a: a.keep_outliers or not p.moves,
-     "needs --keep-outliers (with the outliers removed, every kept point's flag is 0)"),
-    (("orientation",), lambda p, a: a.normals, "needs --normals"),
-    (("viewpoint",), lambda p, a: a.orientation == "viewpoint", "needs --orientation viewpoint"),
-    (("radius_mode",), lambda p, a: a.support_radius == 0.0,
-     "has no effect with --support-radius above 0"),
-    (("save_smoothed",), lambda p, a: p.smooth and p.decimate,
-     "needs both --smooth and --decimate"),
-    (("save_outliers",), lambda p, a: p.removes,
-     "needs outliers removed: --iterations 1 or more and no --keep-outliers"),
-]
-
-
-def option(dest):
-    return "--" + dest.replace("_", "-")
-
-
-def fill_defaults(args):
-    """The set of options given on the command line; the others get their defaults."""
-    given = set()
-    for dest, value in vars(args).items():
-        if dest in DEFAULTS and value is None:
-            setattr(args, dest, DEFAULTS[dest])
-        elif value is not None and value is not False:
-            given.add(dest)
-    return given
-
-
-def bound(value):
-    return str(value) if isinstance(value, int) else f"{value:g}"
-
-
-def check_ranges(args, given):
-    for dest, (low, high) in RANGES.items():
-        if dest not in given:
-            continue
-        values = getattr(args, dest)
-        for value in values if isinstance(values, (list, tuple)) else [values]:
-            kind = "an integer" if isinstance(value, int) else "a number"
-            if isinstance(value, float) and not math.isfinite(value):
-                fail(2, f"{option(dest)} {value}: must be a finite number")
-            if (low is not None and value < low) or (high is not None and value > high):
-                span = (f"from {bound(low)} to {bound(high)}" if high is not None else
-                        f"of at least {bound(low)}")
-                fail(2, f"{option(dest)} {value}: out of range, must be {kind} {span}")
-
-
-def check_values(args, given, plan, matrix_side):
-    """The options that limit each other: the cases the filters would clamp, warn about
-    or turn into an empty output."""
-    if "kernel_size" in given and args.kernel_size % 2 == 0:
-        fail(2, f"--kernel-size {args.kernel_size}: must be odd (the mask has a centre cell)")
-    side = matrix_side(args.neighbors)
-    if "kernel_size" not in given:
-        args.kernel_size = min(args.kernel_size, side)  # the default fits any k, unwarned
-    elif args.kernel_size > side:
-        fail(2, f"--kernel-size {args.kernel_size}: at most the mapping matrix side {side} "
-                f"of --neighbors {args.neighbors}")
-    if plan.removes and plan.count and args.neighbors < args.outlier_threshold:
-        fail(2, f"--neighbors {args.neighbors} is below --outlier-threshold "
-                f"{args.outlier_threshold}: every point would be removed as an outlier")
-    if plan.decimate and args.minimum_support > args.support_neighbors:
-        fail(2, f"--minimum-support {args.minimum_support} is above --support-neighbors "
-                f"{args.support_neighbors}: no node could keep a point")
-
-
-def same_file(a, b):
-    if os.path.exists(a) and os.path.exists(b):
-        return os.path.samefile(a, b)
-    return os.path.realpath(a) == os.path.realpath(b)
-
-
-def check_paths(args, given):
-    """The output files: a known format, none the same as another, and the input replaced
-    only with --overwrite."""
-    if args.output is None and not args.info:
-        fail(2, "the output file is missing (only --info runs without one)")
-    outputs = [(name, path) for name, path in (("output", args.output),
-                                               ("--save-smoothed", args.save_smoothed),
-                                               ("--save-outliers", args.save_outliers)) if path]
-    for name, path in outputs:
-        if os.path.splitext(path)[1].lower() not in OUTPUT_FORMATS:
-            fail(2, f"{path}: unknown output format (use .ply, .pcd, .las or .vtp)")
-    for i, (name, path) in enumerate(outputs):
-        for other, other_path in outputs[i + 1:]:
-            if same_file(path, other_path):
-                fail(2, f"{path}: {name} and {other} name the same file")
-    replaces = args.output is not None and same_file(args.input, args.output)
-    if replaces and "overwrite" not in given:
-        fail(2, f"{args.output}: the output is the input file; add --overwrite to replace it")
-    if "overwrite" in given and not replaces:
-        fail(2, "--overwrite has no effect: the output is not the input file")
-    for name, path in outputs[1:]:
-        if same_file(args.input, path):
-            fail(2, f"{path}: {name} names the input file")
-
-
-def validate(args, matrix_side):
-    """Every option checked before anything is read or written; a usage error exits 2."""
-    given = fill_defaults(args)
-    if not args.smooth and not args.decimate:
-        # With neither stage named, smoothing runs; --info reports on both.
-        args.smooth = True
-        args.decimate = args.info
-    plan = Plan(args)
-    check_ranges(args, given)
-    for options, effective, reason in RULES:
-        for dest in options:
-            if dest in given and not effective(plan, args):
-                fail(2, f"{option(dest)} {reason}")
-    check_values(args, given, plan, matrix_side)
-    check_paths(args, given)
-    return plan
-
-
 def build_parser():
     parser = argparse.ArgumentParser(
         prog="rbfknn_tool.py", description=__doc__.split("\n")[0],
@@ -696,7 +534,12 @@ def build_parser():
     return parser
 
 
-INPUT_INDEX = "rbfknn_tool InputIndex"  # tags the points to find the removed ones
+# --save-outliers tags the input points with their index, which the smoothing copies to
+# the points it keeps: the removed ones are the indices missing from its output, found in
+# the run the user asked for. RemoveOutliers off with ComputeOutlierFlags gives the same
+# kept points only for one pass without normals: kept outliers stay in the neighbourhoods
+# of the later passes and of the normals (vtkRBFKNNSmoothFilter drops them after each pass).
+INPUT_INDEX = "rbfknn_tool InputIndex"
 
 
 def subset(data, positions):
@@ -729,13 +572,15 @@ def tag_points(data):
 
 
 def removed_points(piece, smoothed):
-    """The points of `piece` (tagged) missing from `smoothed`, with the input's arrays; the
-    tag removed from both clouds."""
+    """The finite points of `piece` (tagged) missing from `smoothed`, with the input's
+    arrays; the tag removed from both clouds."""
     import numpy as np
     from vtkmodules.util.numpy_support import vtk_to_numpy
     before = vtk_to_numpy(piece.GetPointData().GetArray(INPUT_INDEX))
     after = vtk_to_numpy(smoothed.GetPointData().GetArray(INPUT_INDEX))
-    positions = np.nonzero(~np.isin(before, after, assume_unique=True))[0]
+    # The points with a NaN or Inf coordinate are skipped, not outliers.
+    finite = np.isfinite(vtk_to_numpy(piece.GetPoints().GetData())).all(axis=1)
+    positions = np.nonzero(~np.isin(before, after, assume_unique=True) & finite)[0]
     smoothed.GetPointData().RemoveArray(INPUT_INDEX)
     piece.GetPointData().RemoveArray(INPUT_INDEX)
     return subset(piece, positions)
@@ -796,10 +641,11 @@ def density_radius(data, neighbors, args, rbfknn):
             caller.SetAbortExecute(1)
 
     f.AddObserver(vtkCommand.ProgressEvent, stop)
-    errors = []
-    observe_messages(f, "radius estimation", errors)
+    errors, warnings = [], []
+    observe_messages(f, errors, warnings)
     f.SetInputData(data)
     f.Update()
+    warn("radius estimation", warnings)
     if errors:
         fail(1, f"radius estimation failed: {errors[0]}")
     return f.GetComputedRadius()
@@ -844,19 +690,21 @@ def print_info(data, args, plan, rbfknn):
               f"{' x '.join(f'{h:.6g}' for h in spacing)}, {nodes} nodes, support radius {radius}")
 
 
-def smooth(data, args, rbfknn, say, total, rank0):
-    """The smoothing stage: the smoothed cloud and, with --save-outliers, the outliers."""
+def smooth(data, args, rbfknn, say, total, rank0, skipped):
+    """The smoothing stage: the smoothed cloud and, with --save-outliers, the outliers.
+    `skipped`: the input's points with a NaN or Inf coordinate, which the filter skips."""
     f = rbfknn.vtkRBFKNNSmoothFilter()
     configure_smoothing(f, args)
-    count = total(data.GetNumberOfPoints())
+    count = total(data.GetNumberOfPoints()) - skipped
     passes = max(1, args.iterations)
     stages = [f"pass {i} of {passes}" for i in range(1, passes + 1)]
     stages += ["normals"] if args.normals else []
     smoothed, seconds = run(f, data, "smoothing", args, stages, rank0)
     outliers = removed_points(data, smoothed) if args.save_outliers else None
     kept = total(smoothed.GetNumberOfPoints())
-    say(f"smoothed  {kept} points ({count - kept} "
-        f"outliers removed), {args.iterations} iteration(s), "
+    say(f"smoothed  {kept} points ({count - kept} outliers removed" +
+        (f", {skipped} not finite skipped" if skipped else "") +
+        f"), {args.iterations} iteration(s), "
         f"{f.GetMappingModeAsString()} mapping" +
         (" (feature-preserving)" if f.GetFeaturePreserving() else "") +
         f", {f.GetOutlierModeAsString()} outliers, radius "
@@ -876,6 +724,13 @@ def decimate(data, args, rbfknn, say, total, rank0):
     return decimated
 
 
+def count_not_finite(data):
+    """The points with a NaN or Inf coordinate, which both filters skip."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    return int((~np.isfinite(vtk_to_numpy(data.GetPoints().GetData())).all(axis=1)).sum())
+
+
 def write_replacing(data, path):
     """Write through a temporary file beside `path`, renamed over it once complete, so a
     failed write leaves no file and an overwritten input stays whole until then."""
@@ -892,10 +747,16 @@ def write_replacing(data, path):
 def main(argv=None):
     args = build_parser().parse_args(argv)
     rbfknn = import_filters()
-    plan = validate(args, rbfknn.vtkRBFKNNSmoothFilter.GetMappingMatrixSide)
+    try:
+        plan = validate(args, rbfknn.vtkRBFKNNSmoothFilter.GetMappingMatrixSide)
+    except UsageError as error:
+        fail(2, str(error))
     data = read_cloud(args.input)
     if data.GetNumberOfPoints() == 0:
         fail(1, f"{args.input}: no points")
+    skipped = count_not_finite(data)
+    if skipped == data.GetNumberOfPoints():
+        fail(1, f"{args.input}: no point has finite coordinates")
     controller = mpi_controller()
     rank0 = controller is None or controller.GetLocalProcessId() == 0
     say = print if rank0 else (lambda *a, **k: None)
@@ -925,7 +786,7 @@ def main(argv=None):
     # Written once every stage has succeeded, so a failing stage leaves no file.
     outputs = []
     if args.smooth:
-        data, outliers = smooth(data, args, rbfknn, say, total, rank0)
+        data, outliers = smooth(data, args, rbfknn, say, total, rank0, skipped)
         if args.save_smoothed:
             outputs.append((data, args.save_smoothed))
         if args.save_outliers:

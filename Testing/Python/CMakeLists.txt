@@ -66,7 +66,7 @@ if (RBFKNN_PVBATCH)
     rbfknn_add_python_test(ToolBadInput COMMAND "${RBFKNN_SYSTEM_PYTHON}"
       "${here}/TestRBFKNNToolBadInput.py" --pvbatch "${RBFKNN_PVBATCH}"
       --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
-      PROPERTIES TIMEOUT 900)
+      ${tool_mpi} PROPERTIES TIMEOUT 900)
   endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"

@@ -7,10 +7,11 @@ output that would replace the input or another output. Each must exit non-zero w
 message naming the option or the file, write nothing and leave the input's bytes as
 they were; the cases are printed as a table (case, exit code, first line of the
 message). Then the positive side: --overwrite, --save-outliers (removed + kept = input,
-and the kept cloud the same bytes as without it) and --info.
+and the kept cloud the same bytes as without it; with --mpiexec also on 3 MPI ranks) and
+--info.
 
   python3 TestRBFKNNToolBadInput.py --pvbatch /usr/bin/pvbatch --tool Examples/rbfknn_tool.py
-                                    --temp DIR
+                                    --temp DIR [--mpiexec /usr/bin/mpiexec]
 """
 import argparse
 import hashlib
@@ -23,6 +24,7 @@ import sys
 
 from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
@@ -101,13 +103,21 @@ def make_bad_files(temp, ply, tool):
     writer.SetInputData(read(ply))
     writer.SetFileTypeToASCII()
     writer.Write()
+    legacy = []
+    for mode, name in ((1, "ascii"), (2, "binary")):
+        legacy.append((f"{name} .vtk", os.path.join(temp, f"good-{name}.vtk")))
+        writer = vtkPolyDataWriter()
+        writer.SetFileName(legacy[-1][1])
+        writer.SetInputData(read(ply))
+        writer.SetFileType(mode)
+        writer.Write()
     files = [("missing file", os.path.join(temp, "missing.ply"))]
     for ext in ("ply", "vtp", "vtk", "pcd", "las", "xyz", "csv", "pts"):
         path = os.path.join(temp, f"empty.{ext}")
         open(path, "wb").close()
         files.append((f"empty .{ext}", path))
-    for name, source in (("binary .ply", ply), ("ascii .ply", ascii_ply), (".vtp", vtp),
-                         (".pcd", pcd), (".las", las)):
+    for name, source in [("binary .ply", ply), ("ascii .ply", ascii_ply), (".vtp", vtp),
+                         (".pcd", pcd), (".las", las)] + legacy:
         with open(source, "rb") as handle:
             data = handle.read()
         path = os.path.join(temp, "truncated-" + os.path.basename(source))
@@ -210,6 +220,7 @@ def main():
     parser.add_argument("--pvbatch", required=True)
     parser.add_argument("--tool", required=True)
     parser.add_argument("--temp", required=True)
+    parser.add_argument("--mpiexec")
     args = parser.parse_args()
     shutil.rmtree(args.temp, ignore_errors=True)
     os.makedirs(args.temp)
@@ -270,6 +281,10 @@ def main():
     # Input files that cannot be read.
     for case, path in make_bad_files(args.temp, ply, tool):
         bad_case(case, [path, out], path, 2, [out], [path])
+    nan = os.path.join(args.temp, "nan.xyz")
+    with open(nan, "w", encoding="ascii") as handle:
+        handle.write("nan 0 0\n1 inf 2\n")
+    bad_case("no point with finite coordinates", [nan, out], nan, 1, [out], [nan])
 
     print()
     print(f"{'case':<48} {'exit':>4}  first line of the message")
@@ -305,6 +320,24 @@ def main():
         strays = sum(1 for i in range(r.GetNumberOfPoints())
                      if r.GetPointData().GetArray("Weight").GetValue(i) >= count - 20)
         check(strays >= 10, f"--save-outliers: {strays} of the 20 stray points among the removed")
+
+    if args.mpiexec:
+        # The same outliers and kept points on 3 ranks (the pieces gathered in rank order).
+        kept3, removed3 = (os.path.join(args.temp, f"{n}-mpi.vtp") for n in ("kept", "removed"))
+        run = subprocess.run(
+            [args.mpiexec, "-n", "3", "--oversubscribe", args.pvbatch, "--mpi", "--symmetric",
+             args.tool, vtp, kept3, "--iterations", "3", "--save-outliers", removed3],
+            capture_output=True, text=True, timeout=300,
+            env=dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1"))
+
+        def points(path):
+            data = read(path)
+            return [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
+
+        check(run.returncode == 0 and points(kept3) == points(kept) and
+              points(removed3) == points(removed),
+              f"--save-outliers on 3 MPI ranks: the serial files' points, in order "
+              f"({len(points(removed3)) if os.path.exists(removed3) else 'no'} outliers)")
 
     # --info: the report, no output needed, nothing written.
     for arguments in ([vtp], [vtp, out], [vtp, "--decimate", "--grid", "10", "10", "10",
