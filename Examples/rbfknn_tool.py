@@ -22,7 +22,8 @@ Every option is checked before a file is read: a value out of its range (the mes
 gives it), a non-finite number, and an option given where it has no effect (--grid
 without --decimate, --feature-angle without --feature-preserving ...) are usage errors.
 The output never replaces the input without --overwrite, and files are written only
-once every stage has succeeded.
+once every stage has succeeded. The rules live in rbfknn_tool_options.py, beside this
+script (copy both).
 
 In parallel, `mpirun -np N pvbatch --mpi --symmetric Examples/rbfknn_tool.py ...`:
 every rank reads the file and keeps its share of the points (contiguous, in file
@@ -751,13 +752,15 @@ def main(argv=None):
         plan = validate(args, rbfknn.vtkRBFKNNSmoothFilter.GetMappingMatrixSide)
     except UsageError as error:
         fail(2, str(error))
+    controller = mpi_controller()
+    if controller and args.normals and args.orientation == "consistent":
+        fail(2, "--orientation consistent needs the whole cloud: run it on one process")
     data = read_cloud(args.input)
     if data.GetNumberOfPoints() == 0:
         fail(1, f"{args.input}: no points")
     skipped = count_not_finite(data)
     if skipped == data.GetNumberOfPoints():
         fail(1, f"{args.input}: no point has finite coordinates")
-    controller = mpi_controller()
     rank0 = controller is None or controller.GetLocalProcessId() == 0
     say = print if rank0 else (lambda *a, **k: None)
     say(f"read      {args.input}: {data.GetNumberOfPoints()} points" +
@@ -766,8 +769,6 @@ def main(argv=None):
         if rank0:
             print_info(data, args, plan, rbfknn)
         return 0
-    if controller and args.normals and args.orientation == "consistent":
-        fail(2, "--orientation consistent needs the whole cloud: run it on one process")
     if args.save_outliers:
         tag_points(data)
     if controller:
