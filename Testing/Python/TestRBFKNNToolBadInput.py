@@ -6,7 +6,8 @@ filters' own errors, missing, empty, truncated and wrong-format input files, and
 output that would replace the input or another output. Each must exit non-zero with a
 message naming the option or the file, write nothing and leave the input's bytes as
 they were; the cases are printed as a table (case, exit code, first line of the
-message). Then the positive side: --overwrite, --save-outliers (removed + kept = input,
+message). The tool's defaults and ranges are checked against the filters' initialisers
+and clamps. Then the positive side: --overwrite, --save-outliers (removed + kept = input,
 and the kept cloud the same bytes as without it; with --mpiexec also on 3 MPI ranks) and
 --info.
 
@@ -215,6 +216,66 @@ def option_cases(temp):
     return bad, [side]
 
 
+# Each numeric option and the filter property it sets.
+PROPERTIES = {
+    "neighbors": ("smooth", "NumberOfNeighbors"), "iterations": ("smooth", "NumberOfIterations"),
+    "kernel_size": ("smooth", "KernelSize"), "sigma_scale": ("smooth", "SigmaScale"),
+    "radius": ("smooth", "Radius"), "initial_radius": ("smooth", "InitialRadius"),
+    "radius_step": ("smooth", "RadiusStep"), "feature_angle": ("smooth", "FeatureAngle"),
+    "outlier_threshold": ("smooth", "OutlierThreshold"),
+    "outlier_deviations": ("smooth", "OutlierDeviations"), "viewpoint": ("smooth", "Viewpoint"),
+    "grid": ("decimate", "GridResolution"), "support_neighbors": ("decimate", "NumberOfNeighbors"),
+    "support_radius": ("decimate", "Radius"), "minimum_support": ("decimate", "MinimumSupport"),
+}
+
+
+def check_tables(tool):
+    """The tool's defaults and ranges are the filters' initialisers and clamps: a value
+    just outside a range comes back clamped to its end."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(tool)))
+    from rbfknn_tool_options import (DECIMATION_OPTIONS, DEFAULTS, INT_MAX, RANGES,
+                                     SMOOTHING_OPTIONS)
+    import rbfknn_tool
+    # Every option left out gets its real default, every numeric one has a range and
+    # every stage option names its stage, so an option added to the parser without its
+    # rules is caught here.
+    general = ("smooth", "decimate", "save_smoothed", "overwrite", "info", "precision",
+               "threading", "progress", "initial_radius", "radius_step")  # the last two: both
+    for action in rbfknn_tool.build_parser()._actions:
+        if action.dest in ("help", "input", "output"):
+            continue
+        numeric = action.type in (int, float, rbfknn_tool.integer)
+        flag = action.option_strings[0]
+        check(action.dest in general + SMOOTHING_OPTIONS + DECIMATION_OPTIONS,
+              f"{flag}: general or in the tuple of its stage")
+        if action.const is None and action.metavar != "FILE":
+            check(action.default is None and action.dest in DEFAULTS and
+                  (not numeric or action.dest in RANGES),
+                  f"{flag}: parser default None, a default in DEFAULTS"
+                  f"{', a range in RANGES' if numeric else ''}")
+    from rbfknn import vtkGridDecimatePoints, vtkRBFKNNSmoothFilter
+    make = {"smooth": vtkRBFKNNSmoothFilter, "decimate": vtkGridDecimatePoints}
+    for dest, (stage, name) in PROPERTIES.items():
+        flag = "--" + dest.replace("_", "-")
+        default = getattr(make[stage](), "Get" + name)()
+        check(tuple(default) == tuple(DEFAULTS[dest]) if isinstance(default, tuple) else
+              default == DEFAULTS[dest], f"{flag} default {DEFAULTS[dest]} = {name} {default}")
+        low, high = RANGES[dest]
+        for end, outside in ((low, None if low is None else low - max(abs(low), 1.0)),
+                             (high, None if high in (None, INT_MAX) else high + 1.0)):
+            if outside is None or dest == "viewpoint":
+                continue
+            f = make[stage]()
+            value = int(outside) if isinstance(end, int) else outside
+            if dest == "grid":
+                f.SetGridResolution(value, value, value)
+                got = f.GetGridResolution()[0]
+            else:
+                getattr(f, "Set" + name)(value)
+                got = getattr(f, "Get" + name)()
+            check(got == end, f"{flag} range end {end}: {name} clamps {value} to {got}")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--pvbatch", required=True)
@@ -225,6 +286,7 @@ def main():
     shutil.rmtree(args.temp, ignore_errors=True)
     os.makedirs(args.temp)
     tool = [args.pvbatch, args.tool]
+    check_tables(args.tool)
     ply = os.path.join(args.temp, "sphere.ply")
     count = noisy_sphere(ply)
     table = []
