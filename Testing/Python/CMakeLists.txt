@@ -85,6 +85,7 @@ if (RBFKNN_PVBATCH)
     # Every bad option, option combination and input file: refused, nothing written.
     rbfknn_add_python_test(ToolBadInput COMMAND "${RBFKNN_SYSTEM_PYTHON}"
       "${here}/TestRBFKNNToolBadInput.py" --pvbatch "${RBFKNN_PVBATCH}"
+      --python "${RBFKNN_SYSTEM_PYTHON}"
       --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
       ${tool_mpi} PROPERTIES TIMEOUT 900)
   endif ()

@@ -12,7 +12,7 @@ and the kept cloud the same bytes as without it; with --mpiexec also on 3 MPI ra
 --info.
 
   python3 TestRBFKNNToolBadInput.py --pvbatch /usr/bin/pvbatch --tool Examples/rbfknn_tool.py
-                                    --temp DIR [--mpiexec /usr/bin/mpiexec]
+                                    --temp DIR [--mpiexec /usr/bin/mpiexec] [--python python3]
 """
 import argparse
 import hashlib
@@ -282,10 +282,14 @@ def main():
     parser.add_argument("--tool", required=True)
     parser.add_argument("--temp", required=True)
     parser.add_argument("--mpiexec")
+    parser.add_argument("--python",
+                        help="the interpreter of the single-process runs (default: --pvbatch); "
+                             "python3 starts in a fifth of pvbatch's time, and TestRBFKNNTool.py "
+                             "runs the tool under pvbatch")
     args = parser.parse_args()
     shutil.rmtree(args.temp, ignore_errors=True)
     os.makedirs(args.temp)
-    tool = [args.pvbatch, args.tool]
+    tool = [args.python or args.pvbatch, args.tool]
     check_tables(args.tool)
     ply = os.path.join(args.temp, "sphere.ply")
     count = noisy_sphere(ply)
