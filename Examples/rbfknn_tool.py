@@ -458,7 +458,8 @@ def build_parser():
                         "positive), viewpoint (facing --viewpoint), consistent (neighbours "
                         "agree, outward; one process only) (none)")
     s.add_argument("--viewpoint", type=float, nargs=3, metavar=("X", "Y", "Z"),
-                   help="Viewpoint, with --orientation viewpoint: the scanner position (0 0 0)")
+                   help="Viewpoint, with --orientation viewpoint: the scanner position; without it, "
+                        "the data's ScannerPosition array if it has one, else 0 0 0")
     s.add_argument("--displacement", action="store_true",
                    help="ComputeDisplacement: add RBFKNNDisplacement (output - input position)")
     s.add_argument("--outlier-flags", action="store_true",
@@ -554,6 +555,7 @@ def configure_smoothing(f, args):
     f.SetComputeNormals(args.normals)
     f.SetNormalOrientationMode(ORIENTATION[args.orientation])
     f.SetViewpoint(*args.viewpoint)
+    f.SetUseScannerPosition(args.use_scanner_position)
     f.SetComputeDisplacement(args.displacement)
     f.SetComputeOutlierFlags(args.outlier_flags)
 
@@ -657,7 +659,8 @@ def smooth(data, args, rbfknn, say, total, rank0, skipped):
         (" (feature-preserving)" if f.GetFeaturePreserving() else "") +
         f", {f.GetOutlierModeAsString()} outliers, radius "
         f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms" +
-        (f", normals ({f.GetNormalOrientationModeAsString()} orientation)"
+        (f", normals ({f.GetNormalOrientationModeAsString()} orientation" +
+         (f", facing the {f.GetUsedViewpoint()}" if f.GetUsedViewpoint() else "") + ")"
          if args.normals else ""))
     return smoothed, outliers
 

@@ -214,4 +214,6 @@ def validate(args, matrix_side):
                 raise UsageError(f"{option(dest)} {reason}")
     check_values(args, given, plan, matrix_side)
     check_paths(args, given)
+    # A --viewpoint typed wins over the scanner position the data may carry.
+    args.use_scanner_position = "viewpoint" not in given
     return plan
