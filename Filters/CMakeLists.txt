@@ -6,6 +6,8 @@ set(classes
   vtkRBFKNNPCDWriter
   vtkRBFKNNLASReader
   vtkRBFKNNLASWriter
+  vtkRBFKNNPLYReader
+  vtkRBFKNNPLYWriter
   vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
@@ -18,6 +20,9 @@ set(sources
   rbfknnIOPCD.cxx
   rbfknnIOPCDHeader.cxx
   rbfknnIOLAS.cxx
+  rbfknnIOPLY.cxx
+  rbfknnIOPLYHeader.cxx
+  rbfknnIOPLYWrite.cxx
   rbfknnSharedDensityRadius.cxx
   rbfknnSharedDistributed.cxx
   rbfknnSharedInput.cxx
@@ -45,6 +50,9 @@ set(private_headers
   rbfknnIOPCD.h
   rbfknnIOPCDHeader.h
   rbfknnIOLAS.h
+  rbfknnIOPLY.h
+  rbfknnIOPLYHeader.h
+  rbfknnIOPLYWrite.h
   rbfknnSharedDensityRadius.h
   rbfknnSharedDistributed.h
   rbfknnSharedInput.h
