@@ -43,7 +43,10 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNLASPrecision.cxx
   TestRBFKNNLASRoundTrip.cxx
   TestRBFKNNLASWaveformFormats.cxx
-  TestRBFKNNLASBadInput.cxx)
+  TestRBFKNNLASBadInput.cxx
+  TestRBFKNNPLYReadOthers.cxx
+  TestRBFKNNPLYRoundTrip.cxx
+  TestRBFKNNPLYBadInput.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -54,13 +57,14 @@ vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
 # The private headers of the module (the SMP scope helper, the search structure) are
 # tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
-# The format tests read files other programs wrote (Testing/Data/PCD and Testing/Data/LAS,
+# The format tests read files other programs wrote (Testing/Data/PCD, LAS and PLY,
 # each with its README.md) and write their own into the build tree's temporary folder.
 set(rbfknn_test_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${rbfknn_test_temp}")
 target_compile_definitions(RBFKNNCxxTests PRIVATE
   "RBFKNN_PCD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PCD\""
   "RBFKNN_LAS_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/LAS\""
+  "RBFKNN_PLY_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PLY\""
   "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\"")
 
 foreach (test IN LISTS tests)
