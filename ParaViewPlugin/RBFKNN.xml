@@ -3,8 +3,8 @@
 SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 SPDX-License-Identifier: BSD-3-Clause
 
-Server-manager XML of both RBFKNN filters and of the PCD and LAS readers and writers
-(File > Open and File > Save Data, by the extensions .pcd and .las). Property names are the C++ property
+Server-manager XML of both RBFKNN filters and of the PCD, LAS and PLY readers and writers
+(File > Open and File > Save Data, by the extensions .pcd, .las and .ply). Property names are the C++ property
 names, default_values the C++ initialisers and range domains the clamp macros of the
 class headers (Testing/Python/TestRBFKNNPluginProperties.py checks all three).
 The labels are the paraview.simple names: keep them stable.
@@ -386,6 +386,33 @@ The labels are the paraview.simple names: keep them stable.
         <ReaderFactory extensions="las" file_description="LAS LiDAR point cloud" />
       </Hints>
     </SourceProxy>
+
+    <!-- ParaView has its own PLY reader (polygons, points, normals, colours, texture
+    coordinates): this one has its own label and file_description, so that File > Open
+    offers both for .ply. -->
+    <SourceProxy name="RBFKNNPLYReader" class="vtkRBFKNNPLYReader" label="PLY Point Cloud Reader">
+      <Documentation
+        long_help="Read the vertices of a PLY file (ascii, binary_little_endian or binary_big_endian) with every vertex property."
+        short_help="Read a PLY point cloud, every vertex property kept.">
+        Reads the vertex element of a PLY 1.0 file into a point cloud with one vertex per
+        point: x y z as the points (float, or double if the file's are not all float),
+        nx ny nz (or normal_x ...) as Normals, red green blue [alpha] (or r g b,
+        diffuse_red ...) of uchar as the colours RGB or RGBA (shown as true colours),
+        NAME_0 NAME_1 ... as one array NAME of as many components, every other property
+        (confidence, intensity ...) as an array of its name and type. Faces, edges and
+        every other element are skipped: a mesh gives its vertices. Comments come as
+        the field data Comments. A truncated or corrupt file is an error with an empty
+        output.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
+        number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The PLY file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="ply" file_description="PLY point cloud, every vertex property" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="writers">
@@ -453,6 +480,41 @@ The labels are the paraview.simple names: keep them stable.
       <Hints>
         <Property name="Input" show="0" />
         <WriterFactory extensions="las" file_description="LAS LiDAR point cloud" />
+      </Hints>
+    </WriterProxy>
+
+    <WriterProxy name="RBFKNNPLYWriter" class="vtkRBFKNNPLYWriter" label="PLY Point Cloud Writer">
+      <Documentation
+        long_help="Write a point set as a PLY point cloud with every point-data array."
+        short_help="Write a PLY point cloud, every point array kept.">
+        Writes the points as the PLY vertex element: x y z (float or double as they are),
+        the normals as nx ny nz, unsigned char RGB or RGBA colours as red green blue
+        [alpha], every other numeric point-data array as properties of its name and type
+        (NAME_0 NAME_1 ... for several components; 64-bit integers as double), the field
+        data Comments as comments. Cells are not written. The PLY Point Cloud Reader reads
+        it back bit for bit. Serial: under MPI each rank writes its own piece.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The point set to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        panel_visibility="never">
+        <Documentation>The PLY file to write.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="DataMode" command="SetDataMode" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Ascii" />
+          <Entry value="1" text="Binary" />
+        </EnumerationDomain>
+        <Documentation>format binary_little_endian (the default: smaller, faster, exact) or ascii (text; floating-point values in the shortest form that reads back to the same bits).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <WriterFactory extensions="ply" file_description="PLY point cloud, every point array" />
       </Hints>
     </WriterProxy>
   </ProxyGroup>

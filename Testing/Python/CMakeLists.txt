@@ -44,6 +44,15 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PluginPCD COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPCD.py"
     ${pcd_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
 endif ()
+set(ply_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/PLY" --temp "${temp_dir}/ply")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(PLYSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPLY.py"
+    ${ply_args})
+endif ()
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(PluginPLY COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPLY.py"
+    ${ply_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+endif ()
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
 endif ()
