@@ -129,7 +129,7 @@ def read_cloud(path):
             fail(1, f"{path}: no points")
         return table_to_cloud(columns)
     if ext == ".ply":
-        from vtkmodules.vtkIOPLY import vtkPLYReader as Reader
+        Reader = import_filters().vtkRBFKNNPLYReader  # every vertex property, not only xyz
     elif ext == ".vtp":
         from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as Reader
     elif ext == ".vtk":
@@ -168,11 +168,8 @@ def read_cloud(path):
 def write_cloud(data, path):
     ext = os.path.splitext(path)[1].lower()
     if ext == ".ply":
-        from vtkmodules.vtkIOPLY import vtkPLYWriter
-        writer = vtkPLYWriter()
-        writer.SetFileTypeToBinary()
-        if data.GetPointData().GetScalars() is not None:
-            writer.SetArrayName(data.GetPointData().GetScalars().GetName() or "")
+        writer = import_filters().vtkRBFKNNPLYWriter()  # every point-data array
+        writer.SetDataModeToBinary()
     elif ext == ".vtp":
         from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
         writer = vtkXMLPolyDataWriter()

@@ -53,6 +53,10 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PluginPLY COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPLY.py"
     ${ply_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
 endif ()
+if (RBFKNN_SYSTEM_PYTHON AND RBFKNN_PVBATCH)
+  rbfknn_add_python_test(ToolPLY COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPLY.py"
+    ${ply_args} --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --pvbatch "${RBFKNN_PVBATCH}")
+endif ()
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
 endif ()

@@ -5,10 +5,13 @@ vtkRBFKNNPLYWriter` reads tinyply's icosahedron (points, normals, faces skipped)
 a `confidence` array and writes it back, binary and ascii. With --plugin (pvpython or
 pvbatch), also through the plugin: the reader by its label (PLYPointCloudReader, as
 ParaView's own PLY reader is what OpenDataFile picks for .ply) and the writer proxy
-RBFKNNPLYWriter.
+RBFKNNPLYWriter. With --tool and --pvbatch, Examples/rbfknn_tool.py smooths a PLY with
+confidence and intensity into a PLY: both survive, with the filter's
+Normals, Curvature and RBFKNNNeighborCount.
 
   python3 TestRBFKNNPLY.py --data Testing/Data/PLY --temp build/Testing/Temporary
   pvpython TestRBFKNNPLY.py --data ... --temp ... --plugin RBFKNN.so
+  python3 TestRBFKNNPLY.py --data ... --temp ... --tool Examples/rbfknn_tool.py --pvbatch pvbatch
 """
 import argparse
 import os
@@ -52,13 +55,61 @@ def with_confidence(cloud):
     return cloud
 
 
+def check_tool(args):
+    """The tool keeps every vertex property of a PLY through smoothing."""
+    import math
+    import subprocess
+    from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints, vtkUnsignedShortArray
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    points = vtkPoints()
+    confidence = vtkFloatArray()
+    confidence.SetName("confidence")
+    intensity = vtkUnsignedShortArray()
+    intensity.SetName("intensity")
+    for i in range(400):
+        theta, phi = 0.7 * i, math.acos(1 - 2 * (i + 0.5) / 400)
+        points.InsertNextPoint(math.sin(phi) * math.cos(theta), math.sin(phi) * math.sin(theta),
+                               math.cos(phi))
+        confidence.InsertNextValue(i / 400)
+        intensity.InsertNextValue(1000 + i)
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    cloud.GetPointData().AddArray(confidence)
+    cloud.GetPointData().AddArray(intensity)
+    source = os.path.join(args.temp, "TestRBFKNNPLY-tool-in.ply")
+    target = os.path.join(args.temp, "TestRBFKNNPLY-tool-out.ply")
+    writer = vtkRBFKNNPLYWriter()
+    writer.SetInputData(cloud)
+    writer.SetFileName(source)
+    check(writer.Write() == 1, "write the tool's input")
+    run = subprocess.run([args.pvbatch, args.tool, source, target, "--iterations", "2", "--normals"],
+                         capture_output=True, text=True, timeout=300)
+    check(run.returncode == 0, f"the tool smooths a PLY into a PLY ({run.stdout + run.stderr})")
+    out = read(target)
+    pd = out.GetPointData()
+    check(out.GetNumberOfPoints() == 400, "the tool's output: 400 points")
+    check(pd.GetNormals() is not None, "the tool's output has its Normals as nx ny nz")
+    for name, kind in (("confidence", "float"), ("intensity", "unsigned short"),
+                       ("Curvature", None), ("RBFKNNNeighborCount", "int")):
+        array = pd.GetArray(name)
+        check(array is not None and (kind is None or array.GetDataTypeAsString() == kind),
+              f"the tool's output keeps {name}")
+    check(pd.GetArray("intensity").GetRange() == (1000.0, 1399.0), "intensity values")
+    print("the tool: a PLY's confidence and intensity survive smoothing into a PLY")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--data", required=True)
     parser.add_argument("--temp", required=True)
     parser.add_argument("--plugin")
+    parser.add_argument("--tool")
+    parser.add_argument("--pvbatch")
     args = parser.parse_args()
     os.makedirs(args.temp, exist_ok=True)
+    if args.tool:
+        check_tool(args)
+        return
     source = os.path.join(args.data, "tinyply_icosahedron.ply")
     cloud = read(source)
     check_icosahedron(cloud, "vtkRBFKNNPLYReader")
