@@ -46,20 +46,22 @@ bool ListCount(const unsigned char* in, int type, bool swap, std::uint64_t& coun
   unsigned char bytes[8];
   const int size = PLYTypeSize(type);
   CopyValue(in, bytes, size, swap);
-  return WithValueType(type, [&](auto zero) {
-    decltype(zero) value;
-    std::memcpy(&value, bytes, sizeof(value));
-    if constexpr (std::is_integral<decltype(zero)>::value)
+  return WithValueType(type,
+    [&](auto zero)
     {
-      if (value < 0)
+      decltype(zero) value;
+      std::memcpy(&value, bytes, sizeof(value));
+      if constexpr (std::is_integral<decltype(zero)>::value)
       {
-        return false;
+        if (value < 0)
+        {
+          return false;
+        }
+        count = static_cast<std::uint64_t>(value);
+        return true;
       }
-      count = static_cast<std::uint64_t>(value);
-      return true;
-    }
-    return false;
-  });
+      return false;
+    });
 }
 
 vtkSmartPointer<vtkDataArray> NewArray(int type, int components, vtkIdType n, const char* name)
@@ -103,8 +105,8 @@ struct Cloud
 /// that `typeOk` accepts, then those of the rest (optional) that are there and of that
 /// type too; empty when a required one is missing or of another type.
 template <typename Ok>
-std::vector<int> FindSet(const PLYElement& v, std::initializer_list<const char*> names,
-  std::size_t required, Ok typeOk)
+std::vector<int> FindSet(
+  const PLYElement& v, std::initializer_list<const char*> names, std::size_t required, Ok typeOk)
 {
   std::vector<int> found;
   for (const char* name : names)
@@ -192,16 +194,17 @@ bool MakeColumns(const PLYElement& v, vtkIdType n, Cloud& cloud, std::string& er
   {
     cloud.Normals = NewArray(v.Properties[normals[0]].Type, 3, n, "Normals");
   }
-  const std::vector<int> colors =
-    FindAnySet(v, { { "red", "green", "blue", "alpha" }, { "r", "g", "b", "a" },
-      { "diffuse_red", "diffuse_green", "diffuse_blue", "diffuse_alpha" } }, 3, uchar);
+  const std::vector<int> colors = FindAnySet(v,
+    { { "red", "green", "blue", "alpha" }, { "r", "g", "b", "a" },
+      { "diffuse_red", "diffuse_green", "diffuse_blue", "diffuse_alpha" } },
+    3, uchar);
   if (colors.size() >= 3)
   {
     const int k = static_cast<int>(colors.size());
     cloud.Colors = NewArray(VTK_UNSIGNED_CHAR, k, n, k == 3 ? "RGB" : "RGBA");
   }
-  for (const auto& set : { std::make_pair(&normals, cloud.Normals.Get()),
-         std::make_pair(&colors, cloud.Colors.Get()) })
+  for (const auto& set :
+    { std::make_pair(&normals, cloud.Normals.Get()), std::make_pair(&colors, cloud.Colors.Get()) })
   {
     for (std::size_t c = 0; set.second && c < set.first->size(); ++c)
     {
@@ -279,9 +282,9 @@ bool CheckSizes(const PLYHeader& h, std::size_t available, std::string& error)
     {
       counts += (counts.empty() ? "" : ", ") + std::to_string(e.Count) + " " + e.Name;
     }
-    error = "the header declares " + counts + " (at least " + std::to_string(least) +
-      " bytes of " + (ascii ? "ASCII" : "binary") + " data) but the file has only " +
-      std::to_string(available) + " bytes after the header";
+    error = "the header declares " + counts + " (at least " + std::to_string(least) + " bytes of " +
+      (ascii ? "ASCII" : "binary") + " data) but the file has only " + std::to_string(available) +
+      " bytes after the header";
     return false;
   }
   return true;
@@ -327,7 +330,8 @@ public:
     {
       for (const Column& column : columns)
       {
-        if (!this->Property(*column.Property, column.Array ? column.Destination(i) : nullptr, error))
+        if (!this->Property(
+              *column.Property, column.Array ? column.Destination(i) : nullptr, error))
         {
           error = "vertex " + std::to_string(i) + ": " + error;
           return false;
@@ -430,7 +434,8 @@ public:
     {
       for (const Column& column : columns)
       {
-        if (!this->Property(*column.Property, column.Array ? column.Destination(i) : nullptr, error))
+        if (!this->Property(
+              *column.Property, column.Array ? column.Destination(i) : nullptr, error))
         {
           error = "vertex " + std::to_string(i) + ": " + error;
           return false;
@@ -459,7 +464,8 @@ private:
   }
 
   /// One value of type `type` into `out` (unless null).
-  bool Value(int type, const char* name, unsigned char* out, std::uint64_t* count, std::string& error)
+  bool Value(
+    int type, const char* name, unsigned char* out, std::uint64_t* count, std::string& error)
   {
     const char* begin = nullptr;
     const char* end = nullptr;
@@ -468,26 +474,28 @@ private:
       error = std::string("the data end in property ") + name;
       return false;
     }
-    const bool good = WithValueType(type, [&](auto zero) {
-      decltype(zero) value;
-      if (!Parse(begin, end, value))
+    const bool good = WithValueType(type,
+      [&](auto zero)
       {
-        return false;
-      }
-      if (out)
-      {
-        std::memcpy(out, &value, sizeof(value));
-      }
-      if constexpr (std::is_integral<decltype(zero)>::value)
-      {
-        if (count)
+        decltype(zero) value;
+        if (!Parse(begin, end, value))
         {
-          *count = value < 0 ? std::numeric_limits<std::uint64_t>::max()
-                             : static_cast<std::uint64_t>(value);
+          return false;
         }
-      }
-      return true;
-    });
+        if (out)
+        {
+          std::memcpy(out, &value, sizeof(value));
+        }
+        if constexpr (std::is_integral<decltype(zero)>::value)
+        {
+          if (count)
+          {
+            *count = value < 0 ? std::numeric_limits<std::uint64_t>::max()
+                               : static_cast<std::uint64_t>(value);
+          }
+        }
+        return true;
+      });
     if (!good)
     {
       error = "'" + std::string(begin, std::min<std::size_t>(end - begin, 40)) +
@@ -554,7 +562,8 @@ bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, st
 
 /// The elements up to the vertex element, skipped; then its records into the columns.
 template <typename Body>
-bool ReadElements(Body& body, const PLYHeader& h, vtkIdType n, const Cloud& cloud, std::string& error)
+bool ReadElements(
+  Body& body, const PLYHeader& h, vtkIdType n, const Cloud& cloud, std::string& error)
 {
   for (const PLYElement& e : h.Elements)
   {

@@ -85,8 +85,8 @@ bool ParseProperty(const std::vector<std::string>& w, PLYHeader& header,
   p.Name = w.back();
   if (!p.Type || (list && !p.CountType))
   {
-    error = "unknown type '" + (list && !p.CountType ? w[2] : w[list ? 3 : 1]) +
-      "' of property " + p.Name;
+    error = "unknown type '" + (list && !p.CountType ? w[2] : w[list ? 3 : 1]) + "' of property " +
+      p.Name;
     return false;
   }
   if (list && (p.CountType == VTK_FLOAT || p.CountType == VTK_DOUBLE))
@@ -252,7 +252,8 @@ bool ParsePLYHeader(const char* bytes, std::size_t size, PLYHeader& header, std:
     const void* found = at < size ? std::memchr(bytes + at, '\n', size - at) : nullptr;
     if (!found)
     {
-      error = lineNumber == 1 ? "it is not a PLY file (no 'ply' line)" : "the header has no end_header";
+      error =
+        lineNumber == 1 ? "it is not a PLY file (no 'ply' line)" : "the header has no end_header";
       return false;
     }
     const std::size_t end = static_cast<const char*>(found) - bytes;
@@ -331,9 +332,9 @@ bool ParsePLYHeader(const char* bytes, std::size_t size, PLYHeader& header, std:
 std::string FormatPLYHeader(const PLYHeader& header)
 {
   std::string text = "ply\nformat ";
-  text += header.Encoding == PLYEncoding::Ascii ? "ascii"
+  text += header.Encoding == PLYEncoding::Ascii       ? "ascii"
     : header.Encoding == PLYEncoding::BinaryBigEndian ? "binary_big_endian"
-                                                       : "binary_little_endian";
+                                                      : "binary_little_endian";
   text += " 1.0\n";
   for (const std::string& c : header.Comments)
   {

@@ -30,9 +30,9 @@ namespace detail
 struct PLYProperty
 {
   std::string Name;
-  int Type = 0;       ///< the VTK type of a value (VTK_SIGNED_CHAR .. VTK_DOUBLE)
+  int Type = 0; ///< the VTK type of a value (VTK_SIGNED_CHAR .. VTK_DOUBLE)
   bool IsList = false;
-  int CountType = 0;  ///< a list's count: a VTK integer type
+  int CountType = 0; ///< a list's count: a VTK integer type
 };
 
 struct PLYElement

@@ -114,7 +114,8 @@ vtkSmartPointer<vtkDataArray> PointsOf(vtkPointSet* input)
 /// 3 or 4 components, else such an array named RGB or RGBA.
 vtkDataArray* ColorsOf(vtkPointData* pd)
 {
-  const auto isColor = [](vtkDataArray* a) {
+  const auto isColor = [](vtkDataArray* a)
+  {
     return a && a->GetDataType() == VTK_UNSIGNED_CHAR &&
       (a->GetNumberOfComponents() == 3 || a->GetNumberOfComponents() == 4);
   };
@@ -151,9 +152,8 @@ std::vector<OutProperty> OutProperties(
     normals = nullptr;
   }
   vtkDataArray* colors = ColorsOf(pd);
-  const auto append = [](std::string& list, const char* name) {
-    list += std::string(list.empty() ? "" : ", ") + (name ? name : "(unnamed)");
-  };
+  const auto append = [](std::string& list, const char* name)
+  { list += std::string(list.empty() ? "" : ", ") + (name ? name : "(unnamed)"); };
   for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
   {
     vtkSmartPointer<vtkDataArray> array = pd->GetArray(a);
@@ -188,8 +188,7 @@ std::vector<OutProperty> OutProperties(
     std::vector<std::string> names;
     for (int c = 0; c < components; ++c)
     {
-      names.push_back(
-        PropertyName(components == 1 ? base : base + "_" + std::to_string(c), taken));
+      names.push_back(PropertyName(components == 1 ? base : base + "_" + std::to_string(c), taken));
     }
     AddProperties(out, array, type, names);
   }
@@ -213,18 +212,20 @@ void AppendPoint(
       continue;
     }
     // The shortest text that reads back to the same bits.
-    char* end = WithValueType(p.Property.Type, [&](auto zero) {
-      decltype(zero) value;
-      std::memcpy(&value, in, sizeof(value));
-      if constexpr (sizeof(value) == 1)
+    char* end = WithValueType(p.Property.Type,
+      [&](auto zero)
       {
-        return std::to_chars(text, text + sizeof(text), static_cast<int>(value)).ptr;
-      }
-      else
-      {
-        return std::to_chars(text, text + sizeof(text), value).ptr;
-      }
-    });
+        decltype(zero) value;
+        std::memcpy(&value, in, sizeof(value));
+        if constexpr (sizeof(value) == 1)
+        {
+          return std::to_chars(text, text + sizeof(text), static_cast<int>(value)).ptr;
+        }
+        else
+        {
+          return std::to_chars(text, text + sizeof(text), value).ptr;
+        }
+      });
     out.append(text, end).push_back(' ');
   }
   if (!binary)
@@ -237,8 +238,7 @@ void AppendPoint(
 std::vector<std::string> Lines(vtkFieldData* fd, const char* name)
 {
   std::vector<std::string> lines;
-  vtkStringArray* array =
-    fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  vtkStringArray* array = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
   for (vtkIdType k = 0; array && k < array->GetNumberOfValues(); ++k)
   {
     std::string line = array->GetValue(k);
@@ -259,8 +259,8 @@ bool WritePLY(vtkPointSet* input, bool binary, const std::string& fileName, std:
   const std::vector<OutProperty> properties = OutProperties(input, skipped, converted);
   if (!skipped.empty())
   {
-    warning = "arrays that are not numeric or have fewer tuples than points are not written: " +
-      skipped;
+    warning =
+      "arrays that are not numeric or have fewer tuples than points are not written: " + skipped;
   }
   if (!converted.empty())
   {

@@ -3,12 +3,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
 #
 # Bounded libFuzzer campaigns on both filters (Testing/Fuzz/RBFKNNFuzz.cxx), the PCD
-# reader and writer (RBFKNNFuzzPCD.cxx) and the LAS reader and writer (RBFKNNFuzzLAS.cxx),
+# reader and writer (RBFKNNFuzzPCD.cxx), the LAS reader and writer (RBFKNNFuzzLAS.cxx)
+# and the PLY reader and writer (RBFKNNFuzzPLY.cxx),
 # built with clang, AddressSanitizer and UndefinedBehaviorSanitizer in their own folder
 # ($RBFKNN_FUZZ_BUILD_DIR, default build-fuzz/). Seconds: $RBFKNN_FUZZ_SECONDS (60), split
-# evenly between the three targets. Each starts from its committed corpus (corpus/,
-# corpus-pcd/, corpus-las/); a crash leaves crash-* in the build folder: copy it to
-# Testing/Fuzz/regressions/ (regressions-pcd/, regressions-las/ for the readers) so that
+# evenly between the four targets. Each starts from its committed corpus (corpus/,
+# corpus-pcd/, corpus-las/, corpus-ply/); a crash leaves crash-* in the build folder: copy
+# it to Testing/Fuzz/regressions/ (regressions-pcd/, -las/, -ply/ for the readers) so that
 # the ordinary test suite replays it forever.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,9 +21,9 @@ seconds=${RBFKNN_FUZZ_SECONDS:-60}
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DRBFKNN_FUZZ=ON \
   -DRBFKNN_WRAP_PYTHON=OFF -DRBFKNN_BUILD_PARAVIEW_PLUGIN=OFF
-cmake --build "$build" --target RBFKNNFuzz RBFKNNFuzzPCD RBFKNNFuzzLAS
+cmake --build "$build" --target RBFKNNFuzz RBFKNNFuzzPCD RBFKNNFuzzLAS RBFKNNFuzzPLY
 cd "$build"
-share=$(( (seconds + 2) / 3 ))
+share=$(( (seconds + 3) / 4 ))
 # fuzz TARGET CORPUS REGRESSIONS MAX_LEN [libFuzzer options]: one campaign of $share s.
 fuzz() {
   local target=$1 corpus=$2 regressions=$3 max_len=$4
@@ -45,3 +46,5 @@ fuzz RBFKNNFuzz corpus regressions 2048
 # LAS seeds are whole files of up to about 1 kB, 4 kB leaves room to grow them.
 fuzz RBFKNNFuzzPCD corpus-pcd regressions-pcd 4096 -dict="$top/Testing/Fuzz/pcd.dict"
 fuzz RBFKNNFuzzLAS corpus-las regressions-las 4096
+# PLY: its header words as a dictionary; the seeds are files of up to about 2 kB.
+fuzz RBFKNNFuzzPLY corpus-ply regressions-ply 4096 -dict="$top/Testing/Fuzz/ply.dict"

@@ -14,7 +14,7 @@ build=${RBFKNN_SANITIZE_BUILD_DIR:-"$top/build-asan"}
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBFKNN_SANITIZE=ON \
   -DRBFKNN_WRAP_PYTHON=OFF -DRBFKNN_BUILD_PARAVIEW_PLUGIN=OFF
 cmake --build "$build" --target RBFKNNCxxTests RBFKNNFuzzReplay RBFKNNFuzzPCDReplay \
-  RBFKNNFuzzLASReplay
+  RBFKNNFuzzLASReplay RBFKNNFuzzPLYReplay
 cd "$build"
 asan="abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -44,8 +44,8 @@ int SameAsVTK(const char* name, vtkTest::ErrorObserver* o)
   {
     for (int c = 0; c < 3; ++c)
     {
-      RBFKNN_CHECK(static_cast<float>(ours->GetPoint(i)[c]) ==
-        static_cast<float>(theirs->GetPoint(i)[c]));
+      RBFKNN_CHECK(
+        static_cast<float>(ours->GetPoint(i)[c]) == static_cast<float>(theirs->GetPoint(i)[c]));
       RBFKNN_CHECK(!n || n->GetComponent(i, c) == m->GetComponent(i, c));
     }
   }
@@ -146,8 +146,8 @@ int ColorsFromVTK(vtkTest::ErrorObserver* o)
     for (int c = 0; c < 3; ++c)
     {
       RBFKNN_CHECK(colors->GetComponent(i, c) == rgb->GetComponent(i, c));
-      RBFKNN_CHECK(out->GetPointData()->GetNormals()->GetComponent(i, c) ==
-        normals->GetComponent(i, c));
+      RBFKNN_CHECK(
+        out->GetPointData()->GetNormals()->GetComponent(i, c) == normals->GetComponent(i, c));
       RBFKNN_CHECK(out->GetPoint(i)[c] == points->GetPoint(i)[c]);
     }
   }
@@ -161,8 +161,9 @@ int TestRBFKNNPLYReadOthers(int, char*[])
   int failed = 0;
   // Not happly's little-endian and ASCII files: Debian's vtkPLYReader crashes on them (it
   // makes the faces, read first, of points it has not read yet).
-  for (const char* name : { "happly_platonic_shelf_big_endian.ply", "rply_input.ply", "tinyply_icosahedron.ply",
-         "tinyply_icosahedron_ascii.ply", "trimesh_points_ascii_with_lists.ply" })
+  for (const char* name :
+    { "happly_platonic_shelf_big_endian.ply", "rply_input.ply", "tinyply_icosahedron.ply",
+      "tinyply_icosahedron_ascii.ply", "trimesh_points_ascii_with_lists.ply" })
   {
     o->Clear();
     failed += SameAsVTK(name, o) != EXIT_SUCCESS;

@@ -130,8 +130,8 @@ int RoundTrip(int pointType, bool binary, vtkTest::ErrorObserver* o)
     // vtkCharArray has no PLY type of its own: it comes back as signed char.
     const bool isChar = in->GetArray(a)->GetDataType() == VTK_CHAR;
     std::printf("%s: %s\n", name, back ? back->GetDataTypeAsString() : "missing");
-    RBFKNN_CHECK(back && (isChar ? back->GetDataType() == VTK_SIGNED_CHAR
-                                 : SameBits(back, in->GetArray(a))));
+    RBFKNN_CHECK(
+      back && (isChar ? back->GetDataType() == VTK_SIGNED_CHAR : SameBits(back, in->GetArray(a))));
   }
   RBFKNN_CHECK(pd->GetNormals() && std::string(pd->GetNormals()->GetName()) == "Normals");
   RBFKNN_CHECK(pd->GetScalars() && std::string(pd->GetScalars()->GetName()) == "RGBA");
@@ -154,8 +154,8 @@ int RoundTrip(int pointType, bool binary, vtkTest::ErrorObserver* o)
   {
     for (int c = 0; c < 3; ++c)
     {
-      RBFKNN_CHECK(static_cast<float>(theirs->GetPoint(i)[c]) ==
-        static_cast<float>(cloud->GetPoint(i)[c]));
+      RBFKNN_CHECK(
+        static_cast<float>(theirs->GetPoint(i)[c]) == static_cast<float>(cloud->GetPoint(i)[c]));
       RBFKNN_CHECK(theirs->GetPointData()->GetNormals()->GetComponent(i, c) ==
         in->GetNormals()->GetComponent(i, c));
       RBFKNN_CHECK(colors->GetComponent(i, c) == in->GetScalars()->GetComponent(i, c));
@@ -218,8 +218,8 @@ int TestRBFKNNPLYRoundTrip(int, char*[])
     {
       if (RoundTrip(pointType, binary, o) != EXIT_SUCCESS)
       {
-        std::fprintf(stderr, "round trip %s points, %s\n", pointType == VTK_FLOAT ? "float" : "double",
-          binary ? "binary" : "ascii");
+        std::fprintf(stderr, "round trip %s points, %s\n",
+          pointType == VTK_FLOAT ? "float" : "double", binary ? "binary" : "ascii");
         ++failed;
       }
     }

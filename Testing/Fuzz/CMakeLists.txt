@@ -1,9 +1,10 @@
 # SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
 # SPDX-License-Identifier: BSD-3-Clause
 # The fuzz targets: RBFKNNFuzz (both filters, corpus/), RBFKNNFuzzPCD (the PCD reader
-# and writer, corpus-pcd/) and RBFKNNFuzzLAS (the LAS reader and writer, corpus-las/).
+# and writer, corpus-pcd/), RBFKNNFuzzLAS (the LAS reader and writer, corpus-las/) and
+# RBFKNNFuzzPLY (the PLY reader and writer, corpus-ply/).
 # Every build has their replays (RBFKNNFuzzReplay, RBFKNNFuzzPCDReplay,
-# RBFKNNFuzzLASReplay), which the ordinary test suite runs on the committed corpus and the
+# RBFKNNFuzzLASReplay, RBFKNNFuzzPLYReplay), which the ordinary test suite runs on the committed corpus and the
 # regressions (each crash ever found); RBFKNN_FUZZ=ON (clang) builds the libFuzzer
 # binaries that Scripts/run-fuzz.sh runs.
 file(GLOB fuzz_inputs
@@ -15,7 +16,10 @@ file(GLOB fuzz_pcd_inputs
 file(GLOB fuzz_las_inputs
   "${CMAKE_CURRENT_SOURCE_DIR}/corpus-las/*"
   "${CMAKE_CURRENT_SOURCE_DIR}/regressions-las/*")
-foreach (target IN ITEMS RBFKNNFuzz RBFKNNFuzzPCD RBFKNNFuzzLAS)
+file(GLOB fuzz_ply_inputs
+  "${CMAKE_CURRENT_SOURCE_DIR}/corpus-ply/*"
+  "${CMAKE_CURRENT_SOURCE_DIR}/regressions-ply/*")
+foreach (target IN ITEMS RBFKNNFuzz RBFKNNFuzzPCD RBFKNNFuzzLAS RBFKNNFuzzPLY)
   if (RBFKNN_FUZZ)
     add_executable(${target} ${target}.cxx)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -30,6 +34,7 @@ if (NOT RBFKNN_FUZZ)
   add_test(NAME RBFKNN::FuzzReplay COMMAND RBFKNNFuzzReplay ${fuzz_inputs})
   add_test(NAME RBFKNN::FuzzReplayPCD COMMAND RBFKNNFuzzPCDReplay ${fuzz_pcd_inputs})
   add_test(NAME RBFKNN::FuzzReplayLAS COMMAND RBFKNNFuzzLASReplay ${fuzz_las_inputs})
+  add_test(NAME RBFKNN::FuzzReplayPLY COMMAND RBFKNNFuzzPLYReplay ${fuzz_ply_inputs})
   set_tests_properties(RBFKNN::FuzzReplay RBFKNN::FuzzReplayPCD RBFKNN::FuzzReplayLAS
-    PROPERTIES LABELS "RBFKNN;cxx;fuzz")
+    RBFKNN::FuzzReplayPLY PROPERTIES LABELS "RBFKNN;cxx;fuzz")
 endif ()
