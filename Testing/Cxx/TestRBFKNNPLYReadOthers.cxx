@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkRBFKNNPLYReader on PLY files other programs wrote (Testing/Data/PLY, README.md
 // there): the vertices of meshes in all three encodings, faces before or after them,
-// lists in other elements, normals; the same points and normals as Debian's own
+// lists in other elements, normals, colours; the same points and normals as Debian's own
 // vtkPLYReader gives, the values written in the files, and colours that
 // vtkPLYWriter wrote.
 #include "rbfknnTestHelpers.h"
@@ -110,6 +110,39 @@ int Trimesh(vtkTest::ErrorObserver* o)
   return EXIT_SUCCESS;
 }
 
+/// PCL's fuzz seeds: colours, scalar properties beside lists of floats, a camera element;
+/// one without x y z is refused.
+int Pcl(vtkTest::ErrorObserver* o)
+{
+  auto mesh = rbfknn_test::ReadPLY(rbfknn_test::PLYPath("pcl_ascii_mesh.ply"), o);
+  RBFKNN_CHECK(!o->GetError() && mesh->GetNumberOfPoints() == 4);
+  vtkDataArray* rgb = mesh->GetPointData()->GetScalars();
+  RBFKNN_CHECK(rgb && std::string(rgb->GetName()) == "RGB" && rgb->GetNumberOfComponents() == 3);
+  const double colors[4][3] = { { 255, 0, 0 }, { 0, 255, 0 }, { 0, 0, 255 }, { 255, 255, 0 } };
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      RBFKNN_CHECK(rgb->GetComponent(i, c) == colors[i][c]);
+    }
+  }
+  auto uv = rbfknn_test::ReadPLY(rbfknn_test::PLYPath("pcl_ascii_texcoord_list.ply"), o);
+  RBFKNN_CHECK(!o->GetError() && uv->GetNumberOfPoints() == 4);
+  vtkDataArray* s = uv->GetPointData()->GetArray("s");
+  vtkDataArray* t = uv->GetPointData()->GetArray("t");
+  RBFKNN_CHECK(
+    s && t && s->GetDataType() == VTK_FLOAT && uv->GetPointData()->GetNumberOfArrays() == 2);
+  RBFKNN_CHECK(s->GetComponent(1, 0) == 1 && t->GetComponent(1, 0) == 0);
+  RBFKNN_CHECK(s->GetComponent(2, 0) == 1 && t->GetComponent(3, 0) == 1);
+  auto camera = rbfknn_test::ReadPLY(rbfknn_test::PLYPath("pcl_ascii_camera_range_grid.ply"), o);
+  RBFKNN_CHECK(!o->GetError() && camera->GetNumberOfPoints() == 2);
+  RBFKNN_CHECK(camera->GetPoint(1)[0] == 1 && camera->GetPoint(1)[1] == 1);
+  auto typed = rbfknn_test::ReadPLY(rbfknn_test::PLYPath("pcl_ascii_typed_properties.ply"), o);
+  RBFKNN_CHECK(o->GetError() && typed->GetNumberOfPoints() == 0);
+  RBFKNN_CHECK(o->GetErrorMessage().find("no x, y and z") != std::string::npos);
+  return EXIT_SUCCESS;
+}
+
 /// Colours and normals that VTK's vtkPLYWriter wrote: RGB, the active scalars.
 int ColorsFromVTK(vtkTest::ErrorObserver* o)
 {
@@ -174,6 +207,8 @@ int TestRBFKNNPLYReadOthers(int, char*[])
   failed += Rply(o) != EXIT_SUCCESS;
   o->Clear();
   failed += Trimesh(o) != EXIT_SUCCESS;
+  o->Clear();
+  failed += Pcl(o) != EXIT_SUCCESS;
   o->Clear();
   failed += ColorsFromVTK(o) != EXIT_SUCCESS;
   return failed ? EXIT_FAILURE : EXIT_SUCCESS;
