@@ -207,6 +207,15 @@ int TestRBFKNNPLYReadOthers(int, char*[])
   failed += Rply(o) != EXIT_SUCCESS;
   o->Clear();
   failed += Trimesh(o) != EXIT_SUCCESS;
+  // CanReadFile: the first line `ply` only.
+  vtkNew<vtkRBFKNNPLYReader> probe;
+  if (!probe->CanReadFile(rbfknn_test::PLYPath("rply_input.ply").c_str()) ||
+    probe->CanReadFile(rbfknn_test::PLYPath("README.md").c_str()) ||
+    probe->CanReadFile(rbfknn_test::PLYPath("no-such-file.ply").c_str()))
+  {
+    std::fprintf(stderr, "CanReadFile\n");
+    ++failed;
+  }
   o->Clear();
   failed += Pcl(o) != EXIT_SUCCESS;
   o->Clear();
