@@ -83,11 +83,22 @@ struct Column
   const PLYProperty* Property = nullptr;
   vtkDataArray* Array = nullptr;
   int Component = 0;
+  unsigned char* First = nullptr; ///< the value of point 0 (Locate() sets it)
+  std::size_t Stride = 0;         ///< bytes from one point's value to the next's
+  /// Where the values go, computed once: the per-value calls to the array are virtual.
+  void Locate()
+  {
+    if (this->Array)
+    {
+      const std::size_t size = this->Array->GetDataTypeSize();
+      this->Stride = size * this->Array->GetNumberOfComponents();
+      this->First =
+        static_cast<unsigned char*>(this->Array->GetVoidPointer(0)) + this->Component * size;
+    }
+  }
   unsigned char* Destination(vtkIdType i) const
   {
-    return static_cast<unsigned char*>(this->Array->GetVoidPointer(0)) +
-      (static_cast<std::size_t>(i) * this->Array->GetNumberOfComponents() + this->Component) *
-      this->Array->GetDataTypeSize();
+    return this->First + static_cast<std::size_t>(i) * this->Stride;
   }
 };
 
@@ -241,6 +252,10 @@ bool MakeColumns(const PLYElement& v, vtkIdType n, Cloud& cloud, std::string& er
       cloud.Columns[i + c].Component = c;
     }
     i += std::max(k, 1) - 1;
+  }
+  for (Column& column : cloud.Columns)
+  {
+    column.Locate();
   }
   return true;
 }

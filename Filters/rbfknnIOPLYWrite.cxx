@@ -37,11 +37,11 @@ struct OutProperty
   PLYProperty Property;
   vtkSmartPointer<vtkDataArray> Array;
   int Component = 0;
+  const unsigned char* First = nullptr; ///< the value of point 0
+  std::size_t Stride = 0;               ///< bytes from one point's value to the next's
   const unsigned char* Source(vtkIdType i) const
   {
-    return static_cast<const unsigned char*>(this->Array->GetVoidPointer(0)) +
-      (static_cast<std::size_t>(i) * this->Array->GetNumberOfComponents() + this->Component) *
-      this->Array->GetDataTypeSize();
+    return this->First + static_cast<std::size_t>(i) * this->Stride;
   }
 };
 
@@ -88,6 +88,10 @@ void AddProperties(std::vector<OutProperty>& out, vtkDataArray* array, int type,
     p.Property.Type = type;
     p.Array = array;
     p.Component = static_cast<int>(c);
+    // Computed once: the per-value calls to the array are virtual.
+    const std::size_t size = array->GetDataTypeSize();
+    p.Stride = size * array->GetNumberOfComponents();
+    p.First = static_cast<const unsigned char*>(array->GetVoidPointer(0)) + c * size;
     out.push_back(p);
   }
 }
