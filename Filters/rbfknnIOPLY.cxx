@@ -88,12 +88,14 @@ struct Column
   /// Where the values go, computed once: the per-value calls to the array are virtual.
   void Locate()
   {
-    if (this->Array)
+    // An array of no tuples has no memory: nothing is ever written there.
+    auto* first =
+      this->Array ? static_cast<unsigned char*>(this->Array->GetVoidPointer(0)) : nullptr;
+    if (first)
     {
       const std::size_t size = this->Array->GetDataTypeSize();
       this->Stride = size * this->Array->GetNumberOfComponents();
-      this->First =
-        static_cast<unsigned char*>(this->Array->GetVoidPointer(0)) + this->Component * size;
+      this->First = first + this->Component * size;
     }
   }
   unsigned char* Destination(vtkIdType i) const

@@ -91,7 +91,8 @@ void AddProperties(std::vector<OutProperty>& out, vtkDataArray* array, int type,
     // Computed once: the per-value calls to the array are virtual.
     const std::size_t size = array->GetDataTypeSize();
     p.Stride = size * array->GetNumberOfComponents();
-    p.First = static_cast<const unsigned char*>(array->GetVoidPointer(0)) + c * size;
+    const auto* first = static_cast<const unsigned char*>(array->GetVoidPointer(0));
+    p.First = first ? first + c * size : nullptr; // no memory without tuples
     out.push_back(p);
   }
 }
