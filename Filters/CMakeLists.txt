@@ -6,6 +6,8 @@ set(classes
   vtkRBFKNNPCDWriter
   vtkRBFKNNLASReader
   vtkRBFKNNLASWriter
+  vtkRBFKNNTextReader
+  vtkRBFKNNTextWriter
   vtkRBFKNNPLYReader
   vtkRBFKNNPLYWriter
   vtkRBFKNNPointCloudAlgorithm
@@ -20,6 +22,8 @@ set(sources
   rbfknnIOPCD.cxx
   rbfknnIOPCDHeader.cxx
   rbfknnIOLAS.cxx
+  rbfknnIOText.cxx
+  rbfknnIOTextLayout.cxx
   rbfknnIOPLY.cxx
   rbfknnIOPLYHeader.cxx
   rbfknnIOPLYWrite.cxx
@@ -50,6 +54,8 @@ set(private_headers
   rbfknnIOPCD.h
   rbfknnIOPCDHeader.h
   rbfknnIOLAS.h
+  rbfknnIOText.h
+  rbfknnIOTextLayout.h
   rbfknnIOPLY.h
   rbfknnIOPLYHeader.h
   rbfknnIOPLYWrite.h

@@ -268,9 +268,11 @@ public:
   /**
    * How the normals are signed (ComputeNormals only; Documentation/Normals.md).
    * NONE (the default): the component of largest magnitude is positive. VIEWPOINT:
-   * n . (Viewpoint - p) >= 0, as for a range scan seen from its scanner. CONSISTENT:
-   * propagated over the neighbour graph so that neighbours agree, each connected part
-   * pointing outward at its point farthest from its centroid; serial runs only.
+   * n . (Viewpoint - p) >= 0, as for a range scan seen from its scanner (see
+   * UseScannerPosition). CONSISTENT: propagated over the neighbour graph so that
+   * neighbours agree, each connected part signed so that its normals' flux about its
+   * centroid is positive (outward on a closed surface); a warning names the points of
+   * parts that look open; serial runs only.
    */
   vtkSetClampMacro(NormalOrientationMode, int, NONE, CONSISTENT);
   vtkGetMacro(NormalOrientationMode, int);
@@ -288,6 +290,26 @@ public:
   vtkSetVector3Macro(Viewpoint, double);
   vtkGetVector3Macro(Viewpoint, double);
   ///@}
+
+  ///@{
+  /**
+   * In the VIEWPOINT mode, face the scanner position the input carries rather than
+   * Viewpoint: a 3-component point-data array "ScannerPosition" (each point faces its
+   * own scanner, as a cloud merged from several scans needs), else a 3-component
+   * field-data array "ScannerPosition" (the PCD reader makes it from a file's VIEWPOINT).
+   * Without either, Viewpoint. Default on.
+   */
+  vtkSetMacro(UseScannerPosition, bool);
+  vtkGetMacro(UseScannerPosition, bool);
+  vtkBooleanMacro(UseScannerPosition, bool);
+  ///@}
+
+  /**
+   * What the last execution's VIEWPOINT normals faced: "point data ScannerPosition",
+   * "field data ScannerPosition" or "Viewpoint"; "" when no normals were oriented to
+   * a viewpoint.
+   */
+  const char* GetUsedViewpoint() const { return this->UsedViewpoint; }
 
   ///@{
   /**
@@ -351,6 +373,8 @@ private:
   bool ComputeNormals = false;
   int NormalOrientationMode = NONE;
   double Viewpoint[3] = { 0.0, 0.0, 0.0 };
+  bool UseScannerPosition = true;
+  const char* UsedViewpoint = "";
   bool ComputeDisplacement = false;
   bool ComputeOutlierFlags = false;
 

@@ -21,6 +21,8 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothFeatures.cxx
   TestRBFKNNSmoothStatisticalKept.cxx
   TestRBFKNNSmoothStreamed.cxx
+  TestRBFKNNSmoothScannerPosition.cxx
+  TestRBFKNNSmoothOrientation.cxx
   TestGridDecimateReference.cxx
   TestGridDecimateDegenerate.cxx
   TestGridDecimateProperties.cxx
@@ -44,6 +46,10 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNLASRoundTrip.cxx
   TestRBFKNNLASWaveformFormats.cxx
   TestRBFKNNLASBadInput.cxx
+  TestRBFKNNTextReadPDAL.cxx
+  TestRBFKNNTextSpellings.cxx
+  TestRBFKNNTextRoundTrip.cxx
+  TestRBFKNNTextBadInput.cxx
   TestRBFKNNPLYReadOthers.cxx
   TestRBFKNNPLYRoundTrip.cxx
   TestRBFKNNPLYBadInput.cxx)
@@ -57,13 +63,14 @@ vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
 # The private headers of the module (the SMP scope helper, the search structure) are
 # tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
-# The format tests read files other programs wrote (Testing/Data/PCD, LAS and PLY,
+# The format tests read files other programs wrote (Testing/Data/PCD, LAS, Text and PLY,
 # each with its README.md) and write their own into the build tree's temporary folder.
 set(rbfknn_test_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${rbfknn_test_temp}")
 target_compile_definitions(RBFKNNCxxTests PRIVATE
   "RBFKNN_PCD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PCD\""
   "RBFKNN_LAS_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/LAS\""
+  "RBFKNN_TEXT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Text\""
   "RBFKNN_PLY_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PLY\""
   "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\"")
 

@@ -44,6 +44,27 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PluginPCD COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPCD.py"
     ${pcd_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
 endif ()
+# Files other programs wrote through read, smooth, decimate, write and read again.
+set(round_trip_args --source "${PROJECT_SOURCE_DIR}" --temp "${temp_dir}/formats")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(FormatsRoundTripSystem
+    COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNFormatsRoundTrip.py" ${round_trip_args})
+endif ()
+if (RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(FormatsRoundTripPvpython
+    COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNFormatsRoundTrip.py" ${round_trip_args})
+endif ()
+# The text-cloud reader and writer from Python and through the plugin.
+set(text_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/Text" --temp "${temp_dir}/text")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(TextSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNText.py"
+    ${text_args})
+endif ()
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(PluginText COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNText.py"
+    ${text_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+endif ()
+# The PLY reader and writer from Python, through the plugin and through the tool.
 set(ply_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/PLY" --temp "${temp_dir}/ply")
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(PLYSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPLY.py"
@@ -75,6 +96,12 @@ if (RBFKNN_PVBATCH)
     rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
       --pvbatch "${RBFKNN_PVBATCH}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
       --temp "${temp_dir}/tool" ${tool_mpi})
+    # Every bad option, option combination and input file: refused, nothing written.
+    rbfknn_add_python_test(ToolBadInput COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+      "${here}/TestRBFKNNToolBadInput.py" --pvbatch "${RBFKNN_PVBATCH}"
+      --python "${RBFKNN_SYSTEM_PYTHON}"
+      --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
+      ${tool_mpi} PROPERTIES TIMEOUT 900)
   endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
@@ -101,6 +128,10 @@ elseif (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(Tool COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNTool.py"
     --pvbatch "${RBFKNN_SYSTEM_PYTHON}" --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py"
     --temp "${temp_dir}/tool")
+  rbfknn_add_python_test(ToolBadInput COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+    "${here}/TestRBFKNNToolBadInput.py" --pvbatch "${RBFKNN_SYSTEM_PYTHON}"
+    --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
+    PROPERTIES TIMEOUT 900)
 endif ()
 
 # Both filters under MPI, 1 to 4 pvbatch ranks (more ranks than cores: oversubscribed),
