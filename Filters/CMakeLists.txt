@@ -8,6 +8,8 @@ set(classes
   vtkRBFKNNLASWriter
   vtkRBFKNNTextReader
   vtkRBFKNNTextWriter
+  vtkRBFKNNPLYReader
+  vtkRBFKNNPLYWriter
   vtkRBFKNNPointCloudAlgorithm
   vtkRBFKNNSmoothFilter)
 
@@ -22,6 +24,9 @@ set(sources
   rbfknnIOLAS.cxx
   rbfknnIOText.cxx
   rbfknnIOTextLayout.cxx
+  rbfknnIOPLY.cxx
+  rbfknnIOPLYHeader.cxx
+  rbfknnIOPLYWrite.cxx
   rbfknnSharedDensityRadius.cxx
   rbfknnSharedDistributed.cxx
   rbfknnSharedInput.cxx
@@ -51,6 +56,9 @@ set(private_headers
   rbfknnIOLAS.h
   rbfknnIOText.h
   rbfknnIOTextLayout.h
+  rbfknnIOPLY.h
+  rbfknnIOPLYHeader.h
+  rbfknnIOPLYWrite.h
   rbfknnSharedDensityRadius.h
   rbfknnSharedDistributed.h
   rbfknnSharedInput.h

@@ -49,7 +49,10 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNTextReadPDAL.cxx
   TestRBFKNNTextSpellings.cxx
   TestRBFKNNTextRoundTrip.cxx
-  TestRBFKNNTextBadInput.cxx)
+  TestRBFKNNTextBadInput.cxx
+  TestRBFKNNPLYReadOthers.cxx
+  TestRBFKNNPLYRoundTrip.cxx
+  TestRBFKNNPLYBadInput.cxx)
 set(non_image_tests ${tests})
 # The image tests: the sample from Data/ (-D), the baseline (-V), output to -T.
 vtk_add_test_cxx(RBFKNNCxxTests tests
@@ -60,7 +63,7 @@ vtk_test_cxx_executable(RBFKNNCxxTests tests RENDERING_FACTORY
 # The private headers of the module (the SMP scope helper, the search structure) are
 # tested directly.
 target_include_directories(RBFKNNCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
-# The format tests read files other programs wrote (Testing/Data/PCD, LAS and Text,
+# The format tests read files other programs wrote (Testing/Data/PCD, LAS, Text and PLY,
 # each with its README.md) and write their own into the build tree's temporary folder.
 set(rbfknn_test_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${rbfknn_test_temp}")
@@ -68,6 +71,7 @@ target_compile_definitions(RBFKNNCxxTests PRIVATE
   "RBFKNN_PCD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PCD\""
   "RBFKNN_LAS_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/LAS\""
   "RBFKNN_TEXT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Text\""
+  "RBFKNN_PLY_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PLY\""
   "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\"")
 
 foreach (test IN LISTS tests)

@@ -64,6 +64,20 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
   rbfknn_add_python_test(PluginText COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNText.py"
     ${text_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
 endif ()
+# The PLY reader and writer from Python, through the plugin and through the tool.
+set(ply_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/PLY" --temp "${temp_dir}/ply")
+if (RBFKNN_SYSTEM_PYTHON)
+  rbfknn_add_python_test(PLYSystem COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPLY.py"
+    ${ply_args})
+endif ()
+if (RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+  rbfknn_add_python_test(PluginPLY COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPLY.py"
+    ${ply_args} --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+endif ()
+if (RBFKNN_SYSTEM_PYTHON AND RBFKNN_PVBATCH)
+  rbfknn_add_python_test(ToolPLY COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPLY.py"
+    ${ply_args} --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --pvbatch "${RBFKNN_PVBATCH}")
+endif ()
 if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(DocLinks COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNDocLinks.py" "${PROJECT_SOURCE_DIR}")
 endif ()
