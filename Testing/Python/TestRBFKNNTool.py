@@ -159,7 +159,7 @@ def main():
     code, out = tool(ply, estimated, "--iterations", "0", "--normals", "--orientation",
                      "viewpoint", "--viewpoint", "0", "0", "5")
     data = read(estimated)
-    check(code == 0 and "normals (Viewpoint orientation)" in out and
+    check(code == 0 and "normals (Viewpoint orientation, facing the Viewpoint)" in out and
           data.GetPointData().GetArray("Curvature") is not None and
           facing(data, (0.0, 0.0, 5.0)) == 1.0 and
           sorted_points(estimated) == sorted_points(ply),
