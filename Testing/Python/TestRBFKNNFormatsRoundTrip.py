@@ -5,12 +5,12 @@ their own format, read back.
 
   python3 TestRBFKNNFormatsRoundTrip.py --source SOURCE_TREE --temp FOLDER
 
-For every committed file of PCL (PCD: ascii, binary, binary_compressed) and PDAL (LAS
-1.0 to 1.4) with enough points for a neighbourhood: the point count and the arrays
-survive the smoothing (every array, the points' precision); the decimation on a 10^3
-grid keeps every array; the written file reads back with the decimated count, the
-arrays the format carries and their values (to the format's precision: LAS stores
-coordinates as scaled integers, PCD floats as they are).
+For every committed file of PCL (PCD: ascii, binary, binary_compressed), PDAL (LAS 1.0
+to 1.4, text clouds) and the PLY libraries (ascii, binary both endians) with at least 5
+points: the point count and the arrays survive the smoothing (every array, the points'
+precision); the decimation on a 10^3 grid keeps every array; the written file reads back
+with the decimated count, the arrays the format carries and their values (to the
+format's precision: LAS stores coordinates as scaled integers, PCD floats as they are).
 """
 import argparse
 import glob
@@ -31,8 +31,14 @@ FORMATS = [
     ("vtkRBFKNNLASReader", "vtkRBFKNNLASWriter", "Testing/Data/LAS/permutations/*.las",
      {"Intensity", "Classification", "PointSourceId"}),
 ]
+FORMATS += [
+    ("vtkRBFKNNPLYReader", "vtkRBFKNNPLYWriter", "Testing/Data/PLY/*.ply", None),
+    ("vtkRBFKNNTextReader", "vtkRBFKNNTextWriter", "Testing/Data/Text/*.txt", None),
+    ("vtkRBFKNNTextReader", "vtkRBFKNNTextWriter", "Testing/Data/Text/*.pts", None),
+]
 # Files that are corrupt on purpose (their readers' bad-input tests use them).
-CORRUPT = {"1.2-with-color-clipped.las", "1.2-no-points.las"}
+CORRUPT = {"1.2-with-color-clipped.las", "1.2-no-points.las", "pcl_ascii_typed_properties.ply",
+           "badheader.txt", "PDAL-LICENSE.txt"}
 
 
 def arrays(data):
@@ -47,10 +53,10 @@ def read(reader_name, path):
     return reader.GetOutput()
 
 
-def check_file(reader_name, writer_name, path, kept, temp):
+def check_file(reader_name, writer_name, path, kept, source, temp):
     """A list of failures for one file, or None when it is too small to smooth."""
     cloud = read(reader_name, path)
-    if cloud.GetNumberOfPoints() < 50:
+    if cloud.GetNumberOfPoints() < 5:
         return None
     failures = []
     smooth = rbfknn.vtkRBFKNNSmoothFilter()
@@ -102,7 +108,7 @@ def check_file(reader_name, writer_name, path, kept, temp):
         tolerance = 1e-6 * max(np.abs(a).max(), 1.0) if name != "ScanAngle" else 1.0
         if a.shape != b.shape or np.abs(a - b).max() > tolerance:
             failures.append(f"{name} read back different")
-    print(f"{os.path.relpath(path, os.path.dirname(os.path.dirname(os.path.dirname(path))))}: {cloud.GetNumberOfPoints()} points, "
+    print(f"{os.path.relpath(path, source)}: {cloud.GetNumberOfPoints()} points, "
           f"{len(before)} arrays; decimated to {decimated.GetNumberOfPoints()}, written and "
           f"read back with {len(wanted)} of them: " + ("ok" if not failures else
                                                         "; ".join(failures)))
@@ -120,7 +126,7 @@ def main():
         for path in sorted(glob.glob(os.path.join(args.source, pattern))):
             if os.path.basename(path) in CORRUPT:
                 continue
-            failures = check_file(reader_name, writer_name, path, kept, args.temp)
+            failures = check_file(reader_name, writer_name, path, kept, args.source, args.temp)
             if failures is None:
                 continue
             tested += 1
