@@ -158,15 +158,14 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
     PROVIDES_PLUGINS        rbfknn_plugins
     ENABLE_BY_DEFAULT       ON
     HIDE_PLUGINS_FROM_CACHE ON)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/PluginHelp.cmake")
   paraview_plugin_build(
     PLUGINS              ${rbfknn_plugins}
     RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "${RBFKNN_PLUGIN_SUBDIRECTORY}"
     PLUGINS_FILE_NAME    "rbfknn.plugins.xml"
-    # The XML documentation needs Qt's help tools (qttools5-dev); the property
-    # documentation still shows in the GUI from the XML itself.
-    DISABLE_XML_DOCUMENTATION ON
+    DISABLE_XML_DOCUMENTATION ${rbfknn_disable_plugin_help}
     INSTALL_HEADERS      OFF)
 endif ()
 

@@ -59,5 +59,29 @@ if [ "${RBFKNN_PLAIN_VTK:-0}" != 1 ]; then
   link_paraview_python_modules
 fi
 
+# The plugin's help pages (what a panel's "?" shows) need the help tools of the Qt
+# that ParaView was built with, read off its CMake package: Qt 5's qttools5-dev and
+# qhelpgenerator-qt5, or Qt 6's qt6-tools-dev and qt6-documentation-tools (which has
+# qhelpgenerator); and xmlpatterns where ParaView's macros use it (5.11 does).
+help_packages() {
+  local client dir
+  client=$(dpkg -L paraview-dev 2>/dev/null | grep '/ParaViewClient.cmake$' | head -1 || true)
+  [ -n "$client" ] || return 0
+  dir=$(dirname "$client")
+  if grep -qs 'find_package(Qt6' "$dir"/ParaView-vtk-module-find-packages.cmake; then
+    echo qt6-tools-dev qt6-documentation-tools
+  else
+    echo qttools5-dev qhelpgenerator-qt5
+  fi
+  if grep -qs xmlpatterns "$client"; then
+    echo qtxmlpatterns5-dev-tools
+  fi
+}
+if [ "${RBFKNN_PLAIN_VTK:-0}" != 1 ]; then
+  # shellcheck disable=SC2046 # one package name per word
+  "$top/Scripts/install-packages.sh" $(help_packages) ||
+    echo "setup: Qt's help tools could not be installed; the plugin is built without its help pages"
+fi
+
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build"

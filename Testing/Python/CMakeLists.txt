@@ -210,6 +210,12 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
         LABELS plugin)
     endif ()
   endforeach ()
+  # The help pages the panels' "?" shows, in the .qch and embedded in the plugin.
+  if (RBFKNN_PLUGIN_HELP_FILE AND RBFKNN_SYSTEM_PYTHON)
+    rbfknn_add_python_test(PluginHelp COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPluginHelp.py"
+      --xml "${PROJECT_SOURCE_DIR}/ParaViewPlugin/RBFKNN.xml" --qch "${RBFKNN_PLUGIN_HELP_FILE}"
+      --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+  endif ()
   # The LAS reader and writer through OpenDataFile and SaveData.
   if (RBFKNN_PVPYTHON)
     rbfknn_add_python_test(PluginLAS COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPluginLAS.py"
