@@ -103,6 +103,14 @@ if (RBFKNN_PVBATCH)
       --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
       ${tool_mpi} PROPERTIES TIMEOUT 900)
   endif ()
+  # Every ```sh and ```python block of README.md, as written (the set-up and the
+  # consumer build are skipped: the test names them).
+  if (RBFKNN_SYSTEM_PYTHON AND RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+    rbfknn_add_python_test(ReadmeSnippets COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+      "${here}/TestRBFKNNReadmeSnippets.py" --source "${PROJECT_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}"
+      --temp "${temp_dir}/readme" --pvpython "${RBFKNN_PVPYTHON}" --python "${RBFKNN_SYSTEM_PYTHON}"
+      --plugin "$<TARGET_FILE:RBFKNN>" PROPERTIES TIMEOUT 900 PROCESSORS 2)
+  endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
     "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" "${sample}" "${temp_dir}/demo/scan_decimated.vtp"
