@@ -34,6 +34,17 @@ if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(PythonThreadsSystem
     COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPythonThreads.py" LABELS threading)
 endif ()
+# The scripts that make the documentation's pictures run the GUI and take a while, so
+# they are not run here: they must parse.
+add_test(NAME "RBFKNN::PictureScriptsParse"
+  COMMAND bash -n "${PROJECT_SOURCE_DIR}/Scripts/paraview-gui-picture.sh")
+if (RBFKNN_SYSTEM_PYTHON)
+  add_test(NAME "RBFKNN::PictureScriptsCompile"
+    COMMAND "${RBFKNN_SYSTEM_PYTHON}" -c "import ast, sys; [ast.parse(open(f).read(), f) for f in sys.argv[1:]]"
+      "${PROJECT_SOURCE_DIR}/Scripts/paraview_gui_picture.py" "${PROJECT_SOURCE_DIR}/Scripts/png-clean.py")
+  set_tests_properties("RBFKNN::PictureScriptsCompile" PROPERTIES LABELS "RBFKNN")
+endif ()
+set_tests_properties("RBFKNN::PictureScriptsParse" PROPERTIES LABELS "RBFKNN")
 # Every path README.md and Documentation/*.md cite exists in the source tree.
 set(pcd_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/PCD" --temp "${temp_dir}/pcd")
 if (RBFKNN_SYSTEM_PYTHON)
