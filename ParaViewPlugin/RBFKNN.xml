@@ -14,14 +14,16 @@ The labels are the paraview.simple names: keep them stable.
 
     <SourceProxy name="RBFKNNSmoothFilter" class="vtkRBFKNNSmoothFilter" label="RBF KNN Smooth">
       <Documentation
-        long_help="Denoise a point cloud with the distance RBF k-nearest-neighbour kernel (Morales, Wang and Zhang)."
+        long_help="Denoise a point cloud with an RBF k-nearest-neighbour kernel (after Morales, Wang and Zhang)."
         short_help="Point-cloud denoising with an RBF k-NN kernel.">
-        Each point is replaced by a Gaussian-weighted combination of its k nearest
-        neighbours within a search radius, laid out by distance rank in a small mapping
-        matrix (Morales, Wang and Zhang, "Unstructured Point Cloud Surface Denoising and
-        Decimation Using Distance RBF K-Nearest Neighbor Kernel", sections 3.1-3.3), or,
-        in the Tangent Plane mapping mode, moved along its local normal by the smoothed
-        heights of its neighbours. The radius is estimated from the sampling density
+        Each point's k nearest neighbours within a search radius fill a small mapping
+        matrix that a Gaussian mask weighs (Morales, Wang and Zhang, "Unstructured Point
+        Cloud Surface Denoising and Decimation Using Distance RBF K-Nearest Neighbor
+        Kernel", sections 3.1-3.3). In the default Tangent Plane mapping mode the
+        neighbours are placed by their position in the local tangent plane and the point
+        moves along its local normal only, to the smoothed height; in the paper's
+        Distance mode they are placed by distance rank and the point moves to their
+        weighted average. The radius is estimated from the sampling density
         near the cloud's centre. Points with too few neighbours (or, in the Statistical
         outlier mode, too far from them) are outliers. Any point set is accepted; the output is a
         polygonal point cloud (one vertex per point) with the point data carried, the
@@ -42,19 +44,19 @@ The labels are the paraview.simple names: keep them stable.
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
         number_of_elements="1" default_values="25">
         <IntRangeDomain name="range" min="1" />
-        <Documentation>k, the size of each neighbourhood, the point itself included (at least 1). A larger k averages over more points and smooths more; it also sets the mapping matrix side m, the smallest odd m with m*m >= k.</Documentation>
+        <Documentation>k, the size of each neighbourhood, the point itself included (at least 1). A larger k averages over more points and smooths more; it also sets the mapping matrix side m, the smallest odd m with m^2 >= k.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
         number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="1000" />
-        <Documentation>How many smoothing passes run, each on the previous result (the paper's figures use 4). More passes smooth more. 0 moves nothing and only counts the neighbourhoods.</Documentation>
+        <Documentation>How many smoothing passes run, each on the previous result: 1 by default; the paper's figures use 4. More passes smooth more. 0 moves nothing and only counts the neighbourhoods.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="RemoveOutliers" command="SetRemoveOutliers"
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Drop outliers (points with fewer than OutlierThreshold neighbours within the radius) from the output; when off, they pass through unmoved.</Documentation>
+        <Documentation>Drop the points the outlier test of OutlierMode flags from the output; when off, they pass through unmoved.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="MappingMode" command="SetMappingMode"
@@ -63,7 +65,7 @@ The labels are the paraview.simple names: keep them stable.
           <Entry value="0" text="Distance" />
           <Entry value="1" text="Tangent Plane" />
         </EnumerationDomain>
-        <Documentation>How the neighbours fill the mapping matrix. Tangent Plane (the default): by their position in the local tangent plane; the point moves along the local normal only, so the sampling stays even. Distance (the paper, bit for bit): by distance rank; the point moves to the weighted average, which also slides points along the surface, so they clump and leave gaps. Use Distance only to reproduce the paper.</Documentation>
+        <Documentation>How the neighbours fill the mapping matrix. Tangent Plane (the default): by their position in the local tangent plane; the point moves along the local normal only, so the sampling stays even. Distance (the paper, bit for bit): by distance rank; the point moves to the weighted average, which also slides points along the surface, so they clump and leave gaps. Use Tangent Plane, whether a decimation follows or not, and Distance only to reproduce or compare with the paper.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="FeaturePreserving" command="SetFeaturePreserving"
@@ -187,7 +189,7 @@ The labels are the paraview.simple names: keep them stable.
       <DoubleVectorProperty name="SigmaScale" command="SetSigmaScale"
         number_of_elements="1" default_values="1.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-6" max="1e6" />
-        <Documentation>The Gaussian's sigma is SigmaScale * k'/k matrix cells (k' the neighbours found). A larger value spreads the weight over farther neighbours and smooths more.</Documentation>
+        <Documentation>The Gaussian's sigma is SigmaScale times k'/k matrix cells (k' the neighbours found). A larger value spreads the weight over farther neighbours and smooths more.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="Radius" command="SetRadius"
