@@ -37,7 +37,8 @@ endif ()
 # The scripts that make the documentation's pictures run the GUI and take a while, so
 # they are not run here: they must parse.
 add_test(NAME "RBFKNN::PictureScriptsParse"
-  COMMAND bash -n "${PROJECT_SOURCE_DIR}/Scripts/paraview-gui-picture.sh")
+  COMMAND bash -c "bash -n \"$0\" && bash -n \"$1\"" "${PROJECT_SOURCE_DIR}/Scripts/paraview-gui-picture.sh"
+    "${PROJECT_SOURCE_DIR}/Scripts/make-doc-pictures.sh")
 if (RBFKNN_SYSTEM_PYTHON)
   add_test(NAME "RBFKNN::PictureScriptsCompile"
     COMMAND "${RBFKNN_SYSTEM_PYTHON}" -c "import ast, sys; [ast.parse(open(f).read(), f) for f in sys.argv[1:]]"
