@@ -20,10 +20,11 @@
  * - the Gaussian (sigma = SigmaScale * k'/k cells) is normalized to sum 1;
  * - ties in distance go to the smaller point id; iterations reuse the first radius.
  *
- * Beyond the paper (the defaults are the paper's method, bit for bit):
- * - MappingMode TANGENT_PLANE maps each neighbour by its position in the plane of
- *   N_i and moves p_i along that plane's normal only, so the points do not clump
- *   (Algorithm.md, "The Tangent Plane mapping");
+ * Beyond the paper (MappingMode DISTANCE with the other defaults is the paper's method,
+ * bit for bit):
+ * - MappingMode TANGENT_PLANE (the default) maps each neighbour by its position in
+ *   the plane of N_i and moves p_i along that plane's normal only, so the points do
+ *   not clump (Algorithm.md, "The Tangent Plane mapping");
  * - FeaturePreserving (TANGENT_PLANE only, off by default) filters the normals
  *   bilaterally and moves each point near a crease onto the tangent planes of its
  *   neighbours on its own face (Documentation/FeaturePreserving.md);
