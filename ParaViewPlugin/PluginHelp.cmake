@@ -18,7 +18,12 @@ if (RBFKNN_PLUGIN_HELP)
   if (NOT PARAVIEW_USE_QT)
     list(APPEND rbfknn_plugin_help_missing "a ParaView built with Qt")
   else ()
-    find_package(${rbfknn_qt} QUIET COMPONENTS Help)
+    # Qt 6 keeps qhelpgenerator's target in its Tools package (ParaView 5.13 asks for both).
+    set(rbfknn_qt_help_components Help)
+    if (NOT rbfknn_qt STREQUAL "Qt5")
+      list(APPEND rbfknn_qt_help_components Tools)
+    endif ()
+    find_package(${rbfknn_qt} QUIET COMPONENTS ${rbfknn_qt_help_components})
     set(rbfknn_qhelpgenerator)
     if (TARGET ${rbfknn_qt}::qhelpgenerator)
       get_target_property(rbfknn_qhelpgenerator ${rbfknn_qt}::qhelpgenerator IMPORTED_LOCATION)
@@ -29,8 +34,8 @@ if (RBFKNN_PLUGIN_HELP)
     if (NOT ${rbfknn_qt}Help_FOUND OR NOT rbfknn_qhelpgenerator OR NOT EXISTS "${rbfknn_qhelpgenerator}")
       list(APPEND rbfknn_plugin_help_missing "${rbfknn_qt} Help with qhelpgenerator")
     endif ()
-    # ParaView 5.11's macros transform the XML with Qt 5's xmlpatterns, and stop the
-    # configuration when it is missing: look for it as they do, where they need it.
+    # ParaView 5.11's and 5.13's macros transform the XML with Qt 5's xmlpatterns, and
+    # stop the configuration when it is missing: look for it as they do, where they do.
     file(STRINGS "${ParaView_DIR}/ParaViewClient.cmake" rbfknn_uses_xmlpatterns REGEX "xmlpatterns")
     if (rbfknn_uses_xmlpatterns)
       find_program(qt_xmlpatterns_executable

@@ -62,13 +62,15 @@ fi
 # The plugin's help pages (what a panel's "?" shows) need the help tools of the Qt
 # that ParaView was built with, read off its CMake package: Qt 5's qttools5-dev and
 # qhelpgenerator-qt5, or Qt 6's qt6-tools-dev and qt6-documentation-tools (which has
-# qhelpgenerator); and xmlpatterns where ParaView's macros use it (5.11 does).
+# qhelpgenerator); and Qt 5's xmlpatterns where ParaView's macros use it (5.11 and
+# 5.13 do, whatever their Qt).
 help_packages() {
   local client dir
   client=$(dpkg -L paraview-dev 2>/dev/null | grep '/ParaViewClient.cmake$' | head -1 || true)
   [ -n "$client" ] || return 0
   dir=$(dirname "$client")
-  if grep -qs 'find_package(Qt6' "$dir"/ParaView-vtk-module-find-packages.cmake; then
+  # 5.13 names its Qt in PARAVIEW_QT_MAJOR_VERSION; 5.11 has none and uses Qt 5.
+  if grep -qs 'set(PARAVIEW_QT_MAJOR_VERSION "6")' "$dir/paraview-config.cmake"; then
     echo qt6-tools-dev qt6-documentation-tools
   else
     echo qttools5-dev qhelpgenerator-qt5
