@@ -56,7 +56,7 @@ The labels are the paraview.simple names: keep them stable.
       <IntVectorProperty name="RemoveOutliers" command="SetRemoveOutliers"
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Drop the points the outlier test of OutlierMode flags from the output; when off, they pass through unmoved.</Documentation>
+        <Documentation>Drop from the output the points that OutlierMode's test flags; when off, they pass through unmoved.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="MappingMode" command="SetMappingMode"
