@@ -3,30 +3,33 @@
 # Whether the plugin embeds its help: ParaView's plugin macros turn the server-manager
 # XML's Documentation elements into HTML pages, compile them into a Qt help file (.qch)
 # and embed it in the plugin, which is what the "?" button of a panel shows. That needs
-# Qt's help tools; without them the build goes on without the pages (the panels keep
-# their tooltips) and says so, rather than failing inside ParaView's macros.
+# Qt's help tools, and a Qt 5 ParaView (5.11; 5.13's macros skip the help with Qt 6).
+# Without them the build goes on without the pages (the panels keep their tooltips)
+# and says so, rather than failing inside ParaView's macros.
 # Sets rbfknn_disable_plugin_help (for paraview_plugin_build) and RBFKNN_PLUGIN_HELP_FILE.
 option(RBFKNN_PLUGIN_HELP "Embed the help pages of the plugin's filters, readers and writers (needs Qt's help tools)" ON)
 
 set(rbfknn_plugin_help_missing)
+set(rbfknn_plugin_help_impossible OFF)
 if (RBFKNN_PLUGIN_HELP)
-  # ParaView 5.11 builds its help with Qt 5; later releases name their Qt.
+  # ParaView 5.11 builds with Qt 5; later releases name their Qt.
   set(rbfknn_qt "Qt5")
   if (PARAVIEW_QT_MAJOR_VERSION)
     set(rbfknn_qt "Qt${PARAVIEW_QT_MAJOR_VERSION}")
   endif ()
   if (NOT PARAVIEW_USE_QT)
     list(APPEND rbfknn_plugin_help_missing "a ParaView built with Qt")
+  elseif (NOT rbfknn_qt STREQUAL "Qt5")
+    # ParaView 5.13's paraview_add_plugin skips the help of a plugin built against a
+    # Qt 6 ParaView (Debian 13's), with only an author warning (ParaView issue 19742):
+    # nothing to install, so a status line rather than a warning.
+    set(rbfknn_plugin_help_impossible ON)
+    message(STATUS "RBFKNN: the plugin is built without its help pages: ParaView's macros "
+      "build no plugin help against a Qt 6 ParaView (the panels' \"?\" shows ParaView's own help)")
   else ()
-    # Qt 6 keeps qhelpgenerator's target in its Tools package (ParaView 5.13 asks for both).
-    set(rbfknn_qt_help_components Help)
-    if (NOT rbfknn_qt STREQUAL "Qt5")
-      list(APPEND rbfknn_qt_help_components Tools)
-    endif ()
-    find_package(${rbfknn_qt} QUIET COMPONENTS ${rbfknn_qt_help_components})
+    find_package(${rbfknn_qt} QUIET COMPONENTS Help)
     set(rbfknn_qhelpgenerator)
-    # The imported tool's file: Qt 5 sets IMPORTED_LOCATION, Debian's Qt 6 only the
-    # location of its one configuration (IMPORTED_LOCATION_NONE).
+    # The imported tool's file: IMPORTED_LOCATION, or that of one of its configurations.
     if (TARGET ${rbfknn_qt}::qhelpgenerator)
       get_target_property(rbfknn_qhelpgenerator ${rbfknn_qt}::qhelpgenerator IMPORTED_LOCATION)
       get_target_property(rbfknn_configs ${rbfknn_qt}::qhelpgenerator IMPORTED_CONFIGURATIONS)
@@ -62,7 +65,7 @@ if (RBFKNN_PLUGIN_HELP)
   endif ()
 endif ()
 
-if (RBFKNN_PLUGIN_HELP AND NOT rbfknn_plugin_help_missing)
+if (RBFKNN_PLUGIN_HELP AND NOT rbfknn_plugin_help_missing AND NOT rbfknn_plugin_help_impossible)
   set(rbfknn_disable_plugin_help OFF)
   # Where paraview_add_plugin compiles the pages (its binary folder's paraview_help).
   set(RBFKNN_PLUGIN_HELP_FILE "${CMAKE_BINARY_DIR}/ParaViewPlugin/paraview_help/RBFKNN.qch")

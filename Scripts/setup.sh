@@ -59,11 +59,10 @@ if [ "${RBFKNN_PLAIN_VTK:-0}" != 1 ]; then
   link_paraview_python_modules
 fi
 
-# The plugin's help pages (what a panel's "?" shows) need the help tools of the Qt
-# that ParaView was built with, read off its CMake package: Qt 5's qttools5-dev and
-# qhelpgenerator-qt5, or Qt 6's qt6-tools-dev and qt6-documentation-tools (which has
-# qhelpgenerator); and Qt 5's xmlpatterns where ParaView's macros use it (5.11 and
-# 5.13 do, whatever their Qt).
+# The plugin's help pages (what a panel's "?" shows) need Qt 5's help tools,
+# qttools5-dev and qhelpgenerator-qt5, and xmlpatterns where ParaView's macros use it
+# (5.11's do). Only for a Qt 5 ParaView, read off its CMake package: with Qt 6
+# (Debian 13's 5.13) ParaView's macros build no plugin help at all.
 help_packages() {
   local client dir
   client=$(dpkg -L paraview-dev 2>/dev/null | grep '/ParaViewClient.cmake$' | head -1 || true)
@@ -71,10 +70,9 @@ help_packages() {
   dir=$(dirname "$client")
   # 5.13 names its Qt in PARAVIEW_QT_MAJOR_VERSION; 5.11 has none and uses Qt 5.
   if grep -qs 'set(PARAVIEW_QT_MAJOR_VERSION "6")' "$dir/paraview-config.cmake"; then
-    echo qt6-tools-dev qt6-documentation-tools
-  else
-    echo qttools5-dev qhelpgenerator-qt5
+    return 0
   fi
+  echo qttools5-dev qhelpgenerator-qt5
   if grep -qs xmlpatterns "$client"; then
     echo qtxmlpatterns5-dev-tools
   fi

@@ -63,12 +63,16 @@ def run_block(args, number, language, code, env):
     """Run one block; returns a list of failures."""
     top = os.path.join(args.temp, f"block{number}")
     layout(args, top)
+    # A Python block runs as a user's script file would (beside the top, not in it).
+    script = os.path.join(args.temp, f"block{number}.py")
+    with open(script, "w", encoding="utf-8") as handle:
+        handle.write(code)
     if language == "sh":
         command = ["bash", "-e", "-c", code]
     elif "paraview.simple" in code:
-        command = [args.pvpython, "-c", code]
+        command = [args.pvpython, script]
     else:
-        command = [args.python, "-c", code]
+        command = [args.python, script]
     if not command[0]:
         return [f"block {number}: no interpreter for it"]
     done = subprocess.run(command, cwd=top, env=env, capture_output=True, text=True,
