@@ -59,5 +59,29 @@ if [ "${RBFKNN_PLAIN_VTK:-0}" != 1 ]; then
   link_paraview_python_modules
 fi
 
+# The plugin's help pages (what a panel's "?" shows) need Qt 5's help tools,
+# qttools5-dev and qhelpgenerator-qt5, and xmlpatterns where ParaView's macros use it
+# (5.11's do). Only for a Qt 5 ParaView, read off its CMake package: with Qt 6
+# (Debian 13's 5.13) ParaView's macros build no plugin help at all.
+help_packages() {
+  local client dir
+  client=$(dpkg -L paraview-dev 2>/dev/null | grep '/ParaViewClient.cmake$' | head -1 || true)
+  [ -n "$client" ] || return 0
+  dir=$(dirname "$client")
+  # 5.13 names its Qt in PARAVIEW_QT_MAJOR_VERSION; 5.11 has none and uses Qt 5.
+  if grep -qs 'set(PARAVIEW_QT_MAJOR_VERSION "6")' "$dir/paraview-config.cmake"; then
+    return 0
+  fi
+  echo qttools5-dev qhelpgenerator-qt5
+  if grep -qs xmlpatterns "$client"; then
+    echo qtxmlpatterns5-dev-tools
+  fi
+}
+if [ "${RBFKNN_PLAIN_VTK:-0}" != 1 ]; then
+  # shellcheck disable=SC2046 # one package name per word
+  "$top/Scripts/install-packages.sh" $(help_packages) ||
+    echo "setup: Qt's help tools could not be installed; the plugin is built without its help pages"
+fi
+
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build"

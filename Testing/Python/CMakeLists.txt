@@ -34,6 +34,18 @@ if (RBFKNN_SYSTEM_PYTHON)
   rbfknn_add_python_test(PythonThreadsSystem
     COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPythonThreads.py" LABELS threading)
 endif ()
+# The scripts that make the documentation's pictures run the GUI and take a while, so
+# they are not run here: they must parse.
+add_test(NAME "RBFKNN::PictureScriptsParse"
+  COMMAND bash -c "bash -n \"$0\" && bash -n \"$1\"" "${PROJECT_SOURCE_DIR}/Scripts/paraview-gui-picture.sh"
+    "${PROJECT_SOURCE_DIR}/Scripts/make-doc-pictures.sh")
+if (RBFKNN_SYSTEM_PYTHON)
+  add_test(NAME "RBFKNN::PictureScriptsCompile"
+    COMMAND "${RBFKNN_SYSTEM_PYTHON}" -c "import ast, sys; [ast.parse(open(f).read(), f) for f in sys.argv[1:]]"
+      "${PROJECT_SOURCE_DIR}/Scripts/paraview_gui_picture.py" "${PROJECT_SOURCE_DIR}/Scripts/png-clean.py")
+  set_tests_properties("RBFKNN::PictureScriptsCompile" PROPERTIES LABELS "RBFKNN")
+endif ()
+set_tests_properties("RBFKNN::PictureScriptsParse" PROPERTIES LABELS "RBFKNN")
 # Every path README.md and Documentation/*.md cite exists in the source tree.
 set(pcd_args --data "${PROJECT_SOURCE_DIR}/Testing/Data/PCD" --temp "${temp_dir}/pcd")
 if (RBFKNN_SYSTEM_PYTHON)
@@ -102,6 +114,14 @@ if (RBFKNN_PVBATCH)
       --python "${RBFKNN_SYSTEM_PYTHON}"
       --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
       ${tool_mpi} PROPERTIES TIMEOUT 900)
+  endif ()
+  # Every ```sh and ```python block of README.md, as written (the set-up and the
+  # consumer build are skipped: the test names them).
+  if (RBFKNN_SYSTEM_PYTHON AND RBFKNN_BUILD_PARAVIEW_PLUGIN AND RBFKNN_PVPYTHON)
+    rbfknn_add_python_test(ReadmeSnippets COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+      "${here}/TestRBFKNNReadmeSnippets.py" --source "${PROJECT_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}"
+      --temp "${temp_dir}/readme" --pvpython "${RBFKNN_PVPYTHON}" --python "${RBFKNN_SYSTEM_PYTHON}"
+      --plugin "$<TARGET_FILE:RBFKNN>" PROPERTIES TIMEOUT 900 PROCESSORS 2)
   endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
@@ -210,6 +230,12 @@ if (RBFKNN_BUILD_PARAVIEW_PLUGIN)
         LABELS plugin)
     endif ()
   endforeach ()
+  # The help pages the panels' "?" shows, in the .qch and embedded in the plugin.
+  if (RBFKNN_PLUGIN_HELP_FILE AND RBFKNN_SYSTEM_PYTHON)
+    rbfknn_add_python_test(PluginHelp COMMAND "${RBFKNN_SYSTEM_PYTHON}" "${here}/TestRBFKNNPluginHelp.py"
+      --xml "${PROJECT_SOURCE_DIR}/ParaViewPlugin/RBFKNN.xml" --qch "${RBFKNN_PLUGIN_HELP_FILE}"
+      --plugin "$<TARGET_FILE:RBFKNN>" LABELS plugin)
+  endif ()
   # The LAS reader and writer through OpenDataFile and SaveData.
   if (RBFKNN_PVPYTHON)
     rbfknn_add_python_test(PluginLAS COMMAND "${RBFKNN_PVPYTHON}" "${here}/TestRBFKNNPluginLAS.py"
