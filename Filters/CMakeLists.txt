@@ -18,6 +18,7 @@ set(sources
   rbfknnDecimateGrid.cxx
   rbfknnDecimateLocator.cxx
   rbfknnDecimateReduction.cxx
+  rbfknnDecimateSizing.cxx
   rbfknnIOLZF.cxx
   rbfknnIOPCD.cxx
   rbfknnIOPCDHeader.cxx
@@ -49,6 +50,7 @@ set(private_headers
   rbfknnDecimateGrid.h
   rbfknnDecimateLocator.h
   rbfknnDecimateReduction.h
+  rbfknnDecimateSizing.h
   rbfknnDecimateStrategy.h
   rbfknnIOLZF.h
   rbfknnIOPCD.h

@@ -5,6 +5,7 @@
 #include "rbfknnDecimateBinning.h"
 #include "rbfknnDecimateGrid.h"
 #include "rbfknnDecimateLocator.h"
+#include "rbfknnDecimateSizing.h"
 #include "rbfknnDecimateStrategy.h"
 #include "rbfknnSharedDistributed.h"
 #include "rbfknnSharedInput.h"
@@ -15,6 +16,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -25,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -89,14 +93,70 @@ struct InputCloud
   }
 };
 
+/// Defines a grid of a given resolution on the box, with its support radius.
+using GridDefinition = std::function<bool(const int resolution[3], DecimationGrid& grid)>;
+
+/**
+ * Step 1's T as GridSizing says: GridResolution; vtkVoxelGrid's divisions for Spacing;
+ * or the target search, which counts the kept nodes of each grid it tries on the
+ * points relative to p_min (serial only: the class refuses TARGET_COUNT under MPI).
+ * False, with an error, when none fits.
+ */
+bool ChooseResolution(vtkGridDecimatePoints* self, const InputCloud& cloud, const double range[3],
+  const double origin[3], const GridDefinition& define, int resolution[3])
+{
+  if (self->GetGridSizing() == vtkGridDecimatePoints::RESOLUTION)
+  {
+    std::copy_n(self->GetGridResolution(), 3, resolution);
+    return true;
+  }
+  if (self->GetGridSizing() == vtkGridDecimatePoints::SPACING)
+  {
+    const double* spacing = self->GetSpacing();
+    if (!rbfknn::detail::ResolutionFromSpacing(range, spacing, resolution))
+    {
+      vtkErrorWithObjectMacro(self,
+        "Spacing " << spacing[0] << " " << spacing[1] << " " << spacing[2]
+                   << " is too fine for the box of the points (range " << range[0] << " "
+                   << range[1] << " " << range[2] << "): over " << VTK_INT_MAX
+                   << " intervals on an axis.");
+      return false;
+    }
+    return true;
+  }
+  const StagePoints points(cloud.InPlace() ? cloud.Double : cloud.Copy.XYZ.data(), cloud.Single,
+    cloud.Size(), origin, nullptr, nullptr, nullptr);
+  const int k = self->GetNumberOfNeighbors();
+  const int minimumSupport = self->GetMinimumSupport();
+  const auto count = [&](const int candidate[3]) -> std::int64_t
+  {
+    DecimationGrid grid;
+    return define(candidate, grid) ? rbfknn::detail::CountKeptNodes(grid, points, k, minimumSupport)
+                                   : -1;
+  };
+  rbfknn::detail::TargetSearchResult found;
+  if (!rbfknn::detail::SearchTargetResolution(range, self->GetTargetNumberOfPoints(), count, found))
+  {
+    vtkErrorWithObjectMacro(self,
+      "TargetNumberOfPoints " << self->GetTargetNumberOfPoints()
+                              << " is below the output of the coarsest grid (1 x 1 x 1 "
+                                 "intervals), "
+                              << found.Coarsest << " points.");
+    return false;
+  }
+  std::copy_n(found.Resolution, 3, resolution);
+  return true;
+}
+
 /**
  * Steps 1-3 of Documentation/Algorithm.md, global under MPI: p_min into `origin`, the
- * spacing and node counts (64-bit, checked) and the radius into `grid`. False, with
- * an error, when the box's squared extent or the node count overflows.
+ * resolution (ChooseResolution()), the spacing and node counts (64-bit, checked) and
+ * the radius into `grid`. False, with an error, when the box's squared extent or the
+ * node count overflows, or no resolution fits.
  */
 bool DefineGrid(vtkGridDecimatePoints* self, const InputCloud& input,
   const rbfknn::detail::Distributed& distributed, const std::vector<vtkIdType>& globalIds,
-  DecimationGrid& grid, double origin[3])
+  DecimationGrid& grid, double origin[3], int resolution[3])
 {
   const rbfknn::detail::PointBuffer& cloud = input.Copy; // read in the density mode only
   double lo[3], hi[3], range[3];
@@ -117,33 +177,42 @@ bool DefineGrid(vtkGridDecimatePoints* self, const InputCloud& input,
       return false;
     }
   }
-  const int* resolution = self->GetGridResolution();
-  if (!grid.Define(range, resolution))
-  {
-    vtkErrorWithObjectMacro(self,
-      "GridResolution " << resolution[0] << " x " << resolution[1] << " x " << resolution[2]
-                        << " has more nodes than a 64-bit integer can count.");
-    return false;
-  }
-  if (self->GetRadius() > 0.0)
-  {
-    grid.SetRadius(self->GetRadius());
-  }
-  else if (self->GetRadiusMode() == vtkGridDecimatePoints::DENSITY_RADIUS)
+  // The density radius does not depend on the grid: estimated once, before any grid.
+  const bool density =
+    self->GetRadius() <= 0.0 && self->GetRadiusMode() == vtkGridDecimatePoints::DENSITY_RADIUS;
+  double densityRadius = 0.0;
+  if (density)
   {
     const rbfknn::detail::Normalization frame = distributed.ComputeNormalization(cloud.XYZ);
     if (frame.Scale > 0.0 && std::isfinite(frame.Scale))
     {
       Coordinates q = cloud.XYZ;
       rbfknn::detail::ToNormalized(frame, q);
-      grid.SetRadius(frame.Scale *
+      densityRadius = frame.Scale *
         distributed.EstimateDensityRadius(q, globalIds.data(), self->GetNumberOfNeighbors(),
-          self->GetInitialRadius(), self->GetRadiusStep()));
+          self->GetInitialRadius(), self->GetRadiusStep());
     }
   }
-  else
+  const GridDefinition define = [&](const int t[3], DecimationGrid& g)
   {
-    grid.SetRadius(grid.BinRadius());
+    if (!g.Define(range, t))
+    {
+      return false;
+    }
+    g.SetRadius(
+      self->GetRadius() > 0.0 ? self->GetRadius() : (density ? densityRadius : g.BinRadius()));
+    return true;
+  };
+  if (!ChooseResolution(self, input, range, origin, define, resolution))
+  {
+    return false;
+  }
+  if (!define(resolution, grid))
+  {
+    vtkErrorWithObjectMacro(self,
+      "GridResolution " << resolution[0] << " x " << resolution[1] << " x " << resolution[2]
+                        << " has more nodes than a 64-bit integer can count.");
+    return false;
   }
   return true;
 }
@@ -226,6 +295,11 @@ void AssembleOutput(vtkGridDecimatePoints* self, vtkPointSet* input, const Decim
   rbfknn::detail::AddFieldArray(output->GetFieldData(), "GridDecimateRadius", &radius, 1);
   rbfknn::detail::AddFieldArray(
     output->GetFieldData(), "GridSpacing", self->GetComputedSpacing(), 3);
+  vtkNew<vtkIntArray> resolution;
+  resolution->SetName("GridResolution");
+  resolution->SetNumberOfComponents(3);
+  resolution->InsertNextTypedTuple(self->GetComputedGridResolution());
+  output->GetFieldData()->AddArray(resolution);
 }
 } // namespace
 
@@ -264,10 +338,76 @@ const char* vtkGridDecimatePoints::GetSearchStrategyAsString() const
 }
 
 //------------------------------------------------------------------------------
+const char* vtkGridDecimatePoints::GetGridSizingAsString() const
+{
+  switch (this->GridSizing)
+  {
+    case RESOLUTION:
+      return "Resolution";
+    case SPACING:
+      return "Spacing";
+    case TARGET_COUNT:
+      return "TargetCount";
+    default:
+      return "Invalid";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkGridDecimatePoints::ValidateSizing()
+{
+  if (this->GridSizing == SPACING)
+  {
+    const double* s = this->Spacing;
+    const bool valid = std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]) &&
+      s[0] > 0.0 && s[1] > 0.0 && s[2] > 0.0;
+    if (!valid)
+    {
+      vtkErrorMacro("Spacing " << s[0] << " " << s[1] << " " << s[2]
+                               << " is invalid: with GridSizing Spacing each component must be "
+                                  "finite and greater than 0.");
+    }
+    return valid;
+  }
+  if (this->GridSizing == TARGET_COUNT)
+  {
+    if (this->TargetNumberOfPoints < 1)
+    {
+      vtkErrorMacro("TargetNumberOfPoints " << this->TargetNumberOfPoints
+                                            << " is invalid: with GridSizing TargetCount it "
+                                               "must be at least 1.");
+      return false;
+    }
+    // Counting a grid's nodes exactly needs each candidate grid's halo on every rank;
+    // refused rather than approximated.
+    vtkMultiProcessController* controller = this->GetController();
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      vtkErrorMacro("GridSizing TargetCount is not supported on more than one MPI rank ("
+        << controller->GetNumberOfProcesses() << "): use Spacing or Resolution.");
+      return false;
+    }
+    return true;
+  }
+  if (this->GridSizing != RESOLUTION)
+  {
+    vtkErrorMacro("GridSizing " << this->GridSizing
+                                << " is invalid: 0 (Resolution), 1 (Spacing) or 2 (TargetCount).");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
   std::fill_n(this->ComputedSpacing, 3, 0.0);
+  std::fill_n(this->ComputedGridResolution, 3, 0);
+  if (!this->ValidateSizing())
+  {
+    return 0;
+  }
 
   // Under MPI: this rank's piece of one cloud (every call on `distributed` is
   // collective, so even an empty piece goes through all of them).
@@ -281,10 +421,12 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
   // Steps 1-3: bounds, spacing, node counts, radius.
   DecimationGrid grid;
   double origin[3] = { 0.0, 0.0, 0.0 };
-  if (any && !DefineGrid(this, cloud, distributed, globalIds, grid, origin))
+  int resolution[3] = { 0, 0, 0 };
+  if (any && !DefineGrid(this, cloud, distributed, globalIds, grid, origin, resolution))
   {
     return 0;
   }
+  std::copy_n(resolution, 3, this->ComputedGridResolution);
   this->ComputedRadius = grid.GetRadius();
   std::copy_n(grid.GetSpacing(), 3, this->ComputedSpacing);
 
@@ -320,8 +462,12 @@ int vtkGridDecimatePoints::Execute(vtkPointSet* input, vtkPolyData* output)
 void vtkGridDecimatePoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "GridSizing: " << this->GetGridSizingAsString() << "\n";
   os << indent << "GridResolution: " << this->GridResolution[0] << " " << this->GridResolution[1]
      << " " << this->GridResolution[2] << "\n";
+  os << indent << "Spacing: " << this->Spacing[0] << " " << this->Spacing[1] << " "
+     << this->Spacing[2] << "\n";
+  os << indent << "TargetNumberOfPoints: " << this->TargetNumberOfPoints << "\n";
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent
      << "RadiusMode: " << (this->RadiusMode == DENSITY_RADIUS ? "DensityRadius" : "GridRadius")
@@ -334,4 +480,6 @@ void vtkGridDecimatePoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
   os << indent << "ComputedSpacing: " << this->ComputedSpacing[0] << " " << this->ComputedSpacing[1]
      << " " << this->ComputedSpacing[2] << "\n";
+  os << indent << "ComputedGridResolution: " << this->ComputedGridResolution[0] << " "
+     << this->ComputedGridResolution[1] << " " << this->ComputedGridResolution[2] << "\n";
 }

@@ -7,8 +7,8 @@
  * vtkGridDecimatePoints implements the decimation of R. Morales, Y. Wang, Z. Zhang,
  * "Unstructured Point Cloud Surface Denoising and Decimation Using Distance RBF
  * K-Nearest Neighbor Kernel" (section 4). A regular grid of (u+1) x (v+1) x (w+1)
- * nodes spans the cloud's bounding box (GridResolution (u, v, w), both ends of each
- * axis included); each node gathers its support set L = NNSearch(node, k, r), the
+ * nodes spans the cloud's bounding box ((u, v, w) intervals, both ends of each axis
+ * included); each node gathers its support set L = NNSearch(node, k, r), the
  * up-to-k points nearest to it within r, and a node with at least MinimumSupport of
  * them yields one output point, the mean of L (Eq. 7). Documentation/Algorithm.md
  * ("Decimation") is the exact definition; where the paper is open this class reads:
@@ -16,6 +16,12 @@
  *   DENSITY_RADIUS, the density radius of vtkRBFKNNSmoothFilter on the input;
  * - an axis of range 0 has one node index; all points equal give one point;
  * - output in ascending node id, ties in distance to the smaller point id.
+ *
+ * GridSizing chooses (u, v, w): RESOLUTION (the default) takes GridResolution;
+ * SPACING takes Spacing, a cell size in data units, and makes vtkVoxelGrid's divisions
+ * for that LeafSize (floor(range / Spacing), at least 1); TARGET_COUNT searches the
+ * cubic spacings for the grid with the most output points at most
+ * TargetNumberOfPoints. GetComputedGridResolution() reports the grid used.
  *
  * Only nodes with points within r are visited (they are enumerated from the points),
  * so time and memory do not grow with the empty nodes: a 2000^3 grid is fine. How the
@@ -31,18 +37,21 @@
  * the mean, the normals by the re-normalized mean, single-component integer arrays
  * (labels) by the most frequent value (ties to the smallest), multi-component integer
  * arrays (colours) by the rounded mean, other arrays by the nearest point's value.
- * Added: point data "SupportCount" (|L|); field data "GridDecimateRadius" (r) and
- * "GridSpacing" (h), also GetComputedRadius() and GetComputedSpacing().
+ * Added: point data "SupportCount" (|L|); field data "GridDecimateRadius" (r),
+ * "GridSpacing" (h) and "GridResolution" (u, v, w), also GetComputedRadius(),
+ * GetComputedSpacing() and GetComputedGridResolution().
  *
  * Input: any vtkPointSet (composite inputs block by block). Points with a NaN or
  * infinite coordinate are skipped with a warning. Errors, with an empty output: a node
  * count that overflows 64 bits, a box whose squared extent overflows a double, a
- * radius that would give over 2^27 candidate nodes (Documentation/Robustness.md).
+ * radius that would give over 2^27 candidate nodes (Documentation/Robustness.md); an
+ * invalid GridSizing, Spacing or TargetNumberOfPoints in the mode that uses it.
  * Output: vtkPolyData with one vertex cell per point, float or double points as
  * OutputPointsPrecision says; distances and means are computed in double.
  *
  * Under MPI (SetController; the global controller by default) each node comes out
- * once, on one rank, as in serial (Documentation/Parallel.md).
+ * once, on one rank, as in serial (Documentation/Parallel.md). TARGET_COUNT is refused
+ * on more than one rank.
  *
  * @warning
  * This class is threaded with vtkSMPTools over the points and the nodes, as
@@ -67,10 +76,32 @@ public:
   vtkTypeMacro(vtkGridDecimatePoints, vtkRBFKNNPointCloudAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How the grid resolution T is chosen.
+  enum GridSizings
+  {
+    RESOLUTION = 0,  ///< T = GridResolution
+    SPACING = 1,     ///< T from Spacing, in data units, as vtkVoxelGrid's LeafSize
+    TARGET_COUNT = 2 ///< T searched for at most TargetNumberOfPoints output points
+  };
+
   ///@{
   /**
-   * T = (u, v, w), the number of grid intervals per axis; each at least 1 (smaller
-   * values are clamped to 1). Default 50 50 50. A finer grid keeps more points.
+   * RESOLUTION (the default), SPACING or TARGET_COUNT. Not clamped: another value is
+   * an error at execution, with an empty output.
+   */
+  vtkSetMacro(GridSizing, int);
+  vtkGetMacro(GridSizing, int);
+  void SetGridSizingToResolution() { this->SetGridSizing(RESOLUTION); }
+  void SetGridSizingToSpacing() { this->SetGridSizing(SPACING); }
+  void SetGridSizingToTargetCount() { this->SetGridSizing(TARGET_COUNT); }
+  const char* GetGridSizingAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * T = (u, v, w), the number of grid intervals per axis (GridSizing RESOLUTION); each
+   * at least 1 (smaller values are clamped to 1). Default 50 50 50. A finer grid keeps
+   * more points.
    */
   void SetGridResolution(int u, int v, int w);
   void SetGridResolution(const int resolution[3])
@@ -78,6 +109,28 @@ public:
     this->SetGridResolution(resolution[0], resolution[1], resolution[2]);
   }
   vtkGetVector3Macro(GridResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * The cell size S in data units per axis (GridSizing SPACING), like vtkVoxelGrid's
+   * LeafSize: T_a = floor(range_a / S_a), at least 1, so the spacing used, range / T,
+   * is at least S. Default 0 0 0; each component must be finite and > 0 in this mode
+   * (else an error). A smaller spacing keeps more points.
+   */
+  vtkSetVector3Macro(Spacing, double);
+  vtkGetVector3Macro(Spacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * N, the most output points (GridSizing TARGET_COUNT): the grid of cubic spacing with
+   * the largest output count at most N (Documentation/Algorithm.md, the decimation).
+   * Default 0; at least 1 in this mode (else an error). N at or above what the finest
+   * grids give (such as the input count) gives the finest useful grid.
+   */
+  vtkSetMacro(TargetNumberOfPoints, vtkIdType);
+  vtkGetMacro(TargetNumberOfPoints, vtkIdType);
   ///@}
 
   ///@{
@@ -171,6 +224,12 @@ public:
   vtkGetVector3Macro(ComputedSpacing, double);
   ///@}
 
+  ///@{
+  /// The grid resolution T of the last execution, in every GridSizing (0 0 0 before
+  /// any, or after an error); a flat axis has one node whatever its value.
+  vtkGetVector3Macro(ComputedGridResolution, int);
+  ///@}
+
 protected:
   vtkGridDecimatePoints();
   ~vtkGridDecimatePoints() override;
@@ -181,7 +240,10 @@ private:
   vtkGridDecimatePoints(const vtkGridDecimatePoints&) = delete;
   void operator=(const vtkGridDecimatePoints&) = delete;
 
+  int GridSizing = RESOLUTION;
   int GridResolution[3] = { 50, 50, 50 };
+  double Spacing[3] = { 0.0, 0.0, 0.0 };
+  vtkIdType TargetNumberOfPoints = 0;
   int NumberOfNeighbors = 25;
   int RadiusMode = GRID_RADIUS;
   double Radius = 0.0;
@@ -192,6 +254,9 @@ private:
 
   double ComputedRadius = 0.0;
   double ComputedSpacing[3] = { 0.0, 0.0, 0.0 };
+  int ComputedGridResolution[3] = { 0, 0, 0 };
+
+  bool ValidateSizing();
 
   class vtkInternals; // buffers reused from one execution to the next
   std::unique_ptr<vtkInternals> Internals;

@@ -1,0 +1,259 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rbfknnDecimateSizing.h"
+
+#include "rbfknnSysThreads.h"
+
+#include "vtkSMPTools.h"
+#include "vtkType.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace rbfknn
+{
+namespace detail
+{
+
+bool ResolutionFromSpacing(const double range[3], const double spacing[3], int resolution[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    // vtkVoxelGrid's LEAF_SIZE style: the quotient truncated to an int, then at least 1
+    // (vtkStaticPointLocator's rule), so that both make the same cells.
+    const double intervals = range[a] > 0.0 ? range[a] / spacing[a] : 0.0;
+    if (!(intervals < static_cast<double>(VTK_INT_MAX) + 1.0))
+    {
+      return false;
+    }
+    resolution[a] = std::max(1, static_cast<int>(intervals));
+  }
+  return true;
+}
+
+std::int64_t CountKeptNodes(
+  const DecimationGrid& grid, const StagePoints& points, int k, int minimumSupport)
+{
+  if (minimumSupport > k)
+  {
+    return 0;
+  }
+  // Fixed chunks of points, each with its own list: the sort makes the order moot, so
+  // the count does not depend on the threads.
+  constexpr vtkIdType chunk = vtkIdType(1) << 14;
+  const vtkIdType n = points.Size();
+  const vtkIdType chunks = (n + chunk - 1) / chunk;
+  std::vector<std::vector<std::int64_t>> lists(static_cast<size_t>(chunks));
+  std::atomic<std::int64_t> visited{ 0 };
+  For(0, chunks, 1,
+    [&](vtkIdType c0, vtkIdType c1)
+    {
+      for (vtkIdType c = c0; c < c1 && visited.load() <= MaximumCandidatePairs; ++c)
+      {
+        std::vector<std::int64_t>& ids = lists[static_cast<size_t>(c)];
+        std::int64_t boxes = 0;
+        for (vtkIdType i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i)
+        {
+          double q[3];
+          points.Get(i, q);
+          std::int64_t box[6];
+          grid.Box(q, box);
+          // A radius covering many nodes stops the count before it enumerates them.
+          boxes += DecimationGrid::Volume(box);
+          if (boxes + visited.load() > MaximumCandidatePairs)
+          {
+            break;
+          }
+          grid.ForEachWithin(q, box, [&](std::int64_t id, double) { ids.push_back(id); });
+        }
+        visited += boxes;
+      }
+    });
+  if (visited.load() > MaximumCandidatePairs)
+  {
+    return -1;
+  }
+  size_t total = 0;
+  for (const auto& ids : lists)
+  {
+    total += ids.size();
+  }
+  std::vector<std::int64_t> all;
+  all.reserve(total);
+  for (auto& ids : lists)
+  {
+    all.insert(all.end(), ids.begin(), ids.end());
+    std::vector<std::int64_t>().swap(ids);
+  }
+  vtkSMPTools::Sort(all.begin(), all.end());
+  std::int64_t kept = 0;
+  for (size_t i = 0; i < all.size();)
+  {
+    size_t j = i + 1;
+    while (j < all.size() && all[j] == all[i])
+    {
+      ++j;
+    }
+    kept += static_cast<std::int64_t>(j - i) >= minimumSupport ? 1 : 0;
+    i = j;
+  }
+  return kept;
+}
+
+namespace
+{
+using Resolution = std::array<int, 3>;
+
+/// The grids past the bracket that the target search also counts.
+constexpr int FinerGridsTried = 8;
+
+/// The grids of one search and their counts, each counted once; the best so far.
+class TargetCounter
+{
+public:
+  TargetCounter(std::int64_t target,
+    const std::function<std::int64_t(const int resolution[3])>& count, TargetSearchResult& result)
+    : Target(target)
+    , Count(count)
+    , Result(result)
+  {
+  }
+  /// Above the target (or unusable: treated as too fine).
+  bool Above(const Resolution& grid)
+  {
+    const std::int64_t c = this->Evaluate(grid);
+    return c < 0 || c > this->Target;
+  }
+  std::int64_t Evaluate(const Resolution& grid)
+  {
+    const auto found = this->Counted.find(grid);
+    if (found != this->Counted.end())
+    {
+      return found->second;
+    }
+    const std::int64_t c = this->Count(grid.data());
+    this->Counted[grid] = c;
+    ++this->Result.Evaluations;
+    // Strictly larger: among equal counts the first (coarsest so far) grid stays.
+    if (c >= 0 && c <= this->Target && c > this->Best)
+    {
+      this->Best = c;
+      std::copy(grid.begin(), grid.end(), this->Result.Resolution);
+      this->Result.Count = c;
+    }
+    return c;
+  }
+
+private:
+  std::int64_t Target;
+  const std::function<std::int64_t(const int resolution[3])>& Count;
+  TargetSearchResult& Result;
+  std::map<Resolution, std::int64_t> Counted;
+  std::int64_t Best = -1;
+};
+} // namespace
+
+bool SearchTargetResolution(const double range[3], std::int64_t target,
+  const std::function<std::int64_t(const int resolution[3])>& count, TargetSearchResult& result)
+{
+  TargetCounter counter(target, count, result);
+  const double largest = std::max({ range[0], range[1], range[2] });
+  const auto gridAt = [&](double s, Resolution& grid)
+  {
+    const double spacing[3] = { s, s, s };
+    return ResolutionFromSpacing(range, spacing, grid.data());
+  };
+  Resolution coarse = { 1, 1, 1 };
+  result.Coarsest = counter.Evaluate(coarse);
+  if (counter.Above(coarse) || !(largest > 0.0))
+  {
+    return !counter.Above(coarse);
+  }
+  // Halve s from the coarsest grid (s = the largest extent) until the count exceeds the
+  // target; two halvings in a row that add no point mean the grid is as fine as useful.
+  double hi = largest, lo = 0.0;
+  Resolution gridHi = coarse, gridLo = coarse;
+  bool bracket = false;
+  std::int64_t previous = result.Coarsest;
+  for (int halving = 0, flat = 0; halving < 64 && flat < 2; ++halving)
+  {
+    Resolution grid = { 0, 0, 0 }; // no grid: too fine for an int resolution
+    const double s = 0.5 * hi;
+    if (!gridAt(s, grid) || counter.Above(grid))
+    {
+      lo = s;
+      gridLo = grid;
+      bracket = true;
+      break;
+    }
+    const std::int64_t c = counter.Evaluate(grid);
+    flat = c <= previous ? flat + 1 : 0;
+    previous = std::max(previous, c);
+    hi = s;
+    gridHi = grid;
+  }
+  // Bisect s geometrically between a grid above the target (lo) and one at most the
+  // target (hi) until they are consecutive grids (no s strictly between them left).
+  for (int step = 0; bracket && step < 200; ++step)
+  {
+    const double s = std::sqrt(lo * hi);
+    Resolution grid = { 0, 0, 0 };
+    if (!(s > lo && s < hi))
+    {
+      break;
+    }
+    if (!gridAt(s, grid) || grid == gridLo)
+    {
+      lo = s;
+    }
+    else if (grid == gridHi)
+    {
+      hi = s;
+    }
+    else if (counter.Above(grid))
+    {
+      lo = s;
+      gridLo = grid;
+    }
+    else
+    {
+      hi = s;
+      gridHi = grid;
+    }
+  }
+  // The count is not monotone in s: a few grids finer than the first one above the
+  // target may fall back below it, with more points than the bracket's.
+  for (int finer = 0; bracket && finer < FinerGridsTried && lo > 0.0; ++finer)
+  {
+    Resolution grid = gridLo;
+    if (!gridAt(lo, grid))
+    {
+      break;
+    }
+    double next = 0.0; // the largest s at which one more interval appears on an axis
+    for (int a = 0; a < 3; ++a)
+    {
+      next = range[a] > 0.0 ? std::max(next, range[a] / (grid[a] + 1.0)) : next;
+    }
+    Resolution stepped = grid;
+    for (int nudge = 0; nudge < 4 && stepped == grid; ++nudge)
+    {
+      if (!gridAt(next, stepped))
+      {
+        return true;
+      }
+      next = stepped == grid ? std::nextafter(next, 0.0) : next;
+    }
+    lo = next;
+    gridLo = stepped;
+    counter.Evaluate(stepped);
+  }
+  return true;
+}
+
+} // namespace detail
+} // namespace rbfknn
