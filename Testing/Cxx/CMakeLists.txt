@@ -28,6 +28,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestGridDecimateProperties.cxx
   TestGridDecimateAttributes.cxx
   TestGridDecimateSearchStrategy.cxx
+  TestGridDecimateSizing.cxx
   TestRBFKNNComposite.cxx
   TestRBFKNNLocators.cxx
   TestRBFKNNRobustness.cxx
@@ -72,7 +73,8 @@ target_compile_definitions(RBFKNNCxxTests PRIVATE
   "RBFKNN_LAS_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/LAS\""
   "RBFKNN_TEXT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Text\""
   "RBFKNN_PLY_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/PLY\""
-  "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\"")
+  "RBFKNN_TEST_TEMP_DIR=\"${rbfknn_test_temp}\""
+  "RBFKNN_SAMPLE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 
 foreach (test IN LISTS tests)
   get_filename_component(name "${test}" NAME_WE)
