@@ -248,7 +248,8 @@ The labels are the paraview.simple names: keep them stable.
         fine grids are cheap. Point data is reduced over each support set: floating-point
         arrays averaged, normals averaged and re-normalized, single-component integer
         arrays (labels) by majority, multi-component integer arrays (colours) by rounded
-        mean. Adds SupportCount, and the field data GridDecimateRadius and GridSpacing.
+        mean. Adds SupportCount, and the field data GridDecimateRadius, GridSpacing and
+        GridResolution (the grid used).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -261,11 +262,40 @@ The labels are the paraview.simple names: keep them stable.
         <Documentation>The point cloud to decimate: any point set, or a composite dataset of point sets (decimated block by block).</Documentation>
       </InputProperty>
 
+      <IntVectorProperty name="GridSizing" command="SetGridSizing"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Resolution" />
+          <Entry value="1" text="Spacing" />
+          <Entry value="2" text="Target Count" />
+        </EnumerationDomain>
+        <Documentation>How the grid is chosen: Resolution, by Grid Resolution intervals per axis; Spacing, by a cell size in data units (vtkVoxelGrid's Leaf Size); Target Count, the grid giving the most output points at most Target Number Of Points.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="GridResolution" command="SetGridResolution"
         number_of_elements="3" default_values="50 50 50">
         <IntRangeDomain name="range" min="1 1 1" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GridSizing" value="0" />
+        </Hints>
         <Documentation>T = (u, v, w), the number of grid intervals along x, y and z (each at least 1). A finer grid keeps more points; the output has at most (u+1)(v+1)(w+1).</Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="Spacing" command="SetSpacing"
+        number_of_elements="3" default_values="0 0 0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GridSizing" value="1" />
+        </Hints>
+        <Documentation>The cell size along x, y and z in data units, as vtkVoxelGrid's Leaf Size: floor(range / Spacing) intervals per axis (at least 1), so the spacing used is at least this. Each component must be greater than 0. A smaller spacing keeps more points.</Documentation>
+      </DoubleVectorProperty>
+
+      <IdTypeVectorProperty name="TargetNumberOfPoints" command="SetTargetNumberOfPoints"
+        number_of_elements="1" default_values="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GridSizing" value="2" />
+        </Hints>
+        <Documentation>The most output points (at least 1): among grids of cubic cells, the one with the largest output count at most this; it usually lands within a few percent below. A larger value keeps more points. Serial runs only.</Documentation>
+      </IdTypeVectorProperty>
 
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
         number_of_elements="1" default_values="25">

@@ -155,7 +155,13 @@ def main():
     check_proxy(decimate, "Grid Decimate Points", {
         "GridResolution": [20, 30, 40], "NumberOfNeighbors": 9, "MinimumSupport": 2,
         "RadiusMode": "Density Radius", "Radius": 0.03, "InitialRadius": 0.01,
-        "RadiusStep": 0.2, "OutputPointsPrecision": "Single"})
+        "RadiusStep": 0.2, "OutputPointsPrecision": "Single", "GridSizing": "Target Count",
+        "Spacing": [0.01, 0.02, 0.03], "TargetNumberOfPoints": 5000})
+    for name, mode in (("GridResolution", "0"), ("Spacing", "1"), ("TargetNumberOfPoints", "2")):
+        hints = decimate.SMProxy.GetProperty(name).GetHints()
+        decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+        check(decorator is not None and decorator.GetAttribute("property") == "GridSizing" and
+              decorator.GetAttribute("value") == mode, f"{name}: shown with GridSizing {mode}")
 
     # The same results as the wrapped classes.
     smooth.NumberOfIterations = 2
