@@ -465,6 +465,12 @@ def build_parser():
     d = parser.add_argument_group("decimation (vtkGridDecimatePoints)")
     d.add_argument("--grid", type=integer, nargs=3, metavar=("U", "V", "W"),
                    help="GridResolution, each at least 1 (50 50 50)")
+    d.add_argument("--voxel-size", type=float, nargs="+", metavar="S",
+                   help="GridSizing Spacing: the cell size in data units, one value for all "
+                        "axes or three (x y z), as vtkVoxelGrid's LeafSize; not with --grid")
+    d.add_argument("--target-points", type=integer, metavar="N",
+                   help="GridSizing TargetCount: the grid giving the most points at most N, "
+                        "N at least 1 (one process only); not with --grid or --voxel-size")
     d.add_argument("--support-neighbors", type=integer,
                    help="NumberOfNeighbors of the decimation, at least 1 (25)")
     d.add_argument("--support-radius", type=float,
@@ -559,6 +565,12 @@ def configure_smoothing(f, args):
 
 def configure_decimation(f, args):
     f.SetGridResolution(*args.grid)
+    if args.voxel_size is not None:
+        f.SetGridSizingToSpacing()
+        f.SetSpacing(*args.voxel_size)
+    elif args.target_points is not None:
+        f.SetGridSizingToTargetCount()
+        f.SetTargetNumberOfPoints(args.target_points)
     f.SetNumberOfNeighbors(args.support_neighbors)
     f.SetRadius(args.support_radius)
     f.SetRadiusMode(1 if args.radius_mode == "density" else 0)
@@ -620,8 +632,14 @@ def print_info(data, args, plan, rbfknn):
         else:
             print(f"smoothing density radius {density_radius(data, args.neighbors, args, rbfknn):.6g}"
                   f" (k = {args.neighbors})")
-    if plan.decimate:
+    if plan.decimate and args.target_points is not None:
+        print(f"grid      searched at run time for at most {args.target_points} points "
+              "(--target-points)")
+    elif plan.decimate:
         extent = hi - lo
+        if args.voxel_size is not None:  # vtkGridDecimatePoints' rule for Spacing
+            args.grid = [max(1, int(e / s)) if e > 0 else 1
+                         for e, s in zip(extent, args.voxel_size)]
         spacing = [e / r if e > 0 else 0.0 for e, r in zip(extent, args.grid)]
         nodes = 1
         for e, r in zip(extent, args.grid):
@@ -666,9 +684,13 @@ def decimate(data, args, rbfknn, say, total, rank0):
     f = rbfknn.vtkGridDecimatePoints()
     configure_decimation(f, args)
     decimated, seconds = run(f, data, "decimating", args, (), rank0)
-    grid = " x ".join(str(v) for v in f.GetGridResolution())
-    say(f"decimated {total(decimated.GetNumberOfPoints())} points on a {grid} grid, radius "
-        f"{f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
+    grid = " x ".join(str(v) for v in f.GetComputedGridResolution())
+    sizing = (f" (voxel size {' '.join(f'{v:g}' for v in args.voxel_size)})"
+              if args.voxel_size is not None else
+              f" (target {args.target_points} points)" if args.target_points is not None else "")
+    spacing = " ".join(f"{v:.6g}" for v in f.GetComputedSpacing())
+    say(f"decimated {total(decimated.GetNumberOfPoints())} points on a {grid} grid{sizing}, "
+        f"spacing {spacing}, radius {f.GetComputedRadius():.6g}, {seconds * 1e3:.0f} ms")
     return decimated
 
 
@@ -702,6 +724,8 @@ def main(argv=None):
     controller = mpi_controller()
     if controller and args.normals and args.orientation == "consistent":
         fail(2, "--orientation consistent needs the whole cloud: run it on one process")
+    if controller and args.target_points is not None:
+        fail(2, "--target-points counts the whole cloud's grids: run it on one process")
     data = read_cloud(args.input)
     if data.GetNumberOfPoints() == 0:
         fail(1, f"{args.input}: no points")

@@ -44,6 +44,7 @@ DEFAULTS = {
     "outlier_deviations": 3.0, "orientation": "none", "viewpoint": (0.0, 0.0, 0.0),
     "grid": (50, 50, 50), "support_neighbors": 25, "support_radius": 0.0,
     "radius_mode": "grid", "minimum_support": 1, "search_strategy": "binning",
+    "voxel_size": None, "target_points": None,  # None: --grid sizes the grid
 }
 
 # The valid range of each numeric option: the clamp of the filter property it sets
@@ -56,6 +57,7 @@ RANGES = {
     "outlier_threshold": (0, INT_MAX), "outlier_deviations": (0.0, 1e6),
     "viewpoint": (None, None), "grid": (1, INT_MAX), "support_neighbors": (1, INT_MAX),
     "support_radius": (0.0, None), "minimum_support": (1, INT_MAX),
+    "voxel_size": (0.0, None), "target_points": (1, None),  # voxel_size: > 0, check_grid_sizing
 }
 
 SMOOTHING_OPTIONS = (
@@ -66,7 +68,7 @@ SMOOTHING_OPTIONS = (
 # A new decimation option joins this tuple, RANGES and DEFAULTS.
 DECIMATION_OPTIONS = (
     "grid", "support_neighbors", "support_radius", "radius_mode", "minimum_support",
-    "search_strategy")
+    "search_strategy", "voxel_size", "target_points")
 
 
 class Plan:
@@ -168,6 +170,23 @@ def check_values(args, given, plan, matrix_side):
                 f"{args.support_neighbors}: no node could keep a point")
 
 
+def check_grid_sizing(args, given):
+    """--grid, --voxel-size and --target-points each size the grid: one at most. A single
+    --voxel-size value is every axis's."""
+    sizing = [option(dest) for dest in ("grid", "voxel_size", "target_points") if dest in given]
+    if len(sizing) > 1:
+        raise UsageError(f"{' and '.join(sizing)} are mutually exclusive: give one of --grid, "
+                         "--voxel-size and --target-points")
+    if args.voxel_size is not None:
+        if len(args.voxel_size) not in (1, 3):
+            raise UsageError(f"--voxel-size takes 1 or 3 values, not {len(args.voxel_size)}")
+        if not all(math.isfinite(v) and v > 0 for v in args.voxel_size):
+            raise UsageError(f"--voxel-size {' '.join(f'{v:g}' for v in args.voxel_size)}: each "
+                             "value must be finite and greater than 0")
+        if len(args.voxel_size) == 1:
+            args.voxel_size = args.voxel_size * 3
+
+
 def same_file(a, b):
     if os.path.exists(a) and os.path.exists(b):
         return os.path.samefile(a, b)
@@ -207,6 +226,7 @@ def validate(args, matrix_side):
         args.smooth = True
         args.decimate = args.info
     plan = Plan(args)
+    check_grid_sizing(args, given)
     check_ranges(args, given)
     for options, effective, reason in RULES:
         for dest in options:

@@ -102,6 +102,10 @@ if (RBFKNN_PVBATCH)
       --python "${RBFKNN_SYSTEM_PYTHON}"
       --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --temp "${temp_dir}/tool-bad"
       ${tool_mpi} PROPERTIES TIMEOUT 900)
+    rbfknn_add_python_test(ToolSizing COMMAND "${RBFKNN_SYSTEM_PYTHON}"
+      "${here}/TestRBFKNNToolSizing.py" --pvbatch "${RBFKNN_PVBATCH}"
+      --tool "${PROJECT_SOURCE_DIR}/Examples/rbfknn_tool.py" --data "${sample}"
+      --temp "${temp_dir}/tool-sizing" ${tool_mpi})
   endif ()
   # The README's main job, through the same tools, on the embedded sample.
   rbfknn_add_python_test(DemoTool COMMAND "${RBFKNN_PVBATCH}"
