@@ -109,7 +109,7 @@ namespace
 using Resolution = std::array<int, 3>;
 
 /// The grids past the bracket that the target search also counts.
-constexpr int FinerGridsTried = 8;
+constexpr int FinerGridsTried = 2;
 
 /// The grids of one search and their counts, each counted once; the best so far.
 class TargetCounter
@@ -173,57 +173,70 @@ bool SearchTargetResolution(const double range[3], std::int64_t target,
   {
     return !counter.Above(coarse);
   }
-  // Halve s from the coarsest grid (s = the largest extent) until the count exceeds the
-  // target; two halvings in a row that add no point mean the grid is as fine as useful.
+  // Refine s from the coarsest grid (s = the largest extent) until the count exceeds
+  // the target: each step jumps by the factor a surface's count (about s^-2) asks for,
+  // from 1/2 to 1/64; two steps in a row that add no point mean the grid is as fine
+  // as useful.
   double hi = largest, lo = 0.0;
+  std::int64_t countHi = result.Coarsest, countLo = -1, previous = result.Coarsest;
   Resolution gridHi = coarse, gridLo = coarse;
   bool bracket = false;
-  std::int64_t previous = result.Coarsest;
-  for (int halving = 0, flat = 0; halving < 64 && flat < 2; ++halving)
+  for (int step = 0, flat = 0; step < 64 && flat < 2; ++step)
   {
+    const double ratio = static_cast<double>(std::max<std::int64_t>(countHi, 1)) / target;
+    const double s = hi * std::min(0.5, std::max(1.0 / 64.0, std::sqrt(ratio)));
     Resolution grid = { 0, 0, 0 }; // no grid: too fine for an int resolution
-    const double s = 0.5 * hi;
-    if (!gridAt(s, grid) || counter.Above(grid))
+    const std::int64_t c = gridAt(s, grid) ? counter.Evaluate(grid) : -1;
+    if (c < 0 || c > target)
     {
       lo = s;
       gridLo = grid;
+      countLo = c;
       bracket = true;
       break;
     }
-    const std::int64_t c = counter.Evaluate(grid);
     flat = c <= previous ? flat + 1 : 0;
     previous = std::max(previous, c);
     hi = s;
     gridHi = grid;
+    countHi = c;
   }
-  // Bisect s geometrically between a grid above the target (lo) and one at most the
-  // target (hi) until they are consecutive grids (no s strictly between them left).
-  for (int step = 0; bracket && step < 200; ++step)
+  // Narrow [lo, hi] (lo's grid above the target, hi's at most it) until they are
+  // consecutive grids (no s strictly between them left): at the s where the log-log
+  // line through both counts meets the target, kept within the middle 80% of the
+  // interval, and at its geometric middle after two moves of the same end.
+  bool lastAbove = false;
+  for (int step = 0, sameEnd = 0; bracket && step < 200; ++step)
   {
-    const double s = std::sqrt(lo * hi);
-    Resolution grid = { 0, 0, 0 };
+    double fraction = 0.5; // of log(hi / lo), from lo
+    if (countLo > 0 && countHi > 0 && sameEnd < 2)
+    {
+      const double t = (std::log(static_cast<double>(countLo)) - std::log(double(target))) /
+        (std::log(static_cast<double>(countLo)) - std::log(static_cast<double>(countHi)));
+      fraction = std::isfinite(t) ? std::min(0.9, std::max(0.1, t)) : 0.5;
+    }
+    const double s = lo * std::pow(hi / lo, fraction);
     if (!(s > lo && s < hi))
     {
       break;
     }
-    if (!gridAt(s, grid) || grid == gridLo)
+    Resolution grid = { 0, 0, 0 };
+    const bool usable = gridAt(s, grid);
+    const bool above = !usable || (grid != gridHi && (grid == gridLo || counter.Above(grid)));
+    if (above)
     {
       lo = s;
-    }
-    else if (grid == gridHi)
-    {
-      hi = s;
-    }
-    else if (counter.Above(grid))
-    {
-      lo = s;
-      gridLo = grid;
+      countLo = usable ? counter.Evaluate(grid) : -1;
+      gridLo = usable ? grid : gridLo;
     }
     else
     {
       hi = s;
+      countHi = counter.Evaluate(grid);
       gridHi = grid;
     }
+    sameEnd = step > 0 && above == lastAbove ? sameEnd + 1 : 0;
+    lastAbove = above;
   }
   // The count is not monotone in s: a few grids finer than the first one above the
   // target may fall back below it, with more points than the bracket's.

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -74,13 +75,18 @@ int CheckSpacing(vtkPolyData* cloud, const double leaf[3])
 }
 
 /// TARGET_COUNT: at most N, at least 95% of N, and the output of RESOLUTION with the
-/// chosen grid.
-int CheckTarget(vtkPolyData* cloud, vtkIdType target, const char* name, bool locator = false)
+/// chosen grid (the search's count is the decimation's); `configure` sets the other
+/// properties of both.
+int CheckTarget(vtkPolyData* cloud, vtkIdType target, const char* name,
+  const std::function<void(vtkGridDecimatePoints*)>& configure = nullptr)
 {
   vtkNew<vtkGridDecimatePoints> filter;
   filter->SetGridSizingToTargetCount();
   filter->SetTargetNumberOfPoints(target);
-  filter->SetSearchStrategy(locator ? vtkGridDecimatePoints::LOCATOR : 0);
+  if (configure)
+  {
+    configure(filter);
+  }
   auto out = rbfknn_test::Run(filter, cloud);
   const int* t = filter->GetComputedGridResolution();
   const vtkIdType n = out->GetNumberOfPoints();
@@ -90,6 +96,10 @@ int CheckTarget(vtkPolyData* cloud, vtkIdType target, const char* name, bool loc
   RBFKNN_CHECK(n <= target);
   RBFKNN_CHECK(static_cast<double>(n) >= 0.95 * static_cast<double>(target));
   vtkNew<vtkGridDecimatePoints> byResolution;
+  if (configure)
+  {
+    configure(byResolution);
+  }
   byResolution->SetGridResolution(t[0], t[1], t[2]);
   RBFKNN_CHECK(rbfknn_test::SameBits(
     rbfknn_test::Bits(out), rbfknn_test::Bits(rbfknn_test::Run(byResolution, cloud))));
@@ -248,7 +258,18 @@ int TestGridDecimateSizing(int, char*[])
     RBFKNN_CHECK(CheckTarget(boxCloud, target, "box") == EXIT_SUCCESS);
   }
   RBFKNN_CHECK(CheckTarget(flatCloud, 1000, "flat") == EXIT_SUCCESS);
-  RBFKNN_CHECK(CheckTarget(sphereCloud, 2000, "sphere, locator", true) == EXIT_SUCCESS);
+  // The count follows the other properties: the locator strategy, a minimum support, a
+  // fixed radius, the density radius.
+  RBFKNN_CHECK(
+    CheckTarget(sphereCloud, 2000, "sphere, locator",
+      [](vtkGridDecimatePoints* f) { f->SetSearchStrategyToLocator(); }) == EXIT_SUCCESS);
+  RBFKNN_CHECK(CheckTarget(sphereCloud, 2000, "sphere, minimum support 3",
+                 [](vtkGridDecimatePoints* f) { f->SetMinimumSupport(3); }) == EXIT_SUCCESS);
+  RBFKNN_CHECK(CheckTarget(sphereCloud, 2000, "sphere, radius 0.05",
+                 [](vtkGridDecimatePoints* f) { f->SetRadius(0.05); }) == EXIT_SUCCESS);
+  RBFKNN_CHECK(
+    CheckTarget(sphereCloud, 2000, "sphere, density radius",
+      [](vtkGridDecimatePoints* f) { f->SetRadiusModeToDensityRadius(); }) == EXIT_SUCCESS);
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(RBFKNN_SAMPLE_DATA_DIR "/scan.vtp");
   reader->Update();
