@@ -49,12 +49,13 @@ struct TargetSearchResult
  * GridSizing TARGET_COUNT: among the grids of cubic spacing s (ResolutionFromSpacing()
  * with S = (s, s, s)), the one with the largest output count at most `target`.
  * `count(resolution)` gives a grid's output count, or -1 for a grid that cannot be
- * used (too many nodes or candidate pairs: treated as too fine). The search halves s
- * from the box's largest extent until the count exceeds `target`, then bisects s
- * (geometrically) down to two consecutive grids, the finer above `target`; it returns
- * the best grid it counted, never one above `target`. Refining stops early when halving
- * s adds no point (the finest useful grid: `target` at least what any grid gives).
- * False when even the coarsest grid gives more than `target` points.
+ * used (too many nodes or candidate pairs: treated as too fine). From s = the box's
+ * largest extent, s shrinks until the count exceeds `target`; the bracket is then
+ * narrowed down to two consecutive grids, the finer above `target`, and the two grids
+ * after it are counted too (the count is not monotone in s). Returns the best grid
+ * counted, never one above `target`. Refining stops early when two steps add no point
+ * (the finest useful grid: `target` at least what any grid gives). False when even the
+ * coarsest grid gives more than `target` points.
  */
 bool SearchTargetResolution(const double range[3], std::int64_t target,
   const std::function<std::int64_t(const int resolution[3])>& count, TargetSearchResult& result);

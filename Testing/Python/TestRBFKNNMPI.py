@@ -167,6 +167,8 @@ def main():
              ("decimation, 40^3", vtkGridDecimatePoints, {"SetGridResolution": (40, 40, 40)}),
              ("decimation, 25^3, density radius", vtkGridDecimatePoints,
               {"SetGridResolution": (25, 25, 25), "SetRadiusMode": 1}),
+             ("decimation, Spacing 0.07 0.05 0.09", vtkGridDecimatePoints,
+              {"SetGridSizing": 1, "SetSpacing": (0.07, 0.05, 0.09)}),
              ("normals NONE, diagnostics, TangentPlane, 4 iterations", vtkRBFKNNSmoothFilter,
               dict(normals, SetNormalOrientationMode=0), diagnostics),
              ("normals VIEWPOINT, diagnostics, Distance, 1 iteration", vtkRBFKNNSmoothFilter,
@@ -228,6 +230,18 @@ def main():
         print(f"{size} rank(s), rank {rank}, CONSISTENT refused: {len(errors)} error(s), "
               f"{f.GetOutput().GetNumberOfPoints()} points: {'ok' if ok else 'FAILED'}",
               flush=True)
+        # So is the target search, before any collective call.
+        f = vtkGridDecimatePoints()
+        f.SetGridSizingToTargetCount()
+        f.SetTargetNumberOfPoints(500)
+        errors = []
+        f.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+        f.SetInputData(mine)
+        f.Update()
+        ok = len(errors) == 1 and f.GetOutput().GetNumberOfPoints() == 0
+        failures += 0 if ok else 1
+        print(f"{size} rank(s), rank {rank}, TargetCount refused: {len(errors)} error(s): "
+              f"{'ok' if ok else 'FAILED'}", flush=True)
     if spread:
         finish(controller, rank, mine, failures)
         return
