@@ -181,6 +181,17 @@ int CheckLargeAndTrivialTargets(vtkPolyData* cloud)
   RBFKNN_CHECK(out->GetNumberOfPoints() > cloud->GetNumberOfPoints() / 2);
   RBFKNN_CHECK(out->GetNumberOfPoints() <= 10 * cloud->GetNumberOfPoints());
 
+  // A NaN point is skipped (with a warning) by the search as by the decimation.
+  auto pts = rbfknn_test::GetPoints(cloud);
+  pts[17][1] = std::numeric_limits<double>::quiet_NaN();
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  filter->AddObserver(vtkCommand::WarningEvent, warnings);
+  filter->SetTargetNumberOfPoints(1200);
+  out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(pts));
+  std::printf("with a NaN point: %lld points\n", static_cast<long long>(out->GetNumberOfPoints()));
+  RBFKNN_CHECK(
+    warnings->GetWarning() && out->GetNumberOfPoints() <= 1200 && out->GetNumberOfPoints() >= 1140);
+
   const std::vector<Point> same(100, Point{ 1.5, -2.0, 3.0 });
   filter->SetTargetNumberOfPoints(1);
   out = rbfknn_test::Run(filter, rbfknn_test::MakeCloud(same));

@@ -186,7 +186,8 @@ def main():
     d = vtkGridDecimatePoints()
     check(d.GetGridResolution() == (50, 50, 50), "GridResolution default")
     for name, value in {"NumberOfNeighbors": 25, "Radius": 0.0, "MinimumSupport": 1,
-                        "RadiusMode": 0, "OutputPointsPrecision": 2}.items():
+                        "RadiusMode": 0, "OutputPointsPrecision": 2, "GridSizing": 0,
+                        "Spacing": (0.0, 0.0, 0.0), "TargetNumberOfPoints": 0}.items():
         got = getattr(d, "Get" + name)()
         check(got == value, f"decimation {name} default {got} != {value}")
     d.SetInputConnection(f.GetOutputPort())
@@ -197,6 +198,14 @@ def main():
     check(dec.GetPointData().GetArray("SupportCount") is not None, "SupportCount")
     spacing = dec.GetFieldData().GetArray("GridSpacing").GetTuple3(0)
     check(all(abs(a - b) < 1e-15 for a, b in zip(spacing, d.GetComputedSpacing())), "GridSpacing")
+    check(d.GetComputedGridResolution() == (10, 10, 10) and
+          dec.GetFieldData().GetArray("GridResolution").GetTuple3(0) == (10, 10, 10),
+          "GridResolution")
+    d.SetGridSizingToTargetCount()
+    d.SetTargetNumberOfPoints(300)
+    d.Update()
+    check(0 < d.GetOutput().GetNumberOfPoints() <= 300 and d.GetGridSizingAsString() == "TargetCount",
+          f"TargetNumberOfPoints 300: {d.GetOutput().GetNumberOfPoints()} points")
     print(f"rbfknn from {sys.executable}: {out.GetNumberOfPoints()} smoothed points, "
           f"radius {radius:.4g}; {dec.GetNumberOfPoints()} decimated on 10^3")
 
