@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bitset>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -35,28 +36,30 @@ bool ResolutionFromSpacing(const double range[3], const double spacing[3], int r
   return true;
 }
 
-std::int64_t CountKeptNodes(
-  const DecimationGrid& grid, const StagePoints& points, int k, int minimumSupport)
+namespace
 {
-  if (minimumSupport > k)
-  {
-    return 0;
-  }
-  // Fixed chunks of points, each with its own list: the sort makes the order moot, so
-  // the count does not depend on the threads.
-  constexpr vtkIdType chunk = vtkIdType(1) << 14;
+/// Points per chunk of CountKeptNodes(): fixed, so that the work does not depend on
+/// the threads.
+constexpr vtkIdType CountChunk = vtkIdType(1) << 14;
+
+/**
+ * visit(chunk, node id) for each node within r of each point, threaded over chunks of
+ * points; false, with the enumeration cut short, when the points' boxes exceed
+ * MaximumCandidatePairs nodes.
+ */
+template <typename Visit>
+bool VisitNodesWithin(const DecimationGrid& grid, const StagePoints& points, Visit&& visit)
+{
   const vtkIdType n = points.Size();
-  const vtkIdType chunks = (n + chunk - 1) / chunk;
-  std::vector<std::vector<std::int64_t>> lists(static_cast<size_t>(chunks));
+  const vtkIdType chunks = (n + CountChunk - 1) / CountChunk;
   std::atomic<std::int64_t> visited{ 0 };
   For(0, chunks, 1,
     [&](vtkIdType c0, vtkIdType c1)
     {
       for (vtkIdType c = c0; c < c1 && visited.load() <= MaximumCandidatePairs; ++c)
       {
-        std::vector<std::int64_t>& ids = lists[static_cast<size_t>(c)];
         std::int64_t boxes = 0;
-        for (vtkIdType i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i)
+        for (vtkIdType i = c * CountChunk, e = std::min(n, (c + 1) * CountChunk); i < e; ++i)
         {
           double q[3];
           points.Get(i, q);
@@ -68,12 +71,51 @@ std::int64_t CountKeptNodes(
           {
             break;
           }
-          grid.ForEachWithin(q, box, [&](std::int64_t id, double) { ids.push_back(id); });
+          grid.ForEachWithin(q, box, [&](std::int64_t id, double) { visit(c, id); });
         }
         visited += boxes;
       }
     });
-  if (visited.load() > MaximumCandidatePairs)
+  return visited.load() <= MaximumCandidatePairs;
+}
+
+/// MinimumSupport 1 on a grid of at most this many nodes (or 64 a point) counts its
+/// nodes in a bitmap (at most 8 MiB, or 8 bytes a point) instead of sorting their ids.
+constexpr std::int64_t BitmapNodes = std::int64_t(1) << 26;
+} // namespace
+
+std::int64_t CountKeptNodes(
+  const DecimationGrid& grid, const StagePoints& points, int k, int minimumSupport)
+{
+  if (minimumSupport > k)
+  {
+    return 0;
+  }
+  const std::int64_t nodes = grid.GetNumberOfNodes();
+  if (minimumSupport <= 1 && nodes <= std::max(BitmapNodes, 64 * std::int64_t(points.Size())))
+  {
+    std::vector<std::atomic<std::uint64_t>> bits(static_cast<size_t>((nodes + 63) / 64));
+    if (!VisitNodesWithin(grid, points,
+          [&](vtkIdType, std::int64_t id)
+          {
+            bits[static_cast<size_t>(id >> 6)].fetch_or(
+              std::uint64_t(1) << (id & 63), std::memory_order_relaxed);
+          }))
+    {
+      return -1;
+    }
+    std::int64_t kept = 0;
+    for (const auto& word : bits)
+    {
+      kept += std::bitset<64>(word.load(std::memory_order_relaxed)).count();
+    }
+    return kept;
+  }
+  // Otherwise each chunk lists its points' nodes; the sort makes their order moot.
+  std::vector<std::vector<std::int64_t>> lists(
+    static_cast<size_t>((points.Size() + CountChunk - 1) / CountChunk));
+  if (!VisitNodesWithin(grid, points,
+        [&](vtkIdType c, std::int64_t id) { lists[static_cast<size_t>(c)].push_back(id); }))
   {
     return -1;
   }

@@ -29,9 +29,10 @@ bool ResolutionFromSpacing(const double range[3], const double spacing[3], int r
 /**
  * The nodes of `grid` that would yield an output point: those with at least
  * `minimumSupport` points of `points` within r (none when minimumSupport > k, since
- * |L| <= k). Enumerates each point's nodes within r, then sorts the node ids: no
- * support set is selected and nothing reduced. -1 when the point-node pairs exceed
- * MaximumCandidatePairs.
+ * |L| <= k). Enumerates each point's nodes within r into a bitmap of the nodes
+ * (MinimumSupport 1 on a grid of moderate size) or lists and sorts their ids: no
+ * support set is selected and nothing reduced. -1 when the points' boxes exceed
+ * MaximumCandidatePairs nodes.
  */
 std::int64_t CountKeptNodes(
   const DecimationGrid& grid, const StagePoints& points, int k, int minimumSupport);
