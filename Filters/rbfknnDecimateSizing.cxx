@@ -199,7 +199,7 @@ private:
 };
 } // namespace
 
-bool SearchTargetResolution(const double range[3], std::int64_t target,
+bool SearchTargetResolution(const double range[3], std::int64_t target, std::int64_t plateau,
   const std::function<std::int64_t(const int resolution[3])>& count, TargetSearchResult& result)
 {
   TargetCounter counter(target, count, result);
@@ -217,8 +217,9 @@ bool SearchTargetResolution(const double range[3], std::int64_t target,
   }
   // Refine s from the coarsest grid (s = the largest extent) until the count exceeds
   // the target: each step jumps by the factor a surface's count (about s^-2) asks for,
-  // from 1/2 to 1/64; two steps in a row that add no point mean the grid is as fine
-  // as useful.
+  // from 1/2 to 1/64; two steps in a row that add no point, at a count of at least
+  // `plateau`, mean the grid is as fine as useful (a dense clump far from the rest can
+  // hold the count still over coarse steps, hence the floor).
   double hi = largest, lo = 0.0;
   std::int64_t countHi = result.Coarsest, countLo = -1, previous = result.Coarsest;
   Resolution gridHi = coarse, gridLo = coarse;
@@ -237,7 +238,7 @@ bool SearchTargetResolution(const double range[3], std::int64_t target,
       bracket = true;
       break;
     }
-    flat = c <= previous ? flat + 1 : 0;
+    flat = c <= previous && c >= plateau ? flat + 1 : 0;
     previous = std::max(previous, c);
     hi = s;
     gridHi = grid;

@@ -55,10 +55,11 @@ struct TargetSearchResult
  * narrowed down to two consecutive grids, the finer above `target`, and the two grids
  * after it are counted too (the count is not monotone in s). Returns the best grid
  * counted, never one above `target`. Refining stops early when two steps add no point
- * (the finest useful grid: `target` at least what any grid gives). False when even the
- * coarsest grid gives more than `target` points.
+ * at a count of at least `plateau` (the finest useful grid: `target` at least what any
+ * grid gives), or when s is too fine for an int resolution or a 64-bit node count. False when even
+ * the coarsest grid gives more than `target` points.
  */
-bool SearchTargetResolution(const double range[3], std::int64_t target,
+bool SearchTargetResolution(const double range[3], std::int64_t target, std::int64_t plateau,
   const std::function<std::int64_t(const int resolution[3])>& count, TargetSearchResult& result);
 
 } // namespace detail

@@ -135,7 +135,11 @@ bool ChooseResolution(vtkGridDecimatePoints* self, const InputCloud& cloud, cons
                                    : -1;
   };
   rbfknn::detail::TargetSearchResult found;
-  if (!rbfknn::detail::SearchTargetResolution(range, self->GetTargetNumberOfPoints(), count, found))
+  // With MinimumSupport 1 the count of fine grids levels off near 0.8 of the points (at
+  // the default radius); with more, it falls back towards 0 on fine grids.
+  const std::int64_t plateau = minimumSupport > 1 ? 0 : points.Size() / 2;
+  if (!rbfknn::detail::SearchTargetResolution(
+        range, self->GetTargetNumberOfPoints(), plateau, count, found))
   {
     vtkErrorWithObjectMacro(self,
       "TargetNumberOfPoints " << self->GetTargetNumberOfPoints()

@@ -14,6 +14,7 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkVoxelGrid.h"
 #include "vtkXMLPolyDataReader.h"
@@ -289,6 +290,34 @@ int TestGridDecimateSizing(int, char*[])
   for (vtkIdType target : { 1000, 3000, 10000 })
   {
     RBFKNN_CHECK(CheckTarget(scan, target, "scan.vtp") == EXIT_SUCCESS);
+  }
+
+  // A dense clump and one far point: the count stays flat over the coarse steps, which
+  // must not end the search.
+  {
+    auto clump = rbfknn_test::NoisySphere(20000, 1e-3, 1e-4, 3);
+    clump.push_back(Point{ 1000.0, 3.0, 5.0 });
+    RBFKNN_CHECK(CheckTarget(rbfknn_test::MakeCloud(clump), 1000, "clump") == EXIT_SUCCESS);
+  }
+  // The same grid on 1, 2 and 4 threads.
+  {
+    RBFKNN_CHECK(vtkSMPTools::SetBackend("STDThread"));
+    int grids[3][3];
+    for (int t = 0; t < 3; ++t)
+    {
+      vtkSMPTools::Initialize(1 << t);
+      vtkNew<vtkGridDecimatePoints> filter;
+      filter->SetThreadingPolicy(vtkRBFKNNPointCloudAlgorithm::AS_CONFIGURED);
+      filter->SetGridSizingToTargetCount();
+      filter->SetTargetNumberOfPoints(3000);
+      rbfknn_test::Run(filter, scan);
+      filter->GetComputedGridResolution(grids[t]);
+    }
+    vtkSMPTools::SetBackend("Sequential");
+    std::printf("scan.vtp, N 3000 on 1, 2, 4 threads: grid %d %d %d, %d %d %d, %d %d %d\n",
+      grids[0][0], grids[0][1], grids[0][2], grids[1][0], grids[1][1], grids[1][2], grids[2][0],
+      grids[2][1], grids[2][2]);
+    RBFKNN_CHECK(SameResolution(grids[0], grids[1]) && SameResolution(grids[0], grids[2]));
   }
 
   RBFKNN_CHECK(CheckBadValues(sphereCloud) == EXIT_SUCCESS);
