@@ -180,7 +180,7 @@ public:
     const std::int64_t c = this->Count(grid.data());
     this->Counted[grid] = c;
     ++this->Result.Evaluations;
-    // Strictly larger: among equal counts the first (coarsest so far) grid stays.
+    // Strictly larger: among equal counts the first grid counted stays.
     if (c >= 0 && c <= this->Target && c > this->Best)
     {
       this->Best = c;
