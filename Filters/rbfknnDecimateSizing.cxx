@@ -197,6 +197,42 @@ private:
   std::map<Resolution, std::int64_t> Counted;
   std::int64_t Best = -1;
 };
+/// The grid of cubic spacing s (false: too fine for an int resolution).
+bool GridAt(const double range[3], double s, Resolution& grid)
+{
+  const double spacing[3] = { s, s, s };
+  return ResolutionFromSpacing(range, spacing, grid.data());
+}
+
+/// The count is not monotone in s: the few grids finer than the first one above the
+/// target (at s = lo) may fall back below it, with more points than the bracket's.
+void CountFinerGrids(const double range[3], double lo, TargetCounter& counter)
+{
+  for (int finer = 0; finer < FinerGridsTried && lo > 0.0; ++finer)
+  {
+    Resolution grid = { 0, 0, 0 };
+    if (!GridAt(range, lo, grid))
+    {
+      return;
+    }
+    double next = 0.0; // the largest s at which one more interval appears on an axis
+    for (int a = 0; a < 3; ++a)
+    {
+      next = range[a] > 0.0 ? std::max(next, range[a] / (grid[a] + 1.0)) : next;
+    }
+    Resolution stepped = grid;
+    for (int nudge = 0; nudge < 4 && stepped == grid; ++nudge)
+    {
+      if (!GridAt(range, next, stepped))
+      {
+        return;
+      }
+      next = stepped == grid ? std::nextafter(next, 0.0) : next;
+    }
+    lo = next;
+    counter.Evaluate(stepped);
+  }
+}
 } // namespace
 
 bool SearchTargetResolution(const double range[3], std::int64_t target, std::int64_t plateau,
@@ -204,11 +240,7 @@ bool SearchTargetResolution(const double range[3], std::int64_t target, std::int
 {
   TargetCounter counter(target, count, result);
   const double largest = std::max({ range[0], range[1], range[2] });
-  const auto gridAt = [&](double s, Resolution& grid)
-  {
-    const double spacing[3] = { s, s, s };
-    return ResolutionFromSpacing(range, spacing, grid.data());
-  };
+  const auto gridAt = [&](double s, Resolution& grid) { return GridAt(range, s, grid); };
   Resolution coarse = { 1, 1, 1 };
   result.Coarsest = counter.Evaluate(coarse);
   if (counter.Above(coarse) || !(largest > 0.0))
@@ -281,32 +313,9 @@ bool SearchTargetResolution(const double range[3], std::int64_t target, std::int
     sameEnd = step > 0 && above == lastAbove ? sameEnd + 1 : 0;
     lastAbove = above;
   }
-  // The count is not monotone in s: a few grids finer than the first one above the
-  // target may fall back below it, with more points than the bracket's.
-  for (int finer = 0; bracket && finer < FinerGridsTried && lo > 0.0; ++finer)
+  if (bracket)
   {
-    Resolution grid = gridLo;
-    if (!gridAt(lo, grid))
-    {
-      break;
-    }
-    double next = 0.0; // the largest s at which one more interval appears on an axis
-    for (int a = 0; a < 3; ++a)
-    {
-      next = range[a] > 0.0 ? std::max(next, range[a] / (grid[a] + 1.0)) : next;
-    }
-    Resolution stepped = grid;
-    for (int nudge = 0; nudge < 4 && stepped == grid; ++nudge)
-    {
-      if (!gridAt(next, stepped))
-      {
-        return true;
-      }
-      next = stepped == grid ? std::nextafter(next, 0.0) : next;
-    }
-    lo = next;
-    gridLo = stepped;
-    counter.Evaluate(stepped);
+    CountFinerGrids(range, lo, counter);
   }
   return true;
 }
