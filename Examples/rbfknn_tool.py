@@ -467,7 +467,8 @@ def build_parser():
                    help="GridResolution, each at least 1 (50 50 50)")
     d.add_argument("--voxel-size", type=float, nargs="+", metavar="S",
                    help="GridSizing Spacing: the cell size in data units, one value for all "
-                        "axes or three (x y z), as vtkVoxelGrid's LeafSize; not with --grid")
+                        "axes or three (x y z), as vtkVoxelGrid's LeafSize; not with --grid "
+                        "(it takes every number that follows: give the files first)")
     d.add_argument("--target-points", type=integer, metavar="N",
                    help="GridSizing TargetCount: the grid giving the most points at most N, "
                         "N at least 1 (one process only); not with --grid or --voxel-size")
