@@ -126,7 +126,7 @@ public:
   /**
    * N, the most output points (GridSizing TARGET_COUNT): the grid of cubic spacing with
    * the largest output count at most N (Documentation/Algorithm.md, the decimation).
-   * Default 0; at least 1 in this mode (else an error). N at or above what the finest
+   * Default 10000; at least 1 in this mode (else an error). N at or above what the finest
    * grids give (such as the input count) gives the finest useful grid.
    */
   vtkSetMacro(TargetNumberOfPoints, vtkIdType);
@@ -243,7 +243,7 @@ private:
   int GridSizing = RESOLUTION;
   int GridResolution[3] = { 50, 50, 50 };
   double Spacing[3] = { 0.0, 0.0, 0.0 };
-  vtkIdType TargetNumberOfPoints = 0;
+  vtkIdType TargetNumberOfPoints = 10000;
   int NumberOfNeighbors = 25;
   int RadiusMode = GRID_RADIUS;
   double Radius = 0.0;

@@ -292,7 +292,7 @@ The labels are the paraview.simple names: keep them stable.
       </DoubleVectorProperty>
 
       <IdTypeVectorProperty name="TargetNumberOfPoints" command="SetTargetNumberOfPoints"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="10000">
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GridSizing" value="2" />
         </Hints>

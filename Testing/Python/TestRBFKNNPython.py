@@ -187,7 +187,7 @@ def main():
     check(d.GetGridResolution() == (50, 50, 50), "GridResolution default")
     for name, value in {"NumberOfNeighbors": 25, "Radius": 0.0, "MinimumSupport": 1,
                         "RadiusMode": 0, "OutputPointsPrecision": 2, "GridSizing": 0,
-                        "Spacing": (0.0, 0.0, 0.0), "TargetNumberOfPoints": 0}.items():
+                        "Spacing": (0.0, 0.0, 0.0), "TargetNumberOfPoints": 10000}.items():
         got = getattr(d, "Get" + name)()
         check(got == value, f"decimation {name} default {got} != {value}")
     d.SetInputConnection(f.GetOutputPort())
