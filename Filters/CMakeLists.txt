@@ -19,6 +19,7 @@ set(sources
   rbfknnDecimateLocator.cxx
   rbfknnDecimateReduction.cxx
   rbfknnDecimateSizing.cxx
+  rbfknnIOFile.cxx
   rbfknnIOLZF.cxx
   rbfknnIOPCD.cxx
   rbfknnIOPCDHeader.cxx
@@ -52,6 +53,7 @@ set(private_headers
   rbfknnDecimateReduction.h
   rbfknnDecimateSizing.h
   rbfknnDecimateStrategy.h
+  rbfknnIOFile.h
   rbfknnIOLZF.h
   rbfknnIOPCD.h
   rbfknnIOPCDHeader.h

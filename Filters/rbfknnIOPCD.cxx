@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnIOPCD.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOLZF.h"
 #include "rbfknnIOPCDHeader.h"
 #include "rbfknnSharedOutput.h"
@@ -23,7 +24,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <new>
@@ -487,32 +487,6 @@ bool CheckSizes(const PCDHeader& h, const unsigned char* body, std::size_t avail
   {
     error = "the uncompressed size " + std::to_string(compressed[1]) + " cannot come from " +
       std::to_string(compressed[0]) + " bytes of LZF";
-    return false;
-  }
-  return true;
-}
-
-bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, std::string& error)
-{
-  std::error_code code;
-  const auto status = std::filesystem::status(fileName, code);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-  {
-    error = "it is not a regular file";
-    return false;
-  }
-  std::ifstream in(fileName, std::ios::binary | std::ios::ate);
-  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
-  if (size < 0)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  bytes.resize(static_cast<std::size_t>(size));
-  in.seekg(0);
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-  {
-    error = "cannot read the file";
     return false;
   }
   return true;

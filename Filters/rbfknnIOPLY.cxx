@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnIOPLY.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOPLYHeader.h"
 #include "rbfknnSharedOutput.h"
 
@@ -23,7 +24,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <new>
@@ -550,32 +550,6 @@ private:
   const char* At;
   const char* End;
 };
-
-bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, std::string& error)
-{
-  std::error_code code;
-  const auto status = std::filesystem::status(fileName, code);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-  {
-    error = "it is not a regular file";
-    return false;
-  }
-  std::ifstream in(fileName, std::ios::binary | std::ios::ate);
-  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
-  if (size < 0)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  bytes.resize(static_cast<std::size_t>(size));
-  in.seekg(0);
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-  {
-    error = "cannot read the file";
-    return false;
-  }
-  return true;
-}
 
 /// The elements up to the vertex element, skipped; then its records into the columns.
 template <typename Body>

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnIOText.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOTextLayout.h"
 #include "rbfknnSharedOutput.h"
 
@@ -20,7 +21,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <new>
 #include <set>
@@ -172,25 +172,8 @@ private:
 
 bool LoadText(const std::string& fileName, std::string& text, std::string& error)
 {
-  std::error_code code;
-  const auto status = std::filesystem::status(fileName, code);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+  if (!LoadFile(fileName, text, error))
   {
-    error = "it is not a regular file";
-    return false;
-  }
-  std::ifstream in(fileName, std::ios::binary | std::ios::ate);
-  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
-  if (size < 0)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  text.resize(static_cast<std::size_t>(size));
-  in.seekg(0);
-  if (size > 0 && !in.read(&text[0], size))
-  {
-    error = "cannot read the file";
     return false;
   }
   const std::size_t nul = text.find('\0');

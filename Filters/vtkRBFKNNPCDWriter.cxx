@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPCDWriter.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOPCD.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
@@ -29,31 +29,9 @@ int vtkRBFKNNPCDWriter::FillInputPortInformation(int, vtkInformation* info)
 
 void vtkRBFKNNPCDWriter::WriteData()
 {
-  vtkPointSet* input = this->GetInput();
-  if (!input)
-  {
-    vtkErrorMacro("The input is not a point set.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName to write.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
-  }
-  std::string error;
-  std::string warning;
-  if (!rbfknn::detail::WritePCD(input, this->DataMode == BINARY, this->FileName, error, warning))
-  {
-    vtkErrorMacro("Cannot write the PCD file " << this->FileName << ": " << error << ".");
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    return;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro("PCD file " << this->FileName << ": " << warning << ".");
-  }
+  this->SetErrorCode(rbfknn::detail::WritePointSet(this, this->GetInput(), this->FileName, "PCD",
+    [&](vtkPointSet* input, std::string& error, std::string& warning)
+    { return rbfknn::detail::WritePCD(input, this->DataMode == BINARY, this->FileName, error, warning); }));
 }
 
 void vtkRBFKNNPCDWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPLYWriter.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOPLYWrite.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
@@ -29,31 +29,9 @@ int vtkRBFKNNPLYWriter::FillInputPortInformation(int, vtkInformation* info)
 
 void vtkRBFKNNPLYWriter::WriteData()
 {
-  vtkPointSet* input = this->GetInput();
-  if (!input)
-  {
-    vtkErrorMacro("The input is not a point set.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName to write.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
-  }
-  std::string error;
-  std::string warning;
-  if (!rbfknn::detail::WritePLY(input, this->DataMode == BINARY, this->FileName, error, warning))
-  {
-    vtkErrorMacro("Cannot write the PLY file " << this->FileName << ": " << error << ".");
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    return;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro("PLY file " << this->FileName << ": " << warning << ".");
-  }
+  this->SetErrorCode(rbfknn::detail::WritePointSet(this, this->GetInput(), this->FileName, "PLY",
+    [&](vtkPointSet* input, std::string& error, std::string& warning)
+    { return rbfknn::detail::WritePLY(input, this->DataMode == BINARY, this->FileName, error, warning); }));
 }
 
 void vtkRBFKNNPLYWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNTextWriter.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOText.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
@@ -48,33 +48,13 @@ bool EndsWithCSV(const std::string& name)
 
 void vtkRBFKNNTextWriter::WriteData()
 {
-  vtkPointSet* input = this->GetInput();
-  if (!input)
-  {
-    vtkErrorMacro("The input is not a point set.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName to write.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
-  }
-  const bool comma =
-    this->Separator == COMMA || (this->Separator == BY_EXTENSION && EndsWithCSV(this->FileName));
-  std::string error;
-  std::string warning;
-  if (!rbfknn::detail::WriteText(input, comma ? ',' : ' ', this->FileName, error, warning))
-  {
-    vtkErrorMacro("Cannot write the text file " << this->FileName << ": " << error << ".");
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    return;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro("Text file " << this->FileName << ": " << warning << ".");
-  }
+  const char separator =
+    this->Separator == COMMA || (this->Separator == BY_EXTENSION && EndsWithCSV(this->FileName))
+    ? ','
+    : ' ';
+  this->SetErrorCode(rbfknn::detail::WritePointSet(this, this->GetInput(), this->FileName, "text",
+    [&](vtkPointSet* input, std::string& error, std::string& warning)
+    { return rbfknn::detail::WriteText(input, separator, this->FileName, error, warning); }));
 }
 
 void vtkRBFKNNTextWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,0 +1,84 @@
+// SPDX-FileCopyrightText: Copyright (c) the RBFKNN developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rbfknnIOFile.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkErrorCode.h"
+#include "vtkPointSet.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace rbfknn
+{
+namespace detail
+{
+namespace
+{
+template <typename Container>
+bool LoadInto(const std::string& fileName, Container& content, std::string& error)
+{
+  std::error_code code;
+  const auto status = std::filesystem::status(fileName, code);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+  {
+    error = "it is not a regular file";
+    return false;
+  }
+  std::ifstream in(fileName, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+  if (size < 0)
+  {
+    error = "cannot open the file";
+    return false;
+  }
+  content.resize(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (size > 0 && !in.read(reinterpret_cast<char*>(&content[0]), size))
+  {
+    error = "cannot read the file";
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, std::string& error)
+{
+  return LoadInto(fileName, bytes, error);
+}
+
+bool LoadFile(const std::string& fileName, std::string& text, std::string& error)
+{
+  return LoadInto(fileName, text, error);
+}
+
+unsigned long WritePointSet(vtkAlgorithm* writer, vtkPointSet* input, const std::string& fileName,
+  const char* format, const WriteFunction& write)
+{
+  if (!input)
+  {
+    vtkErrorWithObjectMacro(writer, "The input is not a point set.");
+    return vtkErrorCode::UnknownError;
+  }
+  if (fileName.empty())
+  {
+    vtkErrorWithObjectMacro(writer, "No FileName to write.");
+    return vtkErrorCode::NoFileNameError;
+  }
+  std::string error;
+  std::string warning;
+  if (!write(input, error, warning))
+  {
+    vtkErrorWithObjectMacro(
+      writer, "Cannot write the " << format << " file " << fileName << ": " << error << ".");
+    return vtkErrorCode::CannotOpenFileError;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningWithObjectMacro(writer, "The " << format << " file " << fileName << ": " << warning << ".");
+  }
+  return vtkErrorCode::NoError;
+}
+} // namespace detail
+} // namespace rbfknn
