@@ -5,6 +5,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkErrorCode.h"
 #include "vtkPointSet.h"
+#include "vtkPolyData.h"
 
 #include <filesystem>
 #include <fstream>
@@ -51,6 +52,30 @@ bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, st
 bool LoadFile(const std::string& fileName, std::string& text, std::string& error)
 {
   return LoadInto(fileName, text, error);
+}
+
+int ReadPointCloud(vtkAlgorithm* reader, const std::string& fileName, vtkPolyData* output,
+  const char* format, const ReadFunction& read)
+{
+  if (fileName.empty())
+  {
+    vtkErrorWithObjectMacro(reader, "No FileName to read.");
+    return 0;
+  }
+  std::string error;
+  std::string warning;
+  if (!read(output, error, warning))
+  {
+    output->Initialize();
+    vtkErrorWithObjectMacro(
+      reader, "Cannot read the " << format << " file " << fileName << ": " << error << ".");
+    return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningWithObjectMacro(reader, "The " << format << " file " << fileName << ": " << warning << ".");
+  }
+  return 1;
 }
 
 unsigned long WritePointSet(vtkAlgorithm* writer, vtkPointSet* input, const std::string& fileName,

@@ -4,7 +4,8 @@
  * @file rbfknnIOFile.h
  * @brief What the readers and writers share about files: a whole file read into
  * memory (its size known before anything is parsed, so every header count can be
- * checked against it), and the steps every writer takes around its format's own code.
+ * checked against it), and the steps every reader and writer takes around its
+ * format's own code.
  */
 #ifndef rbfknnIOFile_h
 #define rbfknnIOFile_h
@@ -15,6 +16,7 @@
 
 class vtkAlgorithm;
 class vtkPointSet;
+class vtkPolyData;
 
 namespace rbfknn
 {
@@ -26,6 +28,18 @@ namespace detail
  */
 bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, std::string& error);
 bool LoadFile(const std::string& fileName, std::string& text, std::string& error);
+
+/// A format's reading: the file into `output`; false with `error`, and `warning` for
+/// what it read with a loss.
+using ReadFunction = std::function<bool(vtkPolyData* output, std::string& error, std::string& warning)>;
+
+/**
+ * A reader's RequestData(): refuses an empty file name, runs `read`, and reports its
+ * error (with an empty output) and warning through `reader` as messages about the
+ * `format` file. Returns RequestData's result.
+ */
+int ReadPointCloud(vtkAlgorithm* reader, const std::string& fileName, vtkPolyData* output,
+  const char* format, const ReadFunction& read);
 
 /// A format's writing: the input to the file; false with `error`, and `warning` for
 /// what it wrote with a loss.

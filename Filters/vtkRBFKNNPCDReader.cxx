@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPCDReader.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOPCD.h"
 
 #include "vtkInformation.h"
@@ -41,25 +42,9 @@ int vtkRBFKNNPCDReader::CanReadFile(const char* fileName)
 int vtkRBFKNNPCDReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName to read.");
-    return 0;
-  }
-  std::string error;
-  std::string warning;
-  if (!rbfknn::detail::ReadPCD(this->FileName, output, error, warning))
-  {
-    output->Initialize();
-    vtkErrorMacro("Cannot read the PCD file " << this->FileName << ": " << error << ".");
-    return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro("PCD file " << this->FileName << ": " << warning << ".");
-  }
-  return 1;
+  return rbfknn::detail::ReadPointCloud(this, this->FileName, vtkPolyData::GetData(outputVector),
+    "PCD", [&](vtkPolyData* output, std::string& error, std::string& warning)
+    { return rbfknn::detail::ReadPCD(this->FileName, output, error, warning); });
 }
 
 void vtkRBFKNNPCDReader::PrintSelf(ostream& os, vtkIndent indent)

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNPLYReader.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOPLY.h"
 
 #include "vtkInformation.h"
@@ -38,20 +39,9 @@ int vtkRBFKNNPLYReader::CanReadFile(const char* fileName)
 int vtkRBFKNNPLYReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName to read.");
-    return 0;
-  }
-  std::string error;
-  if (!rbfknn::detail::ReadPLY(this->FileName, output, error))
-  {
-    output->Initialize();
-    vtkErrorMacro("Cannot read the PLY file " << this->FileName << ": " << error << ".");
-    return 0;
-  }
-  return 1;
+  return rbfknn::detail::ReadPointCloud(this, this->FileName, vtkPolyData::GetData(outputVector),
+    "PLY", [&](vtkPolyData* output, std::string& error, std::string& /* no warnings */)
+    { return rbfknn::detail::ReadPLY(this->FileName, output, error); });
 }
 
 void vtkRBFKNNPLYReader::PrintSelf(ostream& os, vtkIndent indent)

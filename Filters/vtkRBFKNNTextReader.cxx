@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRBFKNNTextReader.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOText.h"
 
 #include "vtkInformation.h"
@@ -37,25 +38,9 @@ int vtkRBFKNNTextReader::CanReadFile(const char* fileName)
 int vtkRBFKNNTextReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName to read.");
-    return 0;
-  }
-  std::string error;
-  std::string warning;
-  if (!rbfknn::detail::ReadText(this->FileName, output, error, warning))
-  {
-    output->Initialize();
-    vtkErrorMacro("Cannot read the text file " << this->FileName << ": " << error << ".");
-    return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro("Text file " << this->FileName << ": " << warning << ".");
-  }
-  return 1;
+  return rbfknn::detail::ReadPointCloud(this, this->FileName, vtkPolyData::GetData(outputVector),
+    "text", [&](vtkPolyData* output, std::string& error, std::string& warning)
+    { return rbfknn::detail::ReadText(this->FileName, output, error, warning); });
 }
 
 void vtkRBFKNNTextReader::PrintSelf(ostream& os, vtkIndent indent)
