@@ -16,75 +16,14 @@
 #include "vtkRBFKNNPCDReader.h"
 #include "vtkRBFKNNPCDWriter.h"
 
-#include "vtkDataArray.h"
-#include "vtkNew.h"
-#include "vtkObject.h"
-#include "vtkPointData.h"
-#include "vtkPolyData.h"
-
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <string>
-#include <unistd.h>
-
-namespace
-{
-std::string TemporaryFile(const char* suffix)
-{
-  const char* folder = std::getenv("TMPDIR");
-  return std::string(folder && *folder ? folder : "/tmp") + "/RBFKNNFuzzPCD-" +
-    std::to_string(static_cast<long>(getpid())) + suffix;
-}
-
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::fprintf(stderr, "inconsistent output: %s\n", what);
-    std::abort();
-  }
-}
-
-/// The points of `path` as the reader reads them, after checking its output.
-vtkIdType Read(const std::string& path)
-{
-  vtkNew<vtkRBFKNNPCDReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* out = reader->GetOutput();
-  const vtkIdType n = out->GetNumberOfPoints();
-  Check(out->GetNumberOfVerts() == n, "a vertex a point");
-  for (int a = 0; a < out->GetPointData()->GetNumberOfArrays(); ++a)
-  {
-    Check(out->GetPointData()->GetArray(a)->GetNumberOfTuples() == n, "a tuple a point");
-  }
-  return n;
-}
-} // namespace
+#include "rbfknnFuzzFormat.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  vtkObject::GlobalWarningDisplayOff();
-  static const std::string input = TemporaryFile(".pcd");
-  static const std::string output = TemporaryFile("-out.pcd");
-  std::ofstream(input, std::ios::binary | std::ios::trunc)
-    .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  const vtkIdType n = Read(input);
-  if (n > 0)
-  {
-    vtkNew<vtkRBFKNNPCDReader> reader;
-    reader->SetFileName(input.c_str());
-    vtkNew<vtkRBFKNNPCDWriter> writer;
-    writer->SetInputConnection(reader->GetOutputPort());
-    writer->SetFileName(output.c_str());
-    writer->Write();
-    Check(Read(output) == n, "the same points after writing");
-  }
-  std::remove(input.c_str());
-  std::remove(output.c_str());
-  return 0;
+  static const std::string input = rbfknn_fuzz::TemporaryFile("RBFKNNFuzzPCD", ".pcd");
+  static const std::string output = rbfknn_fuzz::TemporaryFile("RBFKNNFuzzPCD", "-out.pcd");
+  return rbfknn_fuzz::ReadWriteRead<vtkRBFKNNPCDReader, vtkRBFKNNPCDWriter>(
+    data, size, input, output, false);
 }
 
 #ifdef RBFKNN_FUZZ_REPLAY
