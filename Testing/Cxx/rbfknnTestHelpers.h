@@ -9,7 +9,9 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
@@ -237,6 +239,21 @@ inline vtkSmartPointer<vtkPolyData> Run(vtkAlgorithm* filter, vtkDataObject* inp
   return out;
 }
 
+/// What a reader of the module makes of `path`, its errors and warnings (and its
+/// executive's) going to `observer`.
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> ReadObserved(const std::string& path, vtkCommand* observer)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->AddObserver(vtkCommand::WarningEvent, observer);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(reader->GetOutput());
+  return out;
+}
 } // namespace rbfknn_test
 
 #endif

@@ -8,6 +8,7 @@
 #ifndef rbfknnTestPCD_h
 #define rbfknnTestPCD_h
 
+#include "rbfknnTestHelpers.h"
 #include "vtkRBFKNNPCDReader.h"
 
 #include "vtkCommand.h"
@@ -34,15 +35,7 @@ inline std::string PCDPath(const char* name)
 inline vtkSmartPointer<vtkPolyData> ReadPCD(
   const std::string& path, vtkTest::ErrorObserver* observer)
 {
-  vtkNew<vtkRBFKNNPCDReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->AddObserver(vtkCommand::WarningEvent, observer);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(reader->GetOutput());
-  return out;
+  return ReadObserved<vtkRBFKNNPCDReader>(path, observer);
 }
 
 inline std::uint32_t FloatBits(float value)

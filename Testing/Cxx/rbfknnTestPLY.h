@@ -8,6 +8,7 @@
 #ifndef rbfknnTestPLY_h
 #define rbfknnTestPLY_h
 
+#include "rbfknnTestHelpers.h"
 #include "vtkRBFKNNPLYReader.h"
 
 #include "vtkCommand.h"
@@ -30,15 +31,7 @@ inline std::string PLYPath(const char* name)
 inline vtkSmartPointer<vtkPolyData> ReadPLY(
   const std::string& path, vtkTest::ErrorObserver* observer)
 {
-  vtkNew<vtkRBFKNNPLYReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->AddObserver(vtkCommand::WarningEvent, observer);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(reader->GetOutput());
-  return out;
+  return ReadObserved<vtkRBFKNNPLYReader>(path, observer);
 }
 } // namespace rbfknn_test
 

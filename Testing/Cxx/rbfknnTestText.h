@@ -8,6 +8,7 @@
 #ifndef rbfknnTestText_h
 #define rbfknnTestText_h
 
+#include "rbfknnTestHelpers.h"
 #include "vtkRBFKNNTextReader.h"
 
 #include "vtkCommand.h"
@@ -42,15 +43,7 @@ inline std::string WriteTemporary(
 inline vtkSmartPointer<vtkPolyData> ReadText(
   const std::string& path, vtkTest::ErrorObserver* observer)
 {
-  vtkNew<vtkRBFKNNTextReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->AddObserver(vtkCommand::WarningEvent, observer);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(reader->GetOutput());
-  return out;
+  return ReadObserved<vtkRBFKNNTextReader>(path, observer);
 }
 
 /// The point-data array `name` has `components` components of VTK type `type`.
