@@ -3,12 +3,16 @@
 #include "rbfknnIOFile.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <filesystem>
 #include <fstream>
+#include <new>
 
 namespace rbfknn
 {
@@ -52,6 +56,36 @@ bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, st
 bool LoadFile(const std::string& fileName, std::string& text, std::string& error)
 {
   return LoadInto(fileName, text, error);
+}
+
+vtkSmartPointer<vtkDataArray> NewArray(int type, int components, vtkIdType n, const char* name)
+{
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(n);
+  if (array->GetNumberOfTuples() != n)
+  {
+    throw std::bad_alloc();
+  }
+  array->SetName(name);
+  return array;
+}
+
+vtkSmartPointer<vtkDataArray> FloatingPoints(vtkPointSet* input)
+{
+  vtkSmartPointer<vtkDataArray> points =
+    input->GetPoints() ? input->GetPoints()->GetData() : nullptr;
+  if (points && (points->GetDataType() == VTK_FLOAT || points->GetDataType() == VTK_DOUBLE))
+  {
+    return points;
+  }
+  auto copy = vtkSmartPointer<vtkDoubleArray>::New();
+  copy->SetNumberOfComponents(3);
+  if (points)
+  {
+    copy->DeepCopy(points);
+  }
+  return copy;
 }
 
 int ReadPointCloud(vtkAlgorithm* reader, const std::string& fileName, vtkPolyData* output,

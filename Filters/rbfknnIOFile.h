@@ -10,11 +10,16 @@
 #ifndef rbfknnIOFile_h
 #define rbfknnIOFile_h
 
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataArray;
 class vtkPointSet;
 class vtkPolyData;
 
@@ -28,6 +33,69 @@ namespace detail
  */
 bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, std::string& error);
 bool LoadFile(const std::string& fileName, std::string& text, std::string& error);
+
+/// `f(T())` for T the C++ type of the VTK data type `type` (double for any other).
+template <typename F>
+auto WithVTKType(int type, F&& f)
+{
+  switch (type)
+  {
+    case VTK_SIGNED_CHAR:
+      return f(static_cast<signed char>(0));
+    case VTK_UNSIGNED_CHAR:
+      return f(static_cast<unsigned char>(0));
+    case VTK_SHORT:
+      return f(static_cast<short>(0));
+    case VTK_UNSIGNED_SHORT:
+      return f(static_cast<unsigned short>(0));
+    case VTK_INT:
+      return f(0);
+    case VTK_UNSIGNED_INT:
+      return f(0U);
+    case VTK_LONG_LONG:
+      return f(0LL);
+    case VTK_UNSIGNED_LONG_LONG:
+      return f(0ULL);
+    case VTK_FLOAT:
+      return f(0.0f);
+    default:
+      return f(0.0);
+  }
+}
+
+/// A new array of `n` tuples; std::bad_alloc when VTK could not allocate it (and said
+/// so), which the readers turn into an error with an empty output.
+vtkSmartPointer<vtkDataArray> NewArray(int type, int components, vtkIdType n, const char* name);
+
+/// The points of `input` as they are when float or double, else as a double copy (no
+/// points: an empty one), which is what the writers write.
+vtkSmartPointer<vtkDataArray> FloatingPoints(vtkPointSet* input);
+
+/**
+ * Points 0 .. n-1 written to `out` as `append(i, chunk)` formats them, a megabyte at a
+ * time; false, with `error`, when the stream fails (a full disk).
+ */
+template <typename Append>
+bool WriteInChunks(std::ostream& out, vtkIdType n, Append&& append, std::string& error)
+{
+  std::string chunk;
+  for (vtkIdType i = 0; i < n && out; ++i)
+  {
+    append(i, chunk);
+    if (chunk.size() > (1 << 20) || i + 1 == n)
+    {
+      out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+      chunk.clear();
+    }
+  }
+  out.flush();
+  if (!out)
+  {
+    error = "cannot write the file (disk full?)";
+    return false;
+  }
+  return true;
+}
 
 /// A format's reading: the file into `output`; false with `error`, and `warning` for
 /// what it read with a loss.

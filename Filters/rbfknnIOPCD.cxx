@@ -60,42 +60,7 @@ int StorageType(char type, int size)
 template <typename F>
 auto WithValueType(char type, int size, F&& f)
 {
-  switch (StorageType(type, size))
-  {
-    case VTK_SIGNED_CHAR:
-      return f(static_cast<signed char>(0));
-    case VTK_UNSIGNED_CHAR:
-      return f(static_cast<unsigned char>(0));
-    case VTK_SHORT:
-      return f(static_cast<short>(0));
-    case VTK_UNSIGNED_SHORT:
-      return f(static_cast<unsigned short>(0));
-    case VTK_INT:
-      return f(0);
-    case VTK_UNSIGNED_INT:
-      return f(0U);
-    case VTK_LONG_LONG:
-      return f(0LL);
-    case VTK_UNSIGNED_LONG_LONG:
-      return f(0ULL);
-    case VTK_FLOAT:
-      return f(0.0f);
-    default:
-      return f(0.0);
-  }
-}
-
-vtkSmartPointer<vtkDataArray> NewArray(int type, int components, vtkIdType n, const char* name)
-{
-  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(n);
-  if (array->GetNumberOfTuples() != n)
-  {
-    throw std::bad_alloc(); // VTK could not allocate it (and said so)
-  }
-  array->SetName(name);
-  return array;
+  return WithVTKType(StorageType(type, size), std::forward<F>(f));
 }
 
 /// Where one field's values come from and go to.
@@ -661,18 +626,7 @@ void AddFields(std::vector<OutField>& fields, vtkDataArray* array, const char* c
 std::vector<OutField> OutFields(vtkPointSet* input, bool binary, std::string& warning)
 {
   std::vector<OutField> fields;
-  vtkSmartPointer<vtkDataArray> points =
-    input->GetPoints() ? input->GetPoints()->GetData() : nullptr;
-  if (!points || (points->GetDataType() != VTK_FLOAT && points->GetDataType() != VTK_DOUBLE))
-  {
-    auto copy = vtkSmartPointer<vtkDoubleArray>::New();
-    copy->SetNumberOfComponents(3);
-    if (points)
-    {
-      copy->DeepCopy(points);
-    }
-    points = copy;
-  }
+  vtkSmartPointer<vtkDataArray> points = FloatingPoints(input);
   static const char* const xyz[3] = { "x", "y", "z" };
   static const char* const nxyz[3] = { "normal_x", "normal_y", "normal_z" };
   AddFields(fields, points, xyz);
@@ -823,23 +777,8 @@ bool WritePCD(vtkPointSet* input, bool binary, const std::string& fileName, std:
     return false;
   }
   out << FormatPCDHeader(header);
-  std::string chunk;
-  for (vtkIdType i = 0; i < n && out; ++i)
-  {
-    AppendPoint(fields, i, binary, chunk);
-    if (chunk.size() > (1 << 20) || i + 1 == n)
-    {
-      out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-      chunk.clear();
-    }
-  }
-  out.close();
-  if (!out)
-  {
-    error = "cannot write the file (disk full?)";
-    return false;
-  }
-  return true;
+  return WriteInChunks(
+    out, n, [&](vtkIdType i, std::string& chunk) { AppendPoint(fields, i, binary, chunk); }, error);
 }
 
 } // namespace detail

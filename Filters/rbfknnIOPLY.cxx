@@ -64,19 +64,6 @@ bool ListCount(const unsigned char* in, int type, bool swap, std::uint64_t& coun
     });
 }
 
-vtkSmartPointer<vtkDataArray> NewArray(int type, int components, vtkIdType n, const char* name)
-{
-  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(n);
-  if (array->GetNumberOfTuples() != n)
-  {
-    throw std::bad_alloc(); // VTK could not allocate it (and said so)
-  }
-  array->SetName(name);
-  return array;
-}
-
 /// Where one vertex property's values go: a component of an array, or nowhere (lists).
 struct Column
 {

@@ -14,6 +14,8 @@
 #ifndef rbfknnIOPLYHeader_h
 #define rbfknnIOPLYHeader_h
 
+#include "rbfknnIOFile.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -77,29 +79,11 @@ inline bool HostIsLittleEndian()
   return first == 1;
 }
 
-/// `f(T())` for T the C++ type of a PLY type.
+/// `f(T())` for T the C++ type of a PLY type (rbfknnIOFile.h's WithVTKType()).
 template <typename F>
 auto WithValueType(int type, F&& f)
 {
-  switch (type)
-  {
-    case VTK_SIGNED_CHAR:
-      return f(static_cast<signed char>(0));
-    case VTK_UNSIGNED_CHAR:
-      return f(static_cast<unsigned char>(0));
-    case VTK_SHORT:
-      return f(static_cast<short>(0));
-    case VTK_UNSIGNED_SHORT:
-      return f(static_cast<unsigned short>(0));
-    case VTK_INT:
-      return f(0);
-    case VTK_UNSIGNED_INT:
-      return f(0U);
-    case VTK_FLOAT:
-      return f(0.0f);
-    default:
-      return f(0.0);
-  }
+  return WithVTKType(type, std::forward<F>(f));
 }
 
 /// `size` bytes from `in` to `out`, reversed when `swap`.

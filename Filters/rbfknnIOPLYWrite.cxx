@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rbfknnIOPLYWrite.h"
 
+#include "rbfknnIOFile.h"
 #include "rbfknnIOPLYHeader.h"
 
 #include "vtkDataArray.h"
@@ -98,23 +99,6 @@ void AddProperties(std::vector<OutProperty>& out, vtkDataArray* array, int type,
 }
 
 /// The points as float or double (a double copy of other types).
-vtkSmartPointer<vtkDataArray> PointsOf(vtkPointSet* input)
-{
-  vtkSmartPointer<vtkDataArray> points =
-    input->GetPoints() ? input->GetPoints()->GetData() : nullptr;
-  if (points && (points->GetDataType() == VTK_FLOAT || points->GetDataType() == VTK_DOUBLE))
-  {
-    return points;
-  }
-  auto copy = vtkSmartPointer<vtkDoubleArray>::New();
-  copy->SetNumberOfComponents(3);
-  if (points)
-  {
-    copy->DeepCopy(points);
-  }
-  return copy;
-}
-
 /// The array written as red green blue [alpha]: the active scalars if unsigned char of
 /// 3 or 4 components, else such an array named RGB or RGBA.
 vtkDataArray* ColorsOf(vtkPointData* pd)
@@ -144,7 +128,7 @@ std::vector<OutProperty> OutProperties(
   vtkPointSet* input, std::string& skipped, std::string& converted)
 {
   std::vector<OutProperty> out;
-  vtkSmartPointer<vtkDataArray> points = PointsOf(input);
+  vtkSmartPointer<vtkDataArray> points = FloatingPoints(input);
   AddProperties(out, points, points->GetDataType(), { "x", "y", "z" });
   std::set<std::string> taken = { "x", "y", "z", "nx", "ny", "nz", "red", "green", "blue",
     "alpha" };
@@ -292,23 +276,10 @@ bool WritePLY(vtkPointSet* input, bool binary, const std::string& fileName, std:
   }
   out << FormatPLYHeader(header);
   const bool swap = !HostIsLittleEndian();
-  std::string chunk;
-  for (vtkIdType i = 0; i < n && out; ++i)
-  {
-    AppendPoint(properties, i, binary, swap, chunk);
-    if (chunk.size() > (1 << 20) || i + 1 == n)
-    {
-      out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-      chunk.clear();
-    }
-  }
-  out.close();
-  if (!out)
-  {
-    error = "cannot write the file (disk full?)";
-    return false;
-  }
-  return true;
+  return WriteInChunks(
+    out, n,
+    [&](vtkIdType i, std::string& chunk) { AppendPoint(properties, i, binary, swap, chunk); },
+    error);
 }
 
 } // namespace detail

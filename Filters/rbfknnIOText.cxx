@@ -470,18 +470,7 @@ bool IsColors(vtkDataArray* array, vtkPointData* pd)
 vtkSmartPointer<vtkDataArray> OutColumns(vtkPointSet* input, std::vector<OutColumn>& columns,
   std::vector<std::string>& names, std::string& skipped)
 {
-  vtkSmartPointer<vtkDataArray> points =
-    input->GetPoints() ? input->GetPoints()->GetData() : nullptr;
-  if (!points || (points->GetDataType() != VTK_FLOAT && points->GetDataType() != VTK_DOUBLE))
-  {
-    auto copy = vtkSmartPointer<vtkDoubleArray>::New();
-    copy->SetNumberOfComponents(3);
-    if (points)
-    {
-      copy->DeepCopy(points);
-    }
-    points = copy;
-  }
+  vtkSmartPointer<vtkDataArray> points = FloatingPoints(input);
   AddColumns(columns, names, points, { "x", "y", "z" });
   std::set<std::string> taken = ReservedNames();
   vtkPointData* pd = input->GetPointData();
