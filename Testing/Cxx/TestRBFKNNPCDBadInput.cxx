@@ -11,40 +11,18 @@
 
 namespace
 {
-const char* const Header = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
-
-std::string Write(const char* name, const std::string& bytes)
-{
-  const std::string path = std::string(RBFKNN_TEST_TEMP_DIR) + "/TestRBFKNNPCDBadInput-" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
-/// The file is refused: an error that names it and says `problem`, an empty output.
 int Refused(const std::string& path, const char* problem, vtkTest::ErrorObserver* observer)
 {
-  observer->Clear();
-  auto out = rbfknn_test::ReadPCD(path, observer);
-  const std::string message = rbfknn_test::MessageText(observer->GetErrorMessage());
-  std::printf("%s\n", message.substr(0, message.find(" / ")).c_str());
-  RBFKNN_CHECK(observer->GetError());
-  RBFKNN_CHECK(message.find(path) != std::string::npos);
-  RBFKNN_CHECK(message.find(problem) != std::string::npos);
-  RBFKNN_CHECK(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0);
-  RBFKNN_CHECK(out->GetPointData()->GetNumberOfArrays() == 0);
-  return EXIT_SUCCESS;
+  return rbfknn_test::Refused<vtkRBFKNNPCDReader>(path, problem, observer);
 }
 
-std::string Floats(int n)
+std::string Write(const std::string& name, const std::string& bytes)
 {
-  std::string bytes;
-  for (int i = 0; i < n; ++i)
-  {
-    const float value = static_cast<float>(i);
-    bytes.append(reinterpret_cast<const char*>(&value), 4);
-  }
-  return bytes;
+  return rbfknn_test::WriteTemporary("TestRBFKNNPCDBadInput", name, bytes);
 }
+
+const char* const Header = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+
 } // namespace
 
 int TestRBFKNNPCDBadInput(int, char*[])
@@ -70,8 +48,8 @@ int TestRBFKNNPCDBadInput(int, char*[])
       "no x, y and z" },
     { "width-height.pcd", h + "WIDTH 3\nHEIGHT 2\nPOINTS 5\nDATA ascii\n", "is not POINTS 5" },
     { "overflow.pcd", h + "WIDTH 4294967296\nHEIGHT 4294967296\nDATA binary\n", "overflows" },
-    { "huge-binary.pcd", h + "POINTS 1000000000000\nDATA binary\n" + Floats(30), "bytes of data" },
-    { "truncated-binary.pcd", h + "POINTS 10\nDATA binary\n" + Floats(29), "bytes of data" },
+    { "huge-binary.pcd", h + "POINTS 1000000000000\nDATA binary\n" + rbfknn_test::FloatBytes(30), "bytes of data" },
+    { "truncated-binary.pcd", h + "POINTS 10\nDATA binary\n" + rbfknn_test::FloatBytes(29), "bytes of data" },
     { "huge-ascii.pcd", h + "POINTS 4000000000\nDATA ascii\n0 0 0\n", "bytes of ASCII data" },
     { "truncated-ascii.pcd", h + "POINTS 3\nDATA ascii\n10 10 10\n11 11 11\n12 12",
       "fewer values than the header's 3" },
@@ -92,7 +70,7 @@ int TestRBFKNNPCDBadInput(int, char*[])
       "LZF back reference before the start" },
     { "compressed-short.pcd",
       h + "POINTS 1\nDATA binary_compressed\n" + std::string("\x05\0\0\0\x0c\0\0\0", 8) + "\x03" +
-        Floats(1),
+        rbfknn_test::FloatBytes(1),
       "fewer bytes than declared" },
     { "viewpoint.pcd", h + "VIEWPOINT 0 0 0 1\nPOINTS 0\nDATA ascii\n", "VIEWPOINT is not 7" },
   };

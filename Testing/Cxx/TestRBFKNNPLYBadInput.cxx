@@ -13,40 +13,17 @@
 
 namespace
 {
-const std::string XYZ = "property float x\nproperty float y\nproperty float z\n";
-
-std::string Write(const char* name, const std::string& bytes)
-{
-  const std::string path = std::string(RBFKNN_TEST_TEMP_DIR) + "/TestRBFKNNPLYBadInput-" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
-/// The file is refused: an error that names it and says `problem`, an empty output.
 int Refused(const std::string& path, const char* problem, vtkTest::ErrorObserver* observer)
 {
-  observer->Clear();
-  auto out = rbfknn_test::ReadPLY(path, observer);
-  const std::string message = rbfknn_test::MessageText(observer->GetErrorMessage());
-  std::printf("%s\n", message.substr(0, message.find(" / ")).c_str());
-  RBFKNN_CHECK(observer->GetError());
-  RBFKNN_CHECK(message.find(path) != std::string::npos);
-  RBFKNN_CHECK(message.find(problem) != std::string::npos);
-  RBFKNN_CHECK(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0);
-  RBFKNN_CHECK(out->GetPointData()->GetNumberOfArrays() == 0);
-  return EXIT_SUCCESS;
+  return rbfknn_test::Refused<vtkRBFKNNPLYReader>(path, problem, observer);
 }
 
-std::string Floats(int n)
+std::string Write(const std::string& name, const std::string& bytes)
 {
-  std::string bytes;
-  for (int i = 0; i < n; ++i)
-  {
-    const float value = static_cast<float>(i);
-    bytes.append(reinterpret_cast<const char*>(&value), 4);
-  }
-  return bytes;
+  return rbfknn_test::WriteTemporary("TestRBFKNNPLYBadInput", name, bytes);
 }
+
+const std::string XYZ = "property float x\nproperty float y\nproperty float z\n";
 } // namespace
 
 int TestRBFKNNPLYBadInput(int, char*[])
@@ -84,25 +61,25 @@ int TestRBFKNNPLYBadInput(int, char*[])
     { "bad-line.ply", le + "elephant vertex 1\nend_header\n", "unknown header line" },
     { "no-vertex.ply", le + face + "end_header\n" + std::string(13, '\0'), "no vertex element" },
     { "no-xyz.ply",
-      le + "element vertex 1\nproperty float x\nproperty float y\nend_header\n" + Floats(2),
+      le + "element vertex 1\nproperty float x\nproperty float y\nend_header\n" + rbfknn_test::FloatBytes(2),
       "no x, y and z" },
-    { "truncated-binary.ply", le + "element vertex 10\n" + XYZ + "end_header\n" + Floats(29),
+    { "truncated-binary.ply", le + "element vertex 10\n" + XYZ + "end_header\n" + rbfknn_test::FloatBytes(29),
       "but the file has only 116 bytes" },
-    { "huge-binary.ply", le + "element vertex 1000000000000\n" + XYZ + "end_header\n" + Floats(30),
+    { "huge-binary.ply", le + "element vertex 1000000000000\n" + XYZ + "end_header\n" + rbfknn_test::FloatBytes(30),
       "at least 12000000000000 bytes" },
     { "huge-overflow.ply", le + "element vertex 18446744073709551615\n" + XYZ + "end_header\n",
       "more than this reader can hold" },
     { "huge-faces.ply",
       le + "element vertex 1\n" + XYZ +
-        "element face 4000000000\nproperty list uchar int vertex_indices\nend_header\n" + Floats(3),
+        "element face 4000000000\nproperty list uchar int vertex_indices\nend_header\n" + rbfknn_test::FloatBytes(3),
       "4000000000 face" },
     { "lying-list.ply",
-      le + face + "element vertex 1\n" + XYZ + "end_header\n" + std::string("\xff", 1) + Floats(3),
+      le + face + "element vertex 1\n" + XYZ + "end_header\n" + std::string("\xff", 1) + rbfknn_test::FloatBytes(3),
       "list vertex_indices of 255 values runs past the end" },
     { "negative-list.ply",
       "ply\nformat binary_big_endian 1.0\n" +
         std::string("element face 1\nproperty list char int vertex_indices\n") +
-        "element vertex 1\n" + XYZ + "end_header\n" + std::string("\xfe", 1) + Floats(3),
+        "element vertex 1\n" + XYZ + "end_header\n" + std::string("\xfe", 1) + rbfknn_test::FloatBytes(3),
       "negative count" },
     { "huge-ascii.ply", text + "element vertex 4000000000\n" + XYZ + "end_header\n0 0 0\n",
       "bytes of ASCII data" },

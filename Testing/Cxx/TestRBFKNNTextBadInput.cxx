@@ -11,20 +11,11 @@
 
 namespace
 {
-/// The file is refused: an error that names it and says `problem`, an empty output.
 int Refused(const std::string& path, const char* problem, vtkTest::ErrorObserver* observer)
 {
-  observer->Clear();
-  auto out = rbfknn_test::ReadText(path, observer);
-  const std::string message = rbfknn_test::MessageText(observer->GetErrorMessage());
-  std::printf("%s\n", message.substr(0, message.find(" / ")).c_str());
-  RBFKNN_CHECK(observer->GetError());
-  RBFKNN_CHECK(message.find(path) != std::string::npos);
-  RBFKNN_CHECK(message.find(problem) != std::string::npos);
-  RBFKNN_CHECK(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0);
-  RBFKNN_CHECK(out->GetPointData()->GetNumberOfArrays() == 0);
-  return EXIT_SUCCESS;
+  return rbfknn_test::Refused<vtkRBFKNNTextReader>(path, problem, observer);
 }
+
 } // namespace
 
 int TestRBFKNNTextBadInput(int, char*[])

@@ -21,12 +21,15 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <sstream>
@@ -253,6 +256,43 @@ vtkSmartPointer<vtkPolyData> ReadObserved(const std::string& path, vtkCommand* o
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(reader->GetOutput());
   return out;
+}
+
+/// `bytes` written to the file `<test>-<name>` of the temporary folder; its path.
+inline std::string WriteTemporary(
+  const char* test, const std::string& name, const std::string& bytes)
+{
+  const std::string path = std::string(RBFKNN_TEST_TEMP_DIR) + "/" + test + "-" + name;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  return path;
+}
+
+/// The floats 0, 1 .. n-1 as the bytes of this machine.
+inline std::string FloatBytes(int n)
+{
+  std::string bytes;
+  for (int i = 0; i < n; ++i)
+  {
+    const float value = static_cast<float>(i);
+    bytes.append(reinterpret_cast<const char*>(&value), 4);
+  }
+  return bytes;
+}
+
+/// Reader refuses `path`: an error that names it and says `problem`, an empty output.
+template <typename Reader>
+int Refused(const std::string& path, const char* problem, vtkTest::ErrorObserver* observer)
+{
+  observer->Clear();
+  auto out = ReadObserved<Reader>(path, observer);
+  const std::string message = MessageText(observer->GetErrorMessage());
+  std::printf("%s\n", message.substr(0, message.find(" / ")).c_str());
+  RBFKNN_CHECK(observer->GetError());
+  RBFKNN_CHECK(message.find(path) != std::string::npos);
+  RBFKNN_CHECK(message.find(problem) != std::string::npos);
+  RBFKNN_CHECK(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0);
+  RBFKNN_CHECK(out->GetPointData()->GetNumberOfArrays() == 0);
+  return EXIT_SUCCESS;
 }
 } // namespace rbfknn_test
 

@@ -30,15 +30,6 @@ inline std::string TextPath(const char* name)
   return std::string(RBFKNN_TEXT_DATA_DIR) + "/" + name;
 }
 
-/// `bytes` written to the file `<test>-<name>` of the temporary folder; its path.
-inline std::string WriteTemporary(
-  const char* test, const std::string& name, const std::string& bytes)
-{
-  const std::string path = std::string(RBFKNN_TEST_TEMP_DIR) + "/" + test + "-" + name;
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-  return path;
-}
-
 /// The reader's output for `path`; its errors and warnings go to `observer`.
 inline vtkSmartPointer<vtkPolyData> ReadText(
   const std::string& path, vtkTest::ErrorObserver* observer)
