@@ -10,22 +10,12 @@ OpenDataFile("x.pcd") gives the points and arrays, SaveData("y.pcd") writes them
 """
 import argparse
 import os
-import sys
 
 from rbfknn import vtkRBFKNNPCDReader, vtkRBFKNNPCDWriter
+from rbfknn_format_test import check, reading
 
 
-def check(condition, what):
-    if not condition:
-        print(f"FAILED: {what}")
-        sys.exit(1)
-
-
-def read(path):
-    reader = vtkRBFKNNPCDReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+read = reading(vtkRBFKNNPCDReader)
 
 
 def check_bun0(cloud, where):

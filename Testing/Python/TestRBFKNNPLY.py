@@ -15,22 +15,12 @@ Normals, Curvature and RBFKNNNeighborCount.
 """
 import argparse
 import os
-import sys
 
 from rbfknn import vtkRBFKNNPLYReader, vtkRBFKNNPLYWriter
+from rbfknn_format_test import check, reading
 
 
-def check(condition, what):
-    if not condition:
-        print(f"FAILED: {what}")
-        sys.exit(1)
-
-
-def read(path):
-    reader = vtkRBFKNNPLYReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+read = reading(vtkRBFKNNPLYReader)
 
 
 def check_icosahedron(cloud, where, confidence=False):

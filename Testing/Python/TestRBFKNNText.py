@@ -13,22 +13,12 @@ extensions), the proxy reads the file, and the writer proxy writes .csv and .xyz
 import argparse
 import os
 import shutil
-import sys
 
 from rbfknn import vtkRBFKNNTextReader, vtkRBFKNNTextWriter
+from rbfknn_format_test import check, reading
 
 
-def check(condition, what):
-    if not condition:
-        print(f"FAILED: {what}")
-        sys.exit(1)
-
-
-def read(path):
-    reader = vtkRBFKNNTextReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+read = reading(vtkRBFKNNTextReader)
 
 
 def check_autzen(cloud, where):
