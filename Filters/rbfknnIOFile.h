@@ -4,8 +4,9 @@
  * @file rbfknnIOFile.h
  * @brief What the readers and writers share about files: a whole file read into
  * memory (its size known before anything is parsed, so every header count can be
- * checked against it), and the steps every reader and writer takes around its
- * format's own code.
+ * checked against it), the steps every reader and writer takes around its format's
+ * own code, and the array helpers each format needs (a checked allocation, a VTK type
+ * as a C++ type, the points as float or double, output a megabyte at a time).
  */
 #ifndef rbfknnIOFile_h
 #define rbfknnIOFile_h
