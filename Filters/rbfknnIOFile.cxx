@@ -10,6 +10,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <new>
@@ -56,6 +57,22 @@ bool LoadFile(const std::string& fileName, std::vector<unsigned char>& bytes, st
 bool LoadFile(const std::string& fileName, std::string& text, std::string& error)
 {
   return LoadInto(fileName, text, error);
+}
+
+std::string UniqueName(const std::string& wanted, std::set<std::string>& taken)
+{
+  std::string name = wanted.empty() ? "array" : wanted;
+  for (char& c : name)
+  {
+    c = std::isgraph(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  std::string unique = name;
+  for (int k = 2; taken.count(unique); ++k)
+  {
+    unique = name + "_" + std::to_string(k);
+  }
+  taken.insert(unique);
+  return unique;
 }
 
 vtkSmartPointer<vtkDataArray> NewArray(int type, int components, vtkIdType n, const char* name)

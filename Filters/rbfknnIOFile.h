@@ -14,9 +14,14 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <charconv>
+#include <cstdlib>
 #include <functional>
 #include <ostream>
+#include <set>
 #include <string>
+#include <system_error>
+#include <type_traits>
 #include <vector>
 
 class vtkAlgorithm;
@@ -63,6 +68,34 @@ auto WithVTKType(int type, F&& f)
       return f(0.0);
   }
 }
+
+/**
+ * One number of a text format from [begin, end) (a leading '+' allowed), all of it;
+ * a floating-point value beyond the type's range becomes strtod's infinity or zero, as
+ * a C reader gets. False when the text is not such a number.
+ */
+template <typename T>
+bool ParseNumber(const char* begin, const char* end, T& value)
+{
+  if (begin < end && *begin == '+')
+  {
+    ++begin;
+  }
+  const auto result = std::from_chars(begin, end, value);
+  if constexpr (std::is_floating_point<T>::value)
+  {
+    if (result.ec == std::errc::result_out_of_range && result.ptr == end)
+    {
+      value = static_cast<T>(std::strtod(std::string(begin, end).c_str(), nullptr));
+      return true;
+    }
+  }
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+/// `wanted` (or "array" when empty) as a name a header can hold, each non-graphic
+/// character as '_', made unique among `taken` by a suffix _2, _3 ...; added to `taken`.
+std::string UniqueName(const std::string& wanted, std::set<std::string>& taken);
 
 /// A new array of `n` tuples; std::bad_alloc when VTK could not allocate it (and said
 /// so), which the readers turn into an error with an empty output.

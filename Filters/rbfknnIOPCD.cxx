@@ -211,30 +211,10 @@ void CopyBinary(const unsigned char* data, vtkIdType n, const std::vector<Column
 }
 
 template <typename T>
-bool Parse(const char* begin, const char* end, T& value)
-{
-  if (begin < end && *begin == '+')
-  {
-    ++begin;
-  }
-  const auto result = std::from_chars(begin, end, value);
-  if constexpr (std::is_floating_point<T>::value)
-  {
-    if (result.ec == std::errc::result_out_of_range && result.ptr == end)
-    {
-      // Beyond the type's range: strtod's infinity or zero, as a C reader gets.
-      value = static_cast<T>(std::strtod(std::string(begin, end).c_str(), nullptr));
-      return true;
-    }
-  }
-  return result.ec == std::errc() && result.ptr == end;
-}
-
-template <typename T>
 bool ParseInto(const char* begin, const char* end, unsigned char* out)
 {
   T value;
-  if (!Parse(begin, end, value))
+  if (!ParseNumber(begin, end, value))
   {
     return false;
   }
@@ -253,7 +233,7 @@ bool StoreText(const char* begin, const char* end, const Column& column, vtkIdTy
     std::uint32_t word = 0;
     float asFloat = 0.0f;
     std::int64_t asInteger = 0;
-    if (f.Type == 'F' ? !Parse(begin, end, asFloat) : !Parse(begin, end, asInteger))
+    if (f.Type == 'F' ? !ParseNumber(begin, end, asFloat) : !ParseNumber(begin, end, asInteger))
     {
       return false;
     }
@@ -591,22 +571,6 @@ char PCDType(int vtkType)
 }
 
 /// A field name for an array name: no blanks, not empty, not taken.
-std::string FieldName(const char* arrayName, std::set<std::string>& taken)
-{
-  std::string name = arrayName && *arrayName ? arrayName : "array";
-  for (char& c : name)
-  {
-    c = std::isgraph(static_cast<unsigned char>(c)) ? c : '_';
-  }
-  std::string unique = name;
-  for (int k = 2; taken.count(unique); ++k)
-  {
-    unique = name + "_" + std::to_string(k);
-  }
-  taken.insert(unique);
-  return unique;
-}
-
 void AddFields(std::vector<OutField>& fields, vtkDataArray* array, const char* const names[3])
 {
   for (int c = 0; c < 3; ++c)
@@ -667,7 +631,7 @@ std::vector<OutField> OutFields(vtkPointSet* input, bool binary, std::string& wa
     else
     {
       f.Field.Name =
-        name == "Curvature" && components == 1 ? "curvature" : FieldName(array->GetName(), taken);
+        name == "Curvature" && components == 1 ? "curvature" : UniqueName(name, taken);
     }
     fields.push_back(f);
   }

@@ -386,26 +386,6 @@ private:
   bool Swap;
 };
 
-template <typename T>
-bool Parse(const char* begin, const char* end, T& value)
-{
-  if (begin < end && *begin == '+')
-  {
-    ++begin;
-  }
-  const auto result = std::from_chars(begin, end, value);
-  if constexpr (std::is_floating_point<T>::value)
-  {
-    if (result.ec == std::errc::result_out_of_range && result.ptr == end)
-    {
-      // Beyond the type's range: strtod's infinity or zero, as a C reader gets.
-      value = static_cast<T>(std::strtod(std::string(begin, end).c_str(), nullptr));
-      return true;
-    }
-  }
-  return result.ec == std::errc() && result.ptr == end;
-}
-
 /// Reads ASCII data: values separated by blanks and line ends.
 class AsciiBody
 {
@@ -482,7 +462,7 @@ private:
       [&](auto zero)
       {
         decltype(zero) value;
-        if (!Parse(begin, end, value))
+        if (!ParseNumber(begin, end, value))
         {
           return false;
         }

@@ -63,22 +63,6 @@ int PLYTypeFor(vtkDataArray* array)
 }
 
 /// A property name for an array name: no blanks, not empty, not taken.
-std::string PropertyName(const std::string& wanted, std::set<std::string>& taken)
-{
-  std::string name = wanted.empty() ? "array" : wanted;
-  for (char& c : name)
-  {
-    c = std::isgraph(static_cast<unsigned char>(c)) ? c : '_';
-  }
-  std::string unique = name;
-  for (int k = 2; taken.count(unique); ++k)
-  {
-    unique = name + "_" + std::to_string(k);
-  }
-  taken.insert(unique);
-  return unique;
-}
-
 void AddProperties(std::vector<OutProperty>& out, vtkDataArray* array, int type,
   const std::vector<std::string>& names)
 {
@@ -177,7 +161,7 @@ std::vector<OutProperty> OutProperties(
     std::vector<std::string> names;
     for (int c = 0; c < components; ++c)
     {
-      names.push_back(PropertyName(components == 1 ? base : base + "_" + std::to_string(c), taken));
+      names.push_back(UniqueName(components == 1 ? base : base + "_" + std::to_string(c), taken));
     }
     AddProperties(out, array, type, names);
   }
