@@ -294,9 +294,57 @@ bool CheckSizes(const PLYHeader& h, std::size_t available, std::string& error)
   return true;
 }
 
-/// Reads binary data: element records, a cursor over the bytes after the header.
-class BinaryBody
+/// The record loops both encodings share, over the encoding's Property(p, out, error),
+/// which reads one value of property p into `out` (or past it, when null).
+template <typename Body>
+class RecordLoops
 {
+public:
+  /// The vertex records into the columns' arrays.
+  bool Vertices(vtkIdType n, const std::vector<Column>& columns, std::string& error)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (const Column& column : columns)
+      {
+        if (!this->Self().Property(
+              *column.Property, column.Array ? column.Destination(i) : nullptr, error))
+        {
+          error = "vertex " + std::to_string(i) + ": " + error;
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+protected:
+  /// Every record of `e` read and dropped.
+  bool SkipRecords(const PLYElement& e, std::string& error)
+  {
+    for (std::uint64_t i = 0; i < e.Count && !e.Properties.empty(); ++i)
+    {
+      for (const PLYProperty& p : e.Properties)
+      {
+        if (!this->Self().Property(p, nullptr, error))
+        {
+          error = "element " + e.Name + " " + std::to_string(i) + ": " + error;
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+private:
+  Body& Self() { return static_cast<Body&>(*this); }
+};
+
+/// Reads binary data: element records, a cursor over the bytes after the header.
+class BinaryBody : public RecordLoops<BinaryBody>
+{
+  friend class RecordLoops<BinaryBody>;
+
 public:
   BinaryBody(const unsigned char* data, std::size_t size, bool swap)
     : At(data)
@@ -314,35 +362,7 @@ public:
       this->At += e.Count * e.MinimumRecordBytes();
       return true;
     }
-    for (std::uint64_t i = 0; i < e.Count; ++i)
-    {
-      for (const PLYProperty& p : e.Properties)
-      {
-        if (!this->Property(p, nullptr, error))
-        {
-          error = "element " + e.Name + " " + std::to_string(i) + ": " + error;
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
-  bool Vertices(vtkIdType n, const std::vector<Column>& columns, std::string& error)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (const Column& column : columns)
-      {
-        if (!this->Property(
-              *column.Property, column.Array ? column.Destination(i) : nullptr, error))
-        {
-          error = "vertex " + std::to_string(i) + ": " + error;
-          return false;
-        }
-      }
-    }
-    return true;
+    return this->SkipRecords(e, error);
   }
 
 private:
@@ -387,8 +407,10 @@ private:
 };
 
 /// Reads ASCII data: values separated by blanks and line ends.
-class AsciiBody
+class AsciiBody : public RecordLoops<AsciiBody>
 {
+  friend class RecordLoops<AsciiBody>;
+
 public:
   AsciiBody(const char* data, std::size_t size)
     : At(data)
@@ -396,38 +418,7 @@ public:
   {
   }
 
-  bool Skip(const PLYElement& e, std::string& error)
-  {
-    for (std::uint64_t i = 0; i < e.Count && !e.Properties.empty(); ++i)
-    {
-      for (const PLYProperty& p : e.Properties)
-      {
-        if (!this->Property(p, nullptr, error))
-        {
-          error = "element " + e.Name + " " + std::to_string(i) + ": " + error;
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
-  bool Vertices(vtkIdType n, const std::vector<Column>& columns, std::string& error)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (const Column& column : columns)
-      {
-        if (!this->Property(
-              *column.Property, column.Array ? column.Destination(i) : nullptr, error))
-        {
-          error = "vertex " + std::to_string(i) + ": " + error;
-          return false;
-        }
-      }
-    }
-    return true;
-  }
+  bool Skip(const PLYElement& e, std::string& error) { return this->SkipRecords(e, error); }
 
 private:
   static bool Blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
