@@ -45,7 +45,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for pvbatch and pvpython
-from rbfknn_tool_options import UsageError, integer, validate  # noqa: E402
+from rbfknn_tool_options import UsageError, integer, iterations, validate  # noqa: E402
 
 
 def import_filters():
@@ -420,7 +420,9 @@ def build_parser():
                              "(default: auto)")
     s = parser.add_argument_group("smoothing (vtkRBFKNNSmoothFilter)")
     s.add_argument("--neighbors", type=integer, help="NumberOfNeighbors k, at least 1 (25)")
-    s.add_argument("--iterations", type=integer, help="NumberOfIterations, 0 to 1000 (1)")
+    s.add_argument("--iterations", type=iterations,
+                   help="NumberOfIterations: 0 to 1000 (1), or auto: the filter estimates the "
+                        "noise and decides")
     s.add_argument("--kernel-size", type=integer,
                    help="KernelSize, odd, at most the matrix side of k (5)")
     s.add_argument("--sigma-scale", type=float, help="SigmaScale, 1e-6 to 1e6 (1)")
@@ -663,14 +665,18 @@ def smooth(data, args, rbfknn, say, total, rank0, skipped):
     configure_smoothing(f, args)
     count = total(data.GetNumberOfPoints()) - skipped
     passes = max(1, args.iterations)
-    stages = [f"pass {i} of {passes}" for i in range(1, passes + 1)]
+    # Automatic: the filter counts progress on 4 passes, the 4th and later in the last.
+    stages = (["pass 1", "pass 2", "pass 3", "passes 4 and on"] if args.iterations < 0 else
+              [f"pass {i} of {passes}" for i in range(1, passes + 1)])
     stages += ["normals"] if args.normals else []
     smoothed, seconds = run(f, data, "smoothing", args, stages, rank0)
     outliers = removed_points(data, smoothed) if args.save_outliers else None
     kept = total(smoothed.GetNumberOfPoints())
     say(f"smoothed  {kept} points ({count - kept} outliers removed" +
         (f", {skipped} not finite skipped" if skipped else "") +
-        f"), {args.iterations} iteration(s), "
+        f"), " + (f"{f.GetIterationsDone():.2f} iteration(s) for an estimated noise of "
+                  f"{f.GetEstimatedNoise():.6g}, " if args.iterations < 0 else
+                  f"{args.iterations} iteration(s), ") +
         f"{f.GetMappingModeAsString()} mapping" +
         (" (feature-preserving)" if f.GetFeaturePreserving() else "") +
         f", {f.GetOutlierModeAsString()} outliers, radius "

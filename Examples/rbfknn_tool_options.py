@@ -23,6 +23,11 @@ class UsageError(Exception):
 INT_MAX = 2 ** 31 - 1
 
 
+def iterations(text):
+    """--iterations: "auto" (-1, the filter's AUTOMATIC_ITERATIONS) or a count."""
+    return -1 if text.strip().lower() == "auto" else integer(text)
+
+
 def integer(text):
     """An int option's value; 1e7 is accepted as 10000000, 2.5 is not an integer."""
     try:
@@ -51,7 +56,7 @@ DEFAULTS = {
 # (vtkRBFKNNSmoothFilter.h, vtkGridDecimatePoints.h), which would otherwise clamp a
 # value out of range silently. None: no bound but finite.
 RANGES = {
-    "neighbors": (1, INT_MAX), "iterations": (0, 1000), "kernel_size": (1, 99),
+    "neighbors": (1, INT_MAX), "iterations": (-1, 1000), "kernel_size": (1, 99),
     "sigma_scale": (1e-6, 1e6), "radius": (0.0, None), "initial_radius": (0.0, None),
     "radius_step": (1e-9, None), "feature_angle": (1.0, 89.0),
     "outlier_threshold": (0, INT_MAX), "outlier_deviations": (0.0, 1e6),
@@ -77,7 +82,7 @@ class Plan:
     def __init__(self, args):
         a = args
         self.smooth, self.decimate = a.smooth, a.decimate
-        self.moves = a.smooth and a.iterations > 0
+        self.moves = a.smooth and a.iterations != 0
         self.removes = self.moves and not a.keep_outliers
         self.count = a.outliers == "count"
         self.flags_outliers = self.moves or a.outlier_flags

@@ -36,6 +36,7 @@ set(sources
   rbfknnSharedOutput.cxx
   rbfknnSharedSearchCloud.cxx
   rbfknnSmoothNormalPass.cxx
+  rbfknnSmoothNoise.cxx
   rbfknnSmoothNormals.cxx
   rbfknnSmoothOutliers.cxx
   rbfknnSmoothPass.cxx
@@ -73,6 +74,7 @@ set(private_headers
   rbfknnSmoothFeatureFit.h
   rbfknnSmoothKernel.h
   rbfknnSmoothNormalPass.h
+  rbfknnSmoothNoise.h
   rbfknnSmoothNormals.h
   rbfknnSmoothOutliers.h
   rbfknnSmoothPass.h

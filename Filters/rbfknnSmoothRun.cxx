@@ -5,6 +5,7 @@
 #include "rbfknnSharedOutput.h"
 #include "rbfknnSmoothFeatureFit.h"
 #include "rbfknnSmoothKernel.h"
+#include "rbfknnSmoothNoise.h"
 #include "rbfknnSmoothNormalPass.h"
 #include "rbfknnSmoothNormals.h"
 #include "rbfknnSmoothOutliers.h"
@@ -227,11 +228,41 @@ SmoothRun::SmoothRun(vtkRBFKNNSmoothFilter* filter, vtkPointSet* input, vtkIdTyp
   , K(filter->GetNumberOfNeighbors())
   , Side(SpiralKernel::MatrixSide(filter->GetNumberOfNeighbors()))
   , Ranks(filter->GetController(), input->GetNumberOfPoints(), traffic)
+  , InputPoints(input->GetPoints())
 {
   GatherInputPoints(filter, input, this->Cloud);
 }
 
 SmoothRun::~SmoothRun() = default;
+
+bool SmoothRun::Automatic() const
+{
+  return this->Filter->GetNumberOfIterations() == vtkRBFKNNSmoothFilter::AUTOMATIC_ITERATIONS;
+}
+
+double SmoothRun::StageBegin(int p) const
+{
+  const int last = NominalPasses - 1;
+  if (!this->Automatic() || p < last)
+  {
+    return static_cast<double>(std::min(p, this->NumberOfPasses)) / this->Stages;
+  }
+  if (p >= this->NumberOfPasses) // the normals
+  {
+    return static_cast<double>(NominalPasses) / this->Stages;
+  }
+  return (last + 1.0 - std::ldexp(1.0, last - p)) / this->Stages;
+}
+
+double SmoothRun::StageSpan(int p) const
+{
+  const int last = NominalPasses - 1;
+  if (!this->Automatic() || p < last || p >= this->NumberOfPasses)
+  {
+    return 1.0 / this->Stages;
+  }
+  return std::ldexp(1.0, last - p - 1) / this->Stages;
+}
 
 bool SmoothRun::Aborted() const
 {
@@ -280,8 +311,10 @@ bool SmoothRun::Normalize()
     return false;
   }
   this->KernelSize = this->CheckedKernelSize();
-  this->NumberOfPasses = std::max(self->GetNumberOfIterations(), 1);
-  this->Stages = this->NumberOfPasses + (self->GetComputeNormals() ? 1 : 0);
+  this->NumberOfPasses =
+    this->Automatic() ? MaximumAutomaticPasses : std::max(self->GetNumberOfIterations(), 1);
+  this->Stages = (this->Automatic() ? NominalPasses : this->NumberOfPasses) +
+    (self->GetComputeNormals() ? 1 : 0);
   this->Counts.assign(n, static_cast<int>(std::min<vtkIdType>(this->K, n)));
   this->Moved.assign(n, 0);
   this->Flagged.assign(n, 0);
@@ -322,18 +355,72 @@ bool SmoothRun::Passes()
   outliers.NumberOfNeighbors = static_cast<int>(std::min<vtkIdType>(this->K, this->GlobalCount));
   outliers.Radius = this->R;
   this->Rule = MakeOutlierRule(this->Filter->GetOutlierMode(), outliers);
+  if (this->Automatic())
+  {
+    std::vector<vtkIdType> ids;
+    this->Noise = EstimateNoise(this->Ranks, this->Cloud.XYZ,
+      this->Ranks.GlobalIds(this->Cloud, ids), this->GlobalCount, this->R, this->Filter->GetLocator());
+  }
   for (int pass = 0; pass < this->NumberOfPasses; ++pass)
   {
     if (this->Ranks.Sum(this->Cloud.Size()) == 0)
     {
       break;
     }
+    if (this->Automatic())
+    {
+      bool completed = true;
+      const bool goOn =
+        this->AutomaticStep(pass, kernel, tangent, robust ? &features : nullptr, completed);
+      if (!completed)
+      {
+        return false;
+      }
+      if (!goOn)
+      {
+        break;
+      }
+      continue;
+    }
     if (!this->Pass(pass, kernel, tangent, robust ? &features : nullptr))
     {
       return false;
     }
+    this->IterationsDone = this->Filter->GetNumberOfIterations() == 0 ? 0.0 : pass + 1.0;
   }
   return true;
+}
+
+bool SmoothRun::AutomaticStep(int pass, const SpiralKernel& kernel, const TangentFit& tangent,
+  FeatureFit* features, bool& completed)
+{
+  const Coordinates before(this->Cloud.XYZ);
+  Buffer<vtkIdType> beforeIds(this->Cloud.Size());
+  for (vtkIdType i = 0; i < this->Cloud.Size(); ++i)
+  {
+    beforeIds[i] = this->Cloud.InputId(i);
+  }
+  completed = this->Pass(pass, kernel, tangent, features);
+  if (!completed)
+  {
+    return false;
+  }
+  // No measurable noise (a clean cloud): the pass only finds the outliers.
+  const double share = this->Noise > NoiseFloor
+    ? Discrepancy(this->Ranks, this->Noise)
+        .Share(before, beforeIds, this->Cloud, this->InputPoints, this->Scale)
+    : 0.0;
+  if (share < 1.0)
+  {
+    Discrepancy::Blend(before, beforeIds, this->Cloud, share);
+    if (pass == 0 && share == 0.0)
+    {
+      // Unmoved: written back from the input, bit for bit.
+      std::fill(this->Moved.begin(), this->Moved.end(), 0);
+    }
+  }
+  this->IterationsDone = pass + share;
+  return share >= 1.0;
 }
 
 bool SmoothRun::Pass(
@@ -357,7 +444,7 @@ bool SmoothRun::Pass(
     self->GetMappingMode() == vtkRBFKNNSmoothFilter::TANGENT_PLANE ? &tangent : nullptr;
   settings.Features = features;
   settings.Outliers = this->Rule.get();
-  settings.Move = self->GetNumberOfIterations() > 0;
+  settings.Move = self->GetNumberOfIterations() != 0;
   PassResult result(search->Size(), this->Rule->Gathers(pass));
   if (features)
   {
@@ -367,7 +454,7 @@ bool SmoothRun::Pass(
   SmoothPass work(*search, settings, set.Points().data(), result);
   // Streamed, each slab's outliers get back their positions from its copy, the last to
   // hold them (Outliers() does it for the whole cloud otherwise).
-  search->ForEachSlot(self, this->StageBegin(pass), this->StageSpan(), work,
+  search->ForEachSlot(self, this->StageBegin(pass), this->StageSpan(pass), work,
     [&](vtkIdType s)
     {
       const SlabCloud* slabs = search->Streamed();
@@ -410,7 +497,7 @@ void SmoothRun::Outliers(
     this->Flagged[i] = this->Flagged[i] || outlier[i] ? 1 : 0;
     this->Moved[i] = this->Moved[i] || (movedNow[i] && !outlier[i]) ? 1 : 0;
   }
-  if (self->GetNumberOfIterations() > 0 && self->GetRemoveOutliers())
+  if (self->GetNumberOfIterations() != 0 && self->GetRemoveOutliers())
   {
     Compact(outlier, this->Cloud, this->Counts, this->Moved, this->Flagged);
   }
@@ -439,7 +526,8 @@ bool SmoothRun::Normals()
   NormalPass work(search, normals.data(), curvature.data(), consistent ? graph.data() : nullptr,
     degree.data(), stride);
   search.ForEachSlot(
-    self, this->StageBegin(this->NumberOfPasses), this->StageSpan(), work, [](vtkIdType) {});
+    self, this->StageBegin(this->NumberOfPasses), this->StageSpan(this->NumberOfPasses), work,
+    [](vtkIdType) {});
   if (this->Aborted())
   {
     return false;

@@ -75,6 +75,10 @@ public:
   vtkTypeInt64 GetCandidatesExamined() const { return this->CandidatesExamined; }
   /// After WriteOutput(): what VIEWPOINT normals faced (the filter's GetUsedViewpoint()).
   const char* GetFacedViewpoint() const { return this->FacedViewpoint; }
+  /// After Passes(): the noise estimate in data units (automatic iterations, else 0),
+  /// and the passes made (fractional when the last was taken in part).
+  double GetEstimatedNoise() const { return this->Noise * this->Scale.Scale; }
+  double GetIterationsDone() const { return this->IterationsDone; }
 
 private:
   bool Pass(int pass, const SpiralKernel& kernel, const TangentFit& tangent, FeatureFit* features);
@@ -83,14 +87,26 @@ private:
   void Outliers(
     WorkingSet& set, std::unique_ptr<const PassSearch> search, PassResult& result, int pass);
   int CheckedKernelSize() const;
-  /// The progress range of stage s (the passes, then the normals).
-  double StageBegin(int s) const { return static_cast<double>(s) / this->Stages; }
-  double StageSpan() const { return 1.0 / this->Stages; }
+  /// The progress range of pass p; the normals (p = NumberOfPasses) come last. The
+  /// automatic iterations, whose count is not known ahead, give pass p of at least
+  /// NominalPasses - 1 half the range left.
+  double StageBegin(int p) const;
+  double StageSpan(int p) const;
+  bool Automatic() const;
+  /// Pass `pass` with the automatic iterations' rule: false when the passes stop.
+  bool AutomaticStep(int pass, const SpiralKernel& kernel, const TangentFit& tangent,
+    FeatureFit* features, bool& completed);
   bool Aborted() const;
   /// The output points; the cloud's coordinates are given back to the system as
   /// they are copied (unreadable afterwards: free them next).
   vtkSmartPointer<vtkPoints> OutputPoints(vtkPointSet* input);
   void CopyCellsAndData(vtkPointSet* input, vtkIdType kept, vtkPolyData* output) const;
+
+  /// The automatic iterations: at most this many passes; progress counts on
+  /// NominalPasses; below NoiseFloor (normalized units) a cloud counts as clean.
+  static constexpr int MaximumAutomaticPasses = 30;
+  static constexpr int NominalPasses = 4;
+  static constexpr double NoiseFloor = 1e-9;
 
   vtkRBFKNNSmoothFilter* Filter;
   const int K;
@@ -105,6 +121,9 @@ private:
   vtkIdType GlobalCount = 0;
   Normalization Scale;
   double R = 0.0;                          // the radius, normalized
+  double Noise = 0.0;                      // the automatic iterations' sigma, normalized
+  double IterationsDone = 0.0;             // passes made, the last in its share
+  vtkPoints* InputPoints;
   std::unique_ptr<const OutlierRule> Rule; // the OutlierMode's, made by Passes()
   vtkTypeInt64 CandidatesExamined = 0;
   // What follows each point of Cloud (compacted with it).

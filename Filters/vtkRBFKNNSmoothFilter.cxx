@@ -56,6 +56,8 @@ const char* vtkRBFKNNSmoothFilter::GetNormalOrientationModeAsString()
 int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
 {
   this->ComputedRadius = 0.0;
+  this->EstimatedNoise = 0.0;
+  this->IterationsDone = 0.0;
   this->UsedViewpoint = "";
   if (this->OutlierMode == NEIGHBOR_COUNT && this->RemoveOutliers &&
     this->NumberOfNeighbors < this->OutlierThreshold)
@@ -78,6 +80,8 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   {
     this->ComputedRadius = run.Radius();
     completed = run.Passes() && run.Normals();
+    this->EstimatedNoise = run.GetEstimatedNoise();
+    this->IterationsDone = run.GetIterationsDone();
     this->AddCandidatesExamined(run.GetCandidatesExamined());
     run.ToDataUnits();
   }
@@ -94,6 +98,13 @@ int vtkRBFKNNSmoothFilter::Execute(vtkPointSet* input, vtkPolyData* output)
   run.WriteOutput(input, output);
   this->UsedViewpoint = run.GetFacedViewpoint();
   rbfknn::detail::AddFieldArray(output->GetFieldData(), "RBFKNNRadius", &this->ComputedRadius, 1);
+  if (this->NumberOfIterations == AUTOMATIC_ITERATIONS)
+  {
+    rbfknn::detail::AddFieldArray(
+      output->GetFieldData(), "RBFKNNEstimatedNoise", &this->EstimatedNoise, 1);
+    rbfknn::detail::AddFieldArray(
+      output->GetFieldData(), "RBFKNNIterations", &this->IterationsDone, 1);
+  }
   return 1;
 }
 
@@ -123,4 +134,6 @@ void vtkRBFKNNSmoothFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeDisplacement: " << (this->ComputeDisplacement ? "On" : "Off") << "\n";
   os << indent << "ComputeOutlierFlags: " << (this->ComputeOutlierFlags ? "On" : "Off") << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
+  os << indent << "EstimatedNoise: " << this->EstimatedNoise << "\n";
+  os << indent << "IterationsDone: " << this->IterationsDone << "\n";
 }

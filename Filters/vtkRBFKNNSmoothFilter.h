@@ -235,13 +235,21 @@ public:
   vtkGetMacro(OutlierDeviations, double);
   ///@}
 
+  /// The NumberOfIterations that lets the filter decide.
+  static constexpr int AUTOMATIC_ITERATIONS = -1;
+
   ///@{
   /**
-   * How many smoothing passes run, each on the previous result. Default 1 (the
-   * paper's figures use 4), range 0 to 1000.
+   * How many smoothing passes run, each on the previous result: 0 to 1000 (default
+   * 1), or AUTOMATIC_ITERATIONS (-1). Automatic: the filter estimates the noise
+   * (GetEstimatedNoise()) and makes passes until the points have moved, in RMS, by that
+   * much from the input, the last pass taken only in the share that reaches it, at
+   * most 30 (Documentation/Algorithm.md, "Automatic iterations"); a clean cloud is not
+   * moved. The paper's figures use 4.
    */
-  vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
+  vtkSetClampMacro(NumberOfIterations, int, AUTOMATIC_ITERATIONS, 1000);
   vtkGetMacro(NumberOfIterations, int);
+  void SetNumberOfIterationsToAutomatic() { this->SetNumberOfIterations(AUTOMATIC_ITERATIONS); }
   ///@}
 
   ///@{
@@ -342,6 +350,19 @@ public:
   double GetComputedRadius() const { return this->ComputedRadius; }
 
   /**
+   * Automatic iterations: the standard deviation of the noise the last execution
+   * estimated, in data units (also field data "RBFKNNEstimatedNoise"); 0 otherwise.
+   */
+  double GetEstimatedNoise() const { return this->EstimatedNoise; }
+
+  /**
+   * The passes the last execution made (also field data "RBFKNNIterations" with the
+   * automatic iterations): fractional when the last one was taken in part, 0 when the
+   * points were not moved.
+   */
+  double GetIterationsDone() const { return this->IterationsDone; }
+
+  /**
    * The side m of the mapping matrix for k neighbours: the smallest odd m with
    * m*m >= k.
    */
@@ -380,6 +401,8 @@ private:
   bool ComputeOutlierFlags = false;
 
   double ComputedRadius = 0.0;
+  double EstimatedNoise = 0.0;
+  double IterationsDone = 0.0;
 };
 
 #endif

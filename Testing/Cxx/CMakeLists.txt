@@ -16,6 +16,7 @@ vtk_add_test_cxx(RBFKNNCxxTests tests
   TestRBFKNNSmoothCells.cxx
   TestRBFKNNSmoothProgress.cxx
   TestRBFKNNSmoothTangentPlane.cxx
+  TestRBFKNNSmoothNoise.cxx
   TestRBFKNNSmoothNormals.cxx
   TestRBFKNNSmoothDiagnostics.cxx
   TestRBFKNNSmoothFeatures.cxx

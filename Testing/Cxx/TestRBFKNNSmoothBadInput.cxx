@@ -110,7 +110,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     filter->SetRadiusStep(0.0);
     filter->SetRadius(-3.0);
     filter->SetOutlierThreshold(-2);
-    filter->SetNumberOfIterations(-1);
+    filter->SetNumberOfIterations(-5);
     filter->SetOutputPointsPrecision(7);
     RBFKNN_CHECK(filter->GetNumberOfNeighbors() == 1);
     RBFKNN_CHECK(filter->GetKernelSize() == 1);
@@ -119,7 +119,7 @@ int TestRBFKNNSmoothBadInput(int, char*[])
     RBFKNN_CHECK(filter->GetRadiusStep() == 1e-9);
     RBFKNN_CHECK(filter->GetRadius() == 0.0);
     RBFKNN_CHECK(filter->GetOutlierThreshold() == 0);
-    RBFKNN_CHECK(filter->GetNumberOfIterations() == 0);
+    RBFKNN_CHECK(filter->GetNumberOfIterations() == vtkRBFKNNSmoothFilter::AUTOMATIC_ITERATIONS);
     RBFKNN_CHECK(filter->GetOutputPointsPrecision() == vtkAlgorithm::DEFAULT_PRECISION);
     filter->SetKernelSize(1000);
     filter->SetNumberOfIterations(1 << 20);

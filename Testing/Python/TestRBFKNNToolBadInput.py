@@ -143,7 +143,7 @@ def option_cases(temp):
         ("--neighbors -3", ["--neighbors", "-3"], "--neighbors", 2),
         ("--neighbors 1 (below the outlier threshold)", ["--neighbors", "1"], "--neighbors", 2),
         ("--neighbors abc", ["--neighbors", "abc"], "--neighbors", 2),
-        ("--iterations -1", ["--iterations", "-1"], "--iterations", 2),
+        ("--iterations -2", ["--iterations", "-2"], "--iterations", 2),
         ("--iterations 1001", ["--iterations", "1001"], "--iterations", 2),
         ("--kernel-size 0", ["--kernel-size", "0"], "--kernel-size", 2),
         ("--kernel-size 101", ["--kernel-size", "101"], "--kernel-size", 2),
