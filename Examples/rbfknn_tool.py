@@ -421,8 +421,8 @@ def build_parser():
     s = parser.add_argument_group("smoothing (vtkRBFKNNSmoothFilter)")
     s.add_argument("--neighbors", type=integer, help="NumberOfNeighbors k, at least 1 (25)")
     s.add_argument("--iterations", type=iterations,
-                   help="NumberOfIterations: 0 to 1000 (1), or auto: the filter estimates the "
-                        "noise and decides")
+                   help="NumberOfIterations: auto (the default: the filter estimates the "
+                        "noise and decides how far to smooth) or 0 to 1000")
     s.add_argument("--kernel-size", type=integer,
                    help="KernelSize, odd, at most the matrix side of k (5)")
     s.add_argument("--sigma-scale", type=float, help="SigmaScale, 1e-6 to 1e6 (1)")

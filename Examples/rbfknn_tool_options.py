@@ -43,7 +43,7 @@ def integer(text):
 # command line" is known (an option given where it has no effect is an error).
 DEFAULTS = {
     "precision": "input", "threading": "all-cores", "progress": "auto",
-    "neighbors": 25, "iterations": 1, "kernel_size": 5, "sigma_scale": 1.0, "radius": 0.0,
+    "neighbors": 25, "iterations": -1, "kernel_size": 5, "sigma_scale": 1.0, "radius": 0.0,
     "initial_radius": 1e-6, "radius_step": 0.1, "mapping": "tangent-plane",
     "feature_angle": 20.0, "outliers": "count", "outlier_threshold": 3,
     "outlier_deviations": 3.0, "orientation": "none", "viewpoint": (0.0, 0.0, 0.0),

@@ -29,6 +29,11 @@ constexpr vtkIdType SampleSize = 2048;
 constexpr double RadiusInSigmas = 3.5;
 constexpr int Refinements = 5;
 constexpr int MinimumFitPoints = 12;
+/// A fit takes at most this many nearest points within its radius, a radius of at most
+/// MaximumRadii search radii, so that no input (mass duplicates, a volume rather than a
+/// surface) makes the estimate quadratic.
+constexpr int MaximumFitPoints = 1024;
+constexpr double MaximumRadii = 8.0;
 
 /**
  * The variance a quadric fit leaves, over the noise's, for a neighbourhood of radius
@@ -105,7 +110,7 @@ bool SolveNormalEquations(double m[6][6], double b[6])
  * the frame of its principal axes, over the median of chi-square (Wilson-Hilferty), so
  * that the median over neighbourhoods estimates the variance; negative if undefined.
  */
-double QuadricResidualVariance(const std::vector<std::array<double, 3>>& q)
+double QuadricResidualVariance(const std::vector<std::array<double, 4>>& q)
 {
   const int n = static_cast<int>(q.size());
   double mean[3] = { 0.0, 0.0, 0.0 };
@@ -113,11 +118,22 @@ double QuadricResidualVariance(const std::vector<std::array<double, 3>>& q)
   {
     for (int a = 0; a < 3; ++a)
     {
-      mean[a] += p[a] / n;
+      mean[a] += p[a + 1] / n;
     }
   }
   double cov[3][3] = { { 0.0 } };
-  CenteredCovariance(q.front().data(), n, [](int j) { return j; }, mean, cov);
+  // The covariance about the mean (each entry holds its squared distance first).
+  for (const auto& p : q)
+  {
+    const double d[3] = { p[1] - mean[0], p[2] - mean[1], p[3] - mean[2] };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        cov[r][c] += d[r] * d[c] / n;
+      }
+    }
+  }
   double lambda[3], t1[3], t2[3], normal[3];
   if (!TangentBasis(cov, lambda, t1, t2, normal))
   {
@@ -127,7 +143,7 @@ double QuadricResidualVariance(const std::vector<std::array<double, 3>>& q)
   std::vector<std::array<double, 4>> local(q.size());
   for (int j = 0; j < n; ++j)
   {
-    const double d[3] = { q[j][0] - mean[0], q[j][1] - mean[1], q[j][2] - mean[2] };
+    const double d[3] = { q[j][1] - mean[0], q[j][2] - mean[1], q[j][3] - mean[2] };
     const double u = vtkMath::Dot(d, t1), v = vtkMath::Dot(d, t2), z = vtkMath::Dot(d, normal);
     const double row[6] = { 1.0, u, v, u * u, u * v, v * v };
     for (int r = 0; r < 6; ++r)
@@ -226,7 +242,7 @@ std::vector<double> SampleVariances(const Distributed& ranks, Coordinates& xyz,
   vtkSmartPointer<vtkPolyData> data = BuildLocator(locator, points.data(), set.Size());
   std::vector<double> variances;
   vtkNew<vtkIdList> found;
-  std::vector<std::array<double, 3>> q;
+  std::vector<std::array<double, 4>> q; // squared distance, then x y z
   const vtkIdType own = static_cast<vtkIdType>(xyz.size() / 3);
   for (vtkIdType i = 0; i < own; ++i)
   {
@@ -246,9 +262,15 @@ std::vector<double> SampleVariances(const Distributed& ranks, Coordinates& xyz,
     for (vtkIdType j = 0; j < n; ++j)
     {
       const double* p = &points[3 * found->GetId(j)];
-      q[j] = { p[0], p[1], p[2] };
+      q[j] = { vtkMath::Distance2BetweenPoints(p, x), p[0], p[1], p[2] };
     }
-    // In coordinate order, so the sums do not depend on the tree (an MPI rank's differs).
+    if (n > MaximumFitPoints)
+    {
+      std::nth_element(q.begin(), q.begin() + MaximumFitPoints, q.end());
+      q.resize(MaximumFitPoints);
+    }
+    // In (distance, coordinate) order, so the choice and the sums do not depend on the
+    // tree (an MPI rank's differs).
     std::sort(q.begin(), q.end());
     const double v = QuadricResidualVariance(q);
     if (v >= 0.0)
@@ -268,7 +290,7 @@ double EstimateNoise(const Distributed& ranks, Coordinates& xyz, const vtkIdType
   double sigma = radius / RadiusInSigmas;
   for (int round = 0; round < Refinements && sigma > 0.0; ++round)
   {
-    const double fitRadius = std::max(radius, RadiusInSigmas * sigma);
+    const double fitRadius = std::min(MaximumRadii * radius, std::max(radius, RadiusInSigmas * sigma));
     const double variance = DistributedMedian(
       ranks, SampleVariances(ranks, xyz, globalIds, stride, fitRadius, prototype));
     sigma = std::sqrt(std::max(0.0, variance) / TruncationFactor(fitRadius / sigma));

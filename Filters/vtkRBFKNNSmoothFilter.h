@@ -235,17 +235,17 @@ public:
   vtkGetMacro(OutlierDeviations, double);
   ///@}
 
-  /// The NumberOfIterations that lets the filter decide.
+  /// The NumberOfIterations that lets the filter decide (the default).
   static constexpr int AUTOMATIC_ITERATIONS = -1;
 
   ///@{
   /**
-   * How many smoothing passes run, each on the previous result: 0 to 1000 (default
-   * 1), or AUTOMATIC_ITERATIONS (-1). Automatic: the filter estimates the noise
+   * How many smoothing passes run, each on the previous result: 0 to 1000, or
+   * AUTOMATIC_ITERATIONS (-1, the default). Automatic: the filter estimates the noise
    * (GetEstimatedNoise()) and makes passes until the points have moved, in RMS, by that
    * much from the input, the last pass taken only in the share that reaches it, at
    * most 30 (Documentation/Algorithm.md, "Automatic iterations"); a clean cloud is not
-   * moved. The paper's figures use 4.
+   * moved. The paper's method is the DISTANCE mapping with 1 pass (its figures use 4).
    */
   vtkSetClampMacro(NumberOfIterations, int, AUTOMATIC_ITERATIONS, 1000);
   vtkGetMacro(NumberOfIterations, int);
@@ -386,7 +386,7 @@ private:
   double Radius = 0.0;
   int OutlierThreshold = 3;
   bool RemoveOutliers = true;
-  int NumberOfIterations = 1;
+  int NumberOfIterations = AUTOMATIC_ITERATIONS;
   int MappingMode = TANGENT_PLANE;
   bool FeaturePreserving = false;
   double FeatureAngle = 20.0;

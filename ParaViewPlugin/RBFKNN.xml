@@ -48,9 +48,9 @@ The labels are the paraview.simple names: keep them stable.
       </IntVectorProperty>
 
       <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="-1">
         <IntRangeDomain name="range" min="-1" max="1000" />
-        <Documentation>How many smoothing passes run, each on the previous result: 1 by default. -1: automatic, the filter estimates the noise and makes passes until the points have moved by about that much (the estimate and the passes made are in the output's field data, RBFKNNEstimatedNoise and RBFKNNIterations). 0 moves nothing and only counts the neighbourhoods; the paper's figures use 4.</Documentation>
+        <Documentation>How many smoothing passes run, each on the previous result. -1 (the default): automatic, the filter estimates the noise and makes passes until the points have moved by about that much (the estimate and the passes made are in the output's field data, RBFKNNEstimatedNoise and RBFKNNIterations). 0 moves nothing and only counts the neighbourhoods; the paper's figures use 4.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="RemoveOutliers" command="SetRemoveOutliers"

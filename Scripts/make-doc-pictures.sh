@@ -3,8 +3,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 #
 # Remake the documentation's pictures of the sample from the build: smooth Data/scan.vtp
-# with 4 iterations in the default Tangent Plane mode (and decimate it on a 50^3 grid),
-# in the paper's Distance mode, and in Tangent Plane with Statistical outliers; then
+# with the defaults (Tangent Plane, automatic iterations; and decimate it on a 50^3 grid),
+# in the paper's Distance mode with 4 iterations, and with Statistical outliers; then
 # draw Documentation/sample_slices.png (a thin slice seen from above, as the demo does)
 # and Documentation/sample_modes.png (the whole sample), the default mode first after
 # the input, and finally Documentation/paraview_gui.png (Scripts/paraview-gui-picture.sh).
@@ -16,10 +16,10 @@ docs="$top/Documentation"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tool=(pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp")
-"${tool[@]}" "$work/decimated.vtp" --smooth --iterations 4 --decimate --grid 50 50 50 \
+"${tool[@]}" "$work/decimated.vtp" --smooth --decimate --grid 50 50 50 \
   --save-smoothed "$work/tangent.vtp"
 "${tool[@]}" "$work/distance.vtp" --smooth --iterations 4 --mapping distance
-"${tool[@]}" "$work/statistical.vtp" --smooth --iterations 4 --outliers statistical
+"${tool[@]}" "$work/statistical.vtp" --smooth --outliers statistical
 render=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch "$top/Examples/render_clouds.py")
 "${render[@]}" "$top/Data/scan.vtp" "$work/tangent.vtp" "$work/distance.vtp" "$work/decimated.vtp" \
   --slab y --slab-width 0.01 --zoom 1.0 --point-size 3 \

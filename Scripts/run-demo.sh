@@ -3,9 +3,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 #
 # The main job: set up and build, then, with pvbatch, smooth the embedded sample
-# Data/scan.vtp (4 iterations, as in the paper's figures, in the default Tangent Plane
-# mode) and decimate the result on a 50^3 grid (as in its Fig. 5); smooth it again
-# with the paper's Distance mapping; and draw a thin slice of the input and of the
+# Data/scan.vtp with the defaults (Tangent Plane, automatic iterations) and decimate the
+# result on a 50^3 grid (as in the paper's Fig. 5); smooth it again with the paper's
+# Distance mapping and 4 iterations (its figures'); and draw a thin slice of the input and of the
 # three clouds, seen from above, where the noise is the thickness of the outline. Into
 # results/: the clouds as VTP and the PNG.
 # Extra arguments go to both runs of Examples/rbfknn_tool.py (see its --help).
@@ -19,7 +19,7 @@ if [ -z "${DISPLAY:-}" ]; then
   run=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset")
 fi
 pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_decimated.vtp" \
-  --smooth --iterations 4 --decimate --grid 50 50 50 \
+  --smooth --decimate --grid 50 50 50 \
   --save-smoothed "$results/scan_smoothed.vtp" "$@"
 pvbatch "$top/Examples/rbfknn_tool.py" "$top/Data/scan.vtp" "$results/scan_smoothed_distance.vtp" \
   --smooth --iterations 4 --mapping distance "$@"

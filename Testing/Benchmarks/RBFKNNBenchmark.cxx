@@ -517,12 +517,22 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   {
     // The paper's mapping: the Tangent Plane default has its own case below.
     timing = TimeFilter<vtkRBFKNNSmoothFilter>(
-      cloud, repeats, [](vtkRBFKNNSmoothFilter* f) { f->SetMappingModeToDistance(); });
+      cloud, repeats,
+      [](vtkRBFKNNSmoothFilter* f)
+      {
+        f->SetMappingModeToDistance();
+        f->SetNumberOfIterations(1); // one pass, against one k-NN pass
+      });
   }
   else if (work == "smooth-tangent")
   {
     timing = TimeFilter<vtkRBFKNNSmoothFilter>(
-      cloud, repeats, [](vtkRBFKNNSmoothFilter* f) { f->SetMappingModeToTangentPlane(); });
+      cloud, repeats,
+      [](vtkRBFKNNSmoothFilter* f)
+      {
+        f->SetMappingModeToTangentPlane();
+        f->SetNumberOfIterations(1);
+      });
   }
   else if (work == "decimate-locator")
   {

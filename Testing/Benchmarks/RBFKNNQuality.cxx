@@ -750,27 +750,34 @@ bool FeatureTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
     };
     std::printf("| %s | noisy input | - | %s | %.3f%% | 1.000 | - |\n", surface.first.c_str(),
       crease(cloud->GetPoints()).c_str(), percent * truth.RMS(cloud->GetPoints()));
-    // 0: 1 it., 1: 1 it. + FP, 2: 4 it., 3: 4 it. + FP.
-    vtkSmartPointer<vtkRBFKNNSmoothFilter> runs[4];
-    for (int c = 0; c < 4; ++c)
+    // 0: 1 it., 1: 1 it. + FP, 2: 4 it., 3: 4 it. + FP, 4: the defaults (automatic).
+    vtkSmartPointer<vtkRBFKNNSmoothFilter> runs[5];
+    for (int c = 0; c < 5; ++c)
     {
       runs[c] = vtkSmartPointer<vtkRBFKNNSmoothFilter>::New();
       runs[c]->SetInputData(cloud);
-      runs[c]->SetMappingModeToTangentPlane();
-      runs[c]->SetNumberOfIterations(c < 2 ? 1 : 4);
-      runs[c]->SetFeaturePreserving(c % 2 == 1);
+      if (c < 4)
+      {
+        runs[c]->SetMappingModeToTangentPlane();
+        runs[c]->SetNumberOfIterations(c < 2 ? 1 : 4);
+        runs[c]->SetFeaturePreserving(c % 2 == 1);
+      }
     }
-    double creases[4], rms[4], coverage[4], seconds[4];
-    InterleavedMedians(runs, 4, repeats, seconds);
-    for (int c = 0; c < 4; ++c)
+    double creases[5], rms[5], coverage[5], seconds[5];
+    InterleavedMedians(runs, 5, repeats, seconds);
+    for (int c = 0; c < 5; ++c)
     {
       vtkPolyData* out = runs[c]->GetOutput();
       creases[c] = truth.CreaseRMS(out->GetPoints());
       rms[c] = truth.RMS(out->GetPoints());
       coverage[c] = truth.Coverage(out) / coverage0;
-      std::printf("| %s | %s | %d | %s | %.3f%% | %.3f | %.0f ms |\n", surface.first.c_str(),
-        c % 2 ? "TangentPlane + FeaturePreserving" : "TangentPlane", c < 2 ? 1 : 4,
-        crease(out->GetPoints()).c_str(), percent * rms[c], coverage[c], 1e3 * seconds[c]);
+      char passes[32];
+      std::snprintf(passes, sizeof(passes), "%.2f", runs[c]->GetIterationsDone());
+      std::printf("| %s | %s | %s | %s | %.3f%% | %.3f | %.0f ms |\n", surface.first.c_str(),
+        c == 4 ? "defaults (automatic iterations)"
+               : (c % 2 ? "TangentPlane + FeaturePreserving" : "TangentPlane"),
+        passes, crease(out->GetPoints()).c_str(), percent * rms[c], coverage[c],
+        1e3 * seconds[c]);
       std::fflush(stdout);
     }
     if (creases[2] > 0)

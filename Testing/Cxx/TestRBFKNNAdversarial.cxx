@@ -63,6 +63,7 @@ int TestRBFKNNAdversarial(int, char*[])
     {
       vtkNew<vtkRBFKNNSmoothFilter> smooth;
       smooth->SetMappingMode(mode);
+      smooth->SetNumberOfIterations(1); // the bound is per pass
       auto out = rbfknn_test::Run(smooth, cloud);
       const double perPoint = PerPoint(smooth, pts->size());
       std::printf("%s, smoothing (%s): %.1f candidates per point (bound %.0f), %lld points out\n",

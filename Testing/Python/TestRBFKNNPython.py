@@ -105,7 +105,7 @@ def main():
     defaults = {
         "NumberOfNeighbors": 25, "KernelSize": 5, "SigmaScale": 1.0, "InitialRadius": 1e-6,
         "RadiusStep": 0.1, "Radius": 0.0, "OutlierThreshold": 3, "RemoveOutliers": True,
-        "NumberOfIterations": 1, "OutputPointsPrecision": 2, "MappingMode": 1,
+        "NumberOfIterations": -1, "OutputPointsPrecision": 2, "MappingMode": 1,
         "OutlierMode": 0, "OutlierDeviations": 3.0, "MappingModeAsString": "TangentPlane",
         "OutlierModeAsString": "NeighborCount", "ComputeNormals": False,
         "NormalOrientationMode": 0, "NormalOrientationModeAsString": "None",
