@@ -403,7 +403,10 @@ Options Parse(int argc, char* argv[], std::string& error)
       for (double v : values)
       {
         o.Sizes.push_back(static_cast<size_t>(v));
-        error = v == std::floor(v) && v < 1e8 ? error : "--sizes: whole numbers below 1e8";
+        // The peers' neighbourhoods (k = 25) need a few times k points.
+        error = v == std::floor(v) && v >= 100 && v < 1e8
+          ? error
+          : "--sizes: whole numbers from 100 to 1e8";
       }
     }
     else if (arg == "--noise" && hasValue)
@@ -749,6 +752,12 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "RBFKNNDenoise: unknown method '%s'\n%s", name.c_str(), Usage);
       return EXIT_FAILURE;
     }
+  }
+  if (results.Selected.empty())
+  {
+    std::fprintf(
+      stderr, "RBFKNNDenoise: none of the methods asked for is built (%s)\n", skipped.c_str());
+    return EXIT_FAILURE;
   }
   // The build's default backend may be Sequential; STDThread is in every build.
   vtkSMPTools::SetBackend("STDThread");

@@ -18,7 +18,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <sstream>
 
 namespace rbfknn
 {
@@ -122,6 +125,132 @@ double PointTriangleDistance2(const double p[3], const double* t)
   return d;
 }
 
+/// The byte size of a PLY scalar type, 0 for an unknown one.
+size_t PlyTypeSize(const std::string& type)
+{
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+  {
+    return 1;
+  }
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+  {
+    return 2;
+  }
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+    type == "float32")
+  {
+    return 4;
+  }
+  return type == "double" || type == "float64" ? 8 : 0;
+}
+
+/// The little-endian integer of `size` bytes at p (signed when `sign`).
+long long PlyInteger(const unsigned char* p, size_t size, bool sign)
+{
+  unsigned long long v = 0;
+  for (size_t b = 0; b < size; ++b)
+  {
+    v |= static_cast<unsigned long long>(p[b]) << (8 * b);
+  }
+  if (sign && size < 8 && (v >> (8 * size - 1)) != 0)
+  {
+    v |= ~0ULL << (8 * size); // sign extension
+  }
+  return static_cast<long long>(v);
+}
+
+/**
+ * The triangle strips of a binary little-endian PLY whose faces are a "tristrips"
+ * element (a list of vertex ids, -1 starting a new strip), which vtkPLYReader leaves
+ * out: each strip a cell. Null for any other layout: the elements before it must have
+ * scalar properties only, so their size is known; every id must be below `points`.
+ */
+vtkSmartPointer<vtkCellArray> ReadPlyTriStrips(const std::string& path, vtkIdType points)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string line, word;
+  size_t offset = 0; // the bytes of the elements before the strips
+  size_t record = 0, count = 0, countSize = 0, indexSize = 0;
+  bool little = false, inStrips = false, indexSigned = true;
+  while (std::getline(file, line) && line.compare(0, 10, "end_header") != 0)
+  {
+    std::istringstream words(line);
+    words >> word;
+    if (word == "format")
+    {
+      little = line.find("binary_little_endian") != std::string::npos;
+    }
+    else if (word == "element")
+    {
+      offset += inStrips || countSize ? 0 : record * count;
+      std::string name;
+      words >> name >> count;
+      record = 0;
+      inStrips = name == "tristrips";
+      if (!inStrips && countSize)
+      {
+        break; // an element after the strips: their end is all that matters
+      }
+    }
+    else if (word == "property")
+    {
+      std::string type, countType, indexType;
+      words >> type;
+      if (type == "list" && inStrips && words >> countType >> indexType)
+      {
+        countSize = PlyTypeSize(countType);
+        indexSize = PlyTypeSize(indexType);
+        indexSigned = indexType[0] != 'u';
+      }
+      else if (type == "list" || PlyTypeSize(type) == 0)
+      {
+        return nullptr;
+      }
+      record += PlyTypeSize(type);
+    }
+  }
+  if (!little || !countSize || !indexSize || !file)
+  {
+    return nullptr;
+  }
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(file)), {});
+  auto strips = vtkSmartPointer<vtkCellArray>::New();
+  std::vector<vtkIdType> strip;
+  for (size_t at = offset, lists = 0; lists < count; ++lists)
+  {
+    if (at + countSize > bytes.size())
+    {
+      return nullptr;
+    }
+    const long long n = PlyInteger(&bytes[at], countSize, false);
+    at += countSize;
+    if (n < 0 || static_cast<size_t>(n) > (bytes.size() - at) / indexSize)
+    {
+      return nullptr;
+    }
+    for (long long i = 0; i <= n; ++i, at += indexSize)
+    {
+      const long long id = i < n ? PlyInteger(&bytes[at], indexSize, indexSigned) : -1;
+      if (id >= points)
+      {
+        return nullptr;
+      }
+      if (id >= 0)
+      {
+        strip.push_back(static_cast<vtkIdType>(id));
+        continue;
+      }
+      if (strip.size() >= 3)
+      {
+        strips->InsertNextCell(static_cast<vtkIdType>(strip.size()), strip.data());
+      }
+      strip.clear();
+    }
+    at -= indexSize; // the loop's end marker read nothing
+  }
+  return strips;
+}
+
 /// The triangles of the OBJ or PLY file, without the degenerate ones; false when it
 /// cannot be read or has no triangle.
 bool ReadTriangles(const std::string& path, std::vector<double>& triangles)
@@ -144,8 +273,18 @@ bool ReadTriangles(const std::string& path, std::vector<double>& triangles)
   {
     return false;
   }
+  reader->Update();
+  vtkNew<vtkPolyData> input;
+  input->ShallowCopy(reader->GetOutput());
+  if (input->GetNumberOfCells() == 0 && reader->IsA("vtkPLYReader"))
+  {
+    if (vtkSmartPointer<vtkCellArray> strips = ReadPlyTriStrips(path, input->GetNumberOfPoints()))
+    {
+      input->SetStrips(strips);
+    }
+  }
   vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputConnection(reader->GetOutputPort());
+  triangulate->SetInputData(input);
   triangulate->PassVertsOff();
   triangulate->PassLinesOff();
   triangulate->Update();
