@@ -26,12 +26,15 @@
  * iterations, 4 with FeaturePreserving), dist1 (Distance, 1 iteration), jet (CGAL
  * jet_smooth_point_set, k = 25), bilateral (CGAL bilateral_smooth_point_set, 4 passes,
  * k = 25, normals by jet_estimate_normals, k = 25), mls (PCL MovingLeastSquares, order 2,
- * radius the median distance to the 25th nearest neighbour). A peer missing at
- * configure time is reported as skipped.
+ * radius the median distance to the 25th nearest neighbour; run by the helper program
+ * RBFKNNDenoiseMLS, as Debian's PCL links a VTK of its own). A peer missing at configure
+ * time is reported as skipped. The CGAL peers run on one thread (Sequential_tag), the
+ * rest on --threads (default: every core).
  * It prints, for each N, the mean over the shapes of each method's metrics; the shapes
  * on which the default is worse than its input; the default's estimated noise over the
  * true one and its iterations, when its output has the field data RBFKNNEstimatedNoise
  * and RBFKNNIterations; each method's total wall time; with --per-shape, every row.
+ * Progress, one line per run, goes to stderr.
  */
 #include "RBFKNNDenoiseProtocol.h"
 #include "vtkRBFKNNSmoothFilter.h"
@@ -445,7 +448,7 @@ Options Parse(int argc, char* argv[], std::string& error)
   }
   if (error.empty() && o.Meshes.empty())
   {
-    error = "no mesh given";
+    error = "no mesh given (the denoise target passes RBFKNN_BENCHMARK_MESHES)";
   }
   return o;
 }
