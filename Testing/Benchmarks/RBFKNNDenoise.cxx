@@ -597,6 +597,10 @@ void PrintWorse(Results& results)
   const int input = results.Find("input"), ours = results.Find("default");
   if (input < 0 || ours < 0)
   {
+    if (ours >= 0)
+    {
+      std::printf("\n(Add the method input to see where the default is worse than its input.)\n");
+    }
     return;
   }
   const Options& o = results.O;
