@@ -23,16 +23,17 @@ namespace detail
 {
 namespace
 {
-/// About this many points are fitted, whatever the cloud's size: the noise is one number.
-constexpr vtkIdType SampleSize = 2048;
+/// About this many points are fitted, whatever the cloud's size: the noise is one number
+/// (the median of 1024 fits is within about 1% of the population's).
+constexpr vtkIdType SampleSize = 1024;
 /// The fit's radius in noise deviations, and the refinements of the fixed point.
-constexpr double RadiusInSigmas = 3.5;
-constexpr int Refinements = 5;
+constexpr double RadiusInSigmas = 2.5;
+constexpr int Refinements = 8;
 constexpr int MinimumFitPoints = 12;
 /// A fit takes at most this many nearest points within its radius, a radius of at most
 /// MaximumRadii search radii, so that no input (mass duplicates, a volume rather than a
 /// surface) makes the estimate quadratic.
-constexpr int MaximumFitPoints = 1024;
+constexpr int MaximumFitPoints = 512;
 constexpr double MaximumRadii = 8.0;
 
 /**
@@ -293,7 +294,13 @@ double EstimateNoise(const Distributed& ranks, Coordinates& xyz, const vtkIdType
     const double fitRadius = std::min(MaximumRadii * radius, std::max(radius, RadiusInSigmas * sigma));
     const double variance = DistributedMedian(
       ranks, SampleVariances(ranks, xyz, globalIds, stride, fitRadius, prototype));
-    sigma = std::sqrt(std::max(0.0, variance) / TruncationFactor(fitRadius / sigma));
+    const double next = std::sqrt(std::max(0.0, variance) / TruncationFactor(fitRadius / sigma));
+    const bool settled = std::fabs(next - sigma) <= 1e-3 * sigma; // the same on every rank
+    sigma = next;
+    if (settled)
+    {
+      break;
+    }
   }
   return sigma;
 }
