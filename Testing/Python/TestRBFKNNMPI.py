@@ -163,6 +163,11 @@ def main():
               {"SetNumberOfIterations": 4, "SetMappingMode": 1, "SetFeaturePreserving": 1}),
              ("smoothing, Distance + Statistical, 2 iterations", vtkRBFKNNSmoothFilter,
               {"SetNumberOfIterations": 2, "SetOutlierMode": 1}),
+             # The noise estimate's median and the stopping rule's sums go through the
+             # ranks: the serial passes and share, bit for bit.
+             ("smoothing, the defaults (automatic iterations)", vtkRBFKNNSmoothFilter, {}),
+             ("smoothing, Distance + Statistical, automatic iterations", vtkRBFKNNSmoothFilter,
+              {"SetNumberOfIterations": -1, "SetMappingMode": 0, "SetOutlierMode": 1}),
              ("decimation, 10^3", vtkGridDecimatePoints, {"SetGridResolution": (10, 10, 10)}),
              ("decimation, 40^3", vtkGridDecimatePoints, {"SetGridResolution": (40, 40, 40)}),
              ("decimation, 25^3, density radius", vtkGridDecimatePoints,
