@@ -236,7 +236,6 @@ double DistributedMedian(const Distributed& ranks, const std::vector<double>& va
 std::vector<double> SampleVariances(const Distributed& ranks, Coordinates& xyz,
   const vtkIdType* globalIds, vtkIdType stride, double radius, vtkAbstractPointLocator* prototype)
 {
-  std::vector<vtkIdType> ids;
   WorkingSet set(ranks, xyz, globalIds, radius);
   const Coordinates& points = set.Points();
   vtkSmartPointer<vtkAbstractPointLocator> locator = NewLocatorLike(prototype);
@@ -287,7 +286,7 @@ double EstimateNoise(const Distributed& ranks, Coordinates& xyz, const vtkIdType
   vtkIdType globalCount, double radius, vtkAbstractPointLocator* prototype)
 {
   const vtkIdType stride = std::max<vtkIdType>(1, globalCount / SampleSize);
-  // Start from sigma = radius / 3.5: the fit's radius is then `radius` itself.
+  // Start from sigma = radius / RadiusInSigmas: the first fit's radius is `radius` itself.
   double sigma = radius / RadiusInSigmas;
   for (int round = 0; round < Refinements && sigma > 0.0; ++round)
   {

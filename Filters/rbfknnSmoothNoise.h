@@ -26,7 +26,8 @@ namespace detail
  * The standard deviation of the noise across the surface, in the units of `xyz`: the
  * median over a sample of the points of the residual variance of a quadric fitted to
  * the neighbours within a radius, corrected for the neighbourhood's truncation of the
- * noise, with the radius max(`radius`, 3.5 sigma) refined to a fixed point. 0 when no
+ * noise, with the radius max(`radius`, 2.5 sigma) (at most 8 `radius`) refined to a
+ * fixed point. 0 when no
  * sampled neighbourhood holds enough points. Collective; the same value on every rank
  * and in a serial run.
  */
