@@ -44,8 +44,8 @@ constexpr double MaximumRadii = 8.0;
 double TruncationFactor(double c)
 {
   static const double ratio[] = { 0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0, 12.0 };
-  static const double factor[] = { 0.0, 0.02, 0.2, 0.416, 0.576, 0.703, 0.793, 0.853, 0.916,
-    0.951, 0.986, 1.0 };
+  static const double factor[] = { 0.0, 0.02, 0.2, 0.416, 0.576, 0.703, 0.793, 0.853, 0.916, 0.951,
+    0.986, 1.0 };
   const int n = static_cast<int>(sizeof(ratio) / sizeof(ratio[0]));
   if (c >= ratio[n - 1])
   {
@@ -172,7 +172,8 @@ double QuadricResidualVariance(const std::vector<std::array<double, 4>>& q)
   for (const auto& l : local)
   {
     const double u = l[0], v = l[1];
-    const double e = l[2] - (b[0] + b[1] * u + b[2] * v + b[3] * u * u + b[4] * u * v + b[5] * v * v);
+    const double e =
+      l[2] - (b[0] + b[1] * u + b[2] * v + b[3] * u * u + b[4] * u * v + b[5] * v * v);
     rss += e * e;
   }
   const double dof = n - 6.0;
@@ -290,7 +291,8 @@ double EstimateNoise(const Distributed& ranks, Coordinates& xyz, const vtkIdType
   double sigma = radius / RadiusInSigmas;
   for (int round = 0; round < Refinements && sigma > 0.0; ++round)
   {
-    const double fitRadius = std::min(MaximumRadii * radius, std::max(radius, RadiusInSigmas * sigma));
+    const double fitRadius =
+      std::min(MaximumRadii * radius, std::max(radius, RadiusInSigmas * sigma));
     const double variance = DistributedMedian(
       ranks, SampleVariances(ranks, xyz, globalIds, stride, fitRadius, prototype));
     const double next = std::sqrt(std::max(0.0, variance) / TruncationFactor(fitRadius / sigma));
@@ -317,9 +319,8 @@ constexpr double Tau = 0.85;
 
 vtkIdType ToFixed(double squaredOverSigma2)
 {
-  return static_cast<vtkIdType>(
-    std::llround(std::max(-FixedPointLimit, std::min(FixedPointLimit, squaredOverSigma2)) *
-      FixedPoint));
+  return static_cast<vtkIdType>(std::llround(
+    std::max(-FixedPointLimit, std::min(FixedPointLimit, squaredOverSigma2)) * FixedPoint));
 }
 } // namespace
 

@@ -60,8 +60,8 @@ public:
     const PointBuffer& cloud, vtkPoints* input, const Normalization& frame) const;
 
   /// cloud <- before + t (cloud - before), point by point.
-  static void Blend(const Coordinates& before, const Buffer<vtkIdType>& beforeIds,
-    PointBuffer& cloud, double t);
+  static void Blend(
+    const Coordinates& before, const Buffer<vtkIdType>& beforeIds, PointBuffer& cloud, double t);
 
 private:
   const Distributed& Ranks;

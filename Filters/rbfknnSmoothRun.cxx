@@ -358,8 +358,9 @@ bool SmoothRun::Passes()
   if (this->Automatic())
   {
     std::vector<vtkIdType> ids;
-    this->Noise = EstimateNoise(this->Ranks, this->Cloud.XYZ,
-      this->Ranks.GlobalIds(this->Cloud, ids), this->GlobalCount, this->R, this->Filter->GetLocator());
+    this->Noise =
+      EstimateNoise(this->Ranks, this->Cloud.XYZ, this->Ranks.GlobalIds(this->Cloud, ids),
+        this->GlobalCount, this->R, this->Filter->GetLocator());
   }
   for (int pass = 0; pass < this->NumberOfPasses; ++pass)
   {
@@ -525,9 +526,8 @@ bool SmoothRun::Normals()
   IntArray degree(consistent ? size : 0, 0);
   NormalPass work(search, normals.data(), curvature.data(), consistent ? graph.data() : nullptr,
     degree.data(), stride);
-  search.ForEachSlot(
-    self, this->StageBegin(this->NumberOfPasses), this->StageSpan(this->NumberOfPasses), work,
-    [](vtkIdType) {});
+  search.ForEachSlot(self, this->StageBegin(this->NumberOfPasses),
+    this->StageSpan(this->NumberOfPasses), work, [](vtkIdType) {});
   if (this->Aborted())
   {
     return false;

@@ -120,9 +120,9 @@ private:
   PointBuffer Cloud; // normalized between Normalize() and ToDataUnits()
   vtkIdType GlobalCount = 0;
   Normalization Scale;
-  double R = 0.0;                          // the radius, normalized
-  double Noise = 0.0;                      // the automatic iterations' sigma, normalized
-  double IterationsDone = 0.0;             // passes made, the last in its share
+  double R = 0.0;              // the radius, normalized
+  double Noise = 0.0;          // the automatic iterations' sigma, normalized
+  double IterationsDone = 0.0; // passes made, the last in its share
   vtkPoints* InputPoints;
   std::unique_ptr<const OutlierRule> Rule; // the OutlierMode's, made by Passes()
   vtkTypeInt64 CandidatesExamined = 0;

@@ -516,8 +516,7 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   if (work == "smooth")
   {
     // The paper's mapping: the Tangent Plane default has its own case below.
-    timing = TimeFilter<vtkRBFKNNSmoothFilter>(
-      cloud, repeats,
+    timing = TimeFilter<vtkRBFKNNSmoothFilter>(cloud, repeats,
       [](vtkRBFKNNSmoothFilter* f)
       {
         f->SetMappingModeToDistance();
@@ -526,8 +525,7 @@ int RunCase(const std::string& work, const std::string& spec, int threads, int r
   }
   else if (work == "smooth-tangent")
   {
-    timing = TimeFilter<vtkRBFKNNSmoothFilter>(
-      cloud, repeats,
+    timing = TimeFilter<vtkRBFKNNSmoothFilter>(cloud, repeats,
       [](vtkRBFKNNSmoothFilter* f)
       {
         f->SetMappingModeToTangentPlane();

@@ -776,8 +776,7 @@ bool FeatureTable(const std::vector<std::pair<std::string, vtkSmartPointer<vtkPo
       std::printf("| %s | %s | %s | %s | %.3f%% | %.3f | %.0f ms |\n", surface.first.c_str(),
         c == 4 ? "defaults (automatic iterations)"
                : (c % 2 ? "TangentPlane + FeaturePreserving" : "TangentPlane"),
-        passes, crease(out->GetPoints()).c_str(), percent * rms[c], coverage[c],
-        1e3 * seconds[c]);
+        passes, crease(out->GetPoints()).c_str(), percent * rms[c], coverage[c], 1e3 * seconds[c]);
       std::fflush(stdout);
     }
     if (creases[2] > 0)

@@ -67,9 +67,8 @@ int TestRBFKNNSmoothNoise(int, char*[])
       for (double ratio : { 0.3, 1.0, 2.5 })
       {
         const double sigma = ratio * h;
-        std::vector<Point> pts = shape == 2
-          ? rbfknn_test::NoisySphere(n, 1.0, sigma, 7)
-          : NoisySurface(n, sigma, shape == 1, 7);
+        std::vector<Point> pts = shape == 2 ? rbfknn_test::NoisySphere(n, 1.0, sigma, 7)
+                                            : NoisySurface(n, sigma, shape == 1, 7);
         const double e = Estimate(pts, filter);
         std::printf("shape %d, %d points, sigma %.4f (%.1f h): estimate %.4f (%.3f), %.2f passes\n",
           shape, n, sigma, ratio, e, e / sigma, filter->GetIterationsDone());
