@@ -658,7 +658,7 @@ void PrintEstimates(Results& results)
       }
       double sum = 0.0, lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
       double itLo = VTK_DOUBLE_MAX, itHi = -VTK_DOUBLE_MAX;
-      size_t count = 0;
+      size_t count = 0, within = 0; // within: the shapes estimated within 20%
       for (size_t shape = 0; shape < results.Shapes.size(); ++shape)
       {
         const Result& r = results.At(shape, si, li, ours);
@@ -673,6 +673,7 @@ void PrintEstimates(Results& results)
         hi = std::max(hi, ratio);
         itLo = std::min(itLo, r.Iterations);
         itHi = std::max(itHi, r.Iterations);
+        within += std::fabs(ratio - 1.0) <= 0.2 ? 1 : 0;
         ++count;
       }
       if (count == 0)
@@ -682,12 +683,12 @@ void PrintEstimates(Results& results)
       if (!header)
       {
         std::printf("\nRBFKNN default: estimated noise / true noise, iterations made\n\n");
-        std::printf("| N | noise | shapes | ratio mean | min | max | iterations |\n");
-        std::printf("|---|---|---|---|---|---|---|\n");
+        std::printf("| N | noise | shapes | ratio mean | min | max | within 20%% | iterations |\n");
+        std::printf("|---|---|---|---|---|---|---|---|\n");
         header = true;
       }
-      std::printf("| %zu | %s | %zu | %.3f | %.3f | %.3f | %g-%g |\n", o.Sizes[si],
-        Percent(o.Noise[li]).c_str(), count, sum / count, lo, hi, itLo, itHi);
+      std::printf("| %zu | %s | %zu | %.3f | %.3f | %.3f | %zu | %g-%g |\n", o.Sizes[si],
+        Percent(o.Noise[li]).c_str(), count, sum / count, lo, hi, within, itLo, itHi);
     }
   }
 }
