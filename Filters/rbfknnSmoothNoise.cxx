@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <unordered_set>
 #include <vector>
 
 namespace rbfknn
@@ -233,27 +234,86 @@ double DistributedMedian(const Distributed& ranks, const std::vector<double>& va
   return 0.5 * (lo + hi);
 }
 
-/// The residual variances of the sampled points' neighbourhoods within `radius`.
-std::vector<double> SampleVariances(const Distributed& ranks, Coordinates& xyz,
-  const vtkIdType* globalIds, vtkIdType stride, double radius, vtkAbstractPointLocator* prototype)
+/// The fits' points: the sampled points (the queries) and a locator on the points of the
+/// grid cells of side `reach` around them, all a fit within `reach` can read, so that
+/// the locator is built on a small part of a large cloud.
+struct FitCloud
 {
-  WorkingSet set(ranks, xyz, globalIds, radius);
+  std::vector<std::array<double, 3>> Queries;
+  Coordinates XYZ;
+  vtkSmartPointer<vtkAbstractPointLocator> Locator;
+  vtkSmartPointer<vtkPolyData> Data;
+};
+
+struct CellHash
+{
+  size_t operator()(const std::array<vtkTypeInt64, 3>& k) const
+  {
+    return static_cast<size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+  }
+};
+
+std::array<vtkTypeInt64, 3> CellOf(const double* x, double reach)
+{
+  std::array<vtkTypeInt64, 3> k;
+  for (int a = 0; a < 3; ++a)
+  {
+    k[a] = static_cast<vtkTypeInt64>(std::max(-4e18, std::min(4e18, std::floor(x[a] / reach))));
+  }
+  return k;
+}
+
+FitCloud MakeFitCloud(const Distributed& ranks, const WorkingSet& set, vtkIdType own,
+  const vtkIdType* globalIds, vtkIdType stride, double reach, vtkAbstractPointLocator* prototype)
+{
+  FitCloud fit;
   const Coordinates& points = set.Points();
-  vtkSmartPointer<vtkAbstractPointLocator> locator = NewLocatorLike(prototype);
-  vtkSmartPointer<vtkPolyData> data = BuildLocator(locator, points.data(), set.Size());
-  std::vector<double> variances;
-  vtkNew<vtkIdList> found;
-  std::vector<std::array<double, 4>> q; // squared distance, then x y z
-  const vtkIdType own = static_cast<vtkIdType>(xyz.size() / 3);
+  std::unordered_set<std::array<vtkTypeInt64, 3>, CellHash> wanted;
   for (vtkIdType i = 0; i < own; ++i)
   {
-    const vtkIdType g = ranks.Active() ? globalIds[i] : i;
-    if (g % stride != 0)
+    if ((ranks.Active() ? globalIds[i] : i) % stride != 0)
     {
       continue;
     }
     const double* x = &points[3 * set.Slot(i)];
-    locator->FindPointsWithinRadius(radius, x, found);
+    fit.Queries.push_back({ x[0], x[1], x[2] });
+    const std::array<vtkTypeInt64, 3> k = CellOf(x, reach);
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dz = -1; dz <= 1; ++dz)
+        {
+          wanted.insert({ k[0] + dx, k[1] + dy, k[2] + dz });
+        }
+      }
+    }
+  }
+  for (vtkIdType s = 0; s < set.Size(); ++s)
+  {
+    const double* p = &points[3 * s];
+    if (wanted.count(CellOf(p, reach)))
+    {
+      fit.XYZ.insert(fit.XYZ.end(), p, p + 3);
+    }
+  }
+  fit.Locator = NewLocatorLike(prototype);
+  fit.Data = BuildLocator(fit.Locator, fit.XYZ.data(), static_cast<vtkIdType>(fit.XYZ.size() / 3));
+  return fit;
+}
+
+/// The residual variances of the queries' neighbourhoods within `radius` (at most the
+/// FitCloud's reach).
+std::vector<double> SampleVariances(const FitCloud& fit, double radius)
+{
+  const Coordinates& points = fit.XYZ;
+  std::vector<double> variances;
+  vtkNew<vtkIdList> found;
+  std::vector<std::array<double, 4>> q; // squared distance, then x y z
+  for (const auto& query : fit.Queries)
+  {
+    const double* x = query.data();
+    fit.Locator->FindPointsWithinRadius(radius, x, found);
     const vtkIdType n = found->GetNumberOfIds();
     if (n < MinimumFitPoints)
     {
@@ -287,14 +347,18 @@ double EstimateNoise(const Distributed& ranks, Coordinates& xyz, const vtkIdType
   vtkIdType globalCount, double radius, vtkAbstractPointLocator* prototype)
 {
   const vtkIdType stride = std::max<vtkIdType>(1, globalCount / SampleSize);
+  // One working set and locator for every refinement: no fit reaches beyond MaximumRadii.
+  const double reach = MaximumRadii * radius;
+  const WorkingSet set(ranks, xyz, globalIds, reach);
+  const FitCloud fit = MakeFitCloud(
+    ranks, set, static_cast<vtkIdType>(xyz.size() / 3), globalIds, stride, reach, prototype);
   // Start from sigma = radius / RadiusInSigmas: the first fit's radius is `radius` itself.
   double sigma = radius / RadiusInSigmas;
   for (int round = 0; round < Refinements && sigma > 0.0; ++round)
   {
     const double fitRadius =
       std::min(MaximumRadii * radius, std::max(radius, RadiusInSigmas * sigma));
-    const double variance = DistributedMedian(
-      ranks, SampleVariances(ranks, xyz, globalIds, stride, fitRadius, prototype));
+    const double variance = DistributedMedian(ranks, SampleVariances(fit, fitRadius));
     const double next = std::sqrt(std::max(0.0, variance) / TruncationFactor(fitRadius / sigma));
     const bool settled = std::fabs(next - sigma) <= 1e-3 * sigma; // the same on every rank
     sigma = next;
