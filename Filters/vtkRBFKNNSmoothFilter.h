@@ -242,9 +242,10 @@ public:
   /**
    * How many smoothing passes run, each on the previous result: 0 to 1000, or
    * AUTOMATIC_ITERATIONS (-1, the default). Automatic: the filter estimates the noise
-   * (GetEstimatedNoise()) and makes passes until the points have moved, in RMS, by that
-   * much from the input, the last pass taken only in the share that reaches it, at
-   * most 30 (Documentation/Algorithm.md, "Automatic iterations"); a clean cloud is not
+   * (GetEstimatedNoise()) and makes passes until the points have moved, in RMS, by 0.85
+   * of that from the input, the last pass taken only in the share that reaches it, at
+   * most 30 (Documentation/Algorithm.md, "Automatic iterations"); a clean cloud, or one
+   * too small to fit (no sampled point with 12 neighbours within the radius), is not
    * moved. The paper's method is the DISTANCE mapping with 1 pass (its figures use 4).
    */
   vtkSetClampMacro(NumberOfIterations, int, AUTOMATIC_ITERATIONS, 1000);
