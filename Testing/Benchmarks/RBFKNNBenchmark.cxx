@@ -53,6 +53,7 @@
 #include "vtkVoxelGrid.h"
 
 #if RBFKNN_HAVE_NANOFLANN
+#include "RBFKNNNanoflannCloud.h"
 #include <nanoflann.hpp>
 #endif
 #if RBFKNN_HAVE_PCL
@@ -220,28 +221,15 @@ vtkSmartPointer<vtkPolyData> NoisySurface(vtkIdType n, unsigned seed)
 }
 
 #if RBFKNN_HAVE_NANOFLANN
-struct CloudAdaptor
-{
-  const double* P;
-  size_t N;
-  size_t kdtree_get_point_count() const { return this->N; }
-  double kdtree_get_pt(size_t i, size_t d) const { return this->P[3 * i + d]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const
-  {
-    return false;
-  }
-};
-
 /// The floor: k nearest neighbours of every point, queries in Morton order.
 vtkIdType NanoflannPass(vtkPolyData* cloud, int k)
 {
   auto* data = vtkDoubleArray::SafeDownCast(cloud->GetPoints()->GetData());
   const vtkIdType n = cloud->GetNumberOfPoints();
-  CloudAdaptor adaptor{ data->GetPointer(0), static_cast<size_t>(n) };
+  NanoflannCloud adaptor{ data->GetPointer(0), static_cast<size_t>(n) };
   using Tree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
-      CloudAdaptor, 3>;
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, NanoflannCloud>,
+      NanoflannCloud, 3>;
   Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
   // Spatially sorted queries: the tree's own leaf order.

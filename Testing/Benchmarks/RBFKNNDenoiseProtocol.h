@@ -8,6 +8,8 @@
 #ifndef RBFKNNDenoiseProtocol_h
 #define RBFKNNDenoiseProtocol_h
 
+#include "RBFKNNNanoflannCloud.h"
+
 #include "vtkSmartPointer.h"
 
 #include <nanoflann.hpp>
@@ -83,21 +85,9 @@ public:
   }
 
 private:
-  struct Adaptor
-  {
-    const double* P;
-    size_t N;
-    size_t kdtree_get_point_count() const { return this->N; }
-    double kdtree_get_pt(size_t i, size_t d) const { return this->P[3 * i + d]; }
-    template <class B>
-    bool kdtree_get_bbox(B&) const
-    {
-      return false;
-    }
-  };
-  Adaptor Points;
-  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3,
-    std::uint32_t>
+  NanoflannCloud Points;
+  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, NanoflannCloud>,
+    NanoflannCloud, 3, std::uint32_t>
     Index;
 };
 
