@@ -388,14 +388,14 @@ vtkIdType ToFixed(double squaredOverSigma2)
 }
 } // namespace
 
-double Discrepancy::Share(const Coordinates& before, const Buffer<vtkIdType>& beforeIds,
-  const PointBuffer& cloud, vtkPoints* input, const Normalization& frame) const
+namespace
 {
-  // |a + t b|^2 summed over the points, a = before - input, b = after - before.
-  vtkIdType aa = 0, ab = 0, bb = 0;
-  const double s2 = this->Sigma * this->Sigma;
+/// work(i, j) for each point i of `cloud` and its slot j before the pass: the pass
+/// dropped points (the outliers removed) but kept the order, so one forward walk pairs them.
+template <typename Work>
+void ForEachKept(const Buffer<vtkIdType>& beforeIds, const PointBuffer& cloud, Work&& work)
+{
   size_t j = 0;
-  double x[3];
   for (vtkIdType i = 0; i < cloud.Size(); ++i)
   {
     const vtkIdType id = cloud.InputId(i);
@@ -403,17 +403,31 @@ double Discrepancy::Share(const Coordinates& before, const Buffer<vtkIdType>& be
     {
       ++j;
     }
-    input->GetPoint(id, x);
-    double a[3], b[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      a[c] = before[3 * j + c] - (x[c] - frame.Center[c]) / frame.Scale;
-      b[c] = cloud.XYZ[3 * i + c] - before[3 * j + c];
-    }
-    aa += ToFixed(vtkMath::Dot(a, a) / s2);
-    ab += ToFixed(vtkMath::Dot(a, b) / s2);
-    bb += ToFixed(vtkMath::Dot(b, b) / s2);
+    work(i, j);
   }
+}
+} // namespace
+
+double Discrepancy::Share(const Coordinates& before, const Buffer<vtkIdType>& beforeIds,
+  const PointBuffer& cloud, vtkPoints* input, const Normalization& frame) const
+{
+  // |a + t b|^2 summed over the points, a = before - input, b = after - before.
+  vtkIdType aa = 0, ab = 0, bb = 0;
+  const double s2 = this->Sigma * this->Sigma;
+  ForEachKept(beforeIds, cloud,
+    [&](vtkIdType i, size_t j)
+    {
+      double x[3], a[3], b[3];
+      input->GetPoint(cloud.InputId(i), x);
+      for (int c = 0; c < 3; ++c)
+      {
+        a[c] = before[3 * j + c] - (x[c] - frame.Center[c]) / frame.Scale;
+        b[c] = cloud.XYZ[3 * i + c] - before[3 * j + c];
+      }
+      aa += ToFixed(vtkMath::Dot(a, a) / s2);
+      ab += ToFixed(vtkMath::Dot(a, b) / s2);
+      bb += ToFixed(vtkMath::Dot(b, b) / s2);
+    });
   const vtkIdType count = this->Ranks.Sum(cloud.Size());
   double sums[3] = { static_cast<double>(this->Ranks.Sum(aa)),
     static_cast<double>(this->Ranks.Sum(ab)), static_cast<double>(this->Ranks.Sum(bb)) };
@@ -421,7 +435,7 @@ double Discrepancy::Share(const Coordinates& before, const Buffer<vtkIdType>& be
   {
     return 1.0;
   }
-  // The mean of |a + t b|^2 / sigma^2 reaches 1 at the root of c t^2 + 2 b t + a - 1.
+  // The mean of |a + t b|^2 / sigma^2 reaches tau^2 at the root of c t^2 + 2 b t + a - tau^2.
   const double target = Tau * Tau * FixedPoint * static_cast<double>(count);
   const double qa = sums[0] - target, qb = sums[1], qc = sums[2];
   if (qa + 2.0 * qb + qc < 0.0)
@@ -439,20 +453,15 @@ double Discrepancy::Share(const Coordinates& before, const Buffer<vtkIdType>& be
 void Discrepancy::Blend(
   const Coordinates& before, const Buffer<vtkIdType>& beforeIds, PointBuffer& cloud, double t)
 {
-  size_t j = 0;
-  for (vtkIdType i = 0; i < cloud.Size(); ++i)
-  {
-    const vtkIdType id = cloud.InputId(i);
-    while (beforeIds[j] != id)
+  ForEachKept(beforeIds, cloud,
+    [&](vtkIdType i, size_t j)
     {
-      ++j;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      double& y = cloud.XYZ[3 * i + c];
-      y = before[3 * j + c] + t * (y - before[3 * j + c]);
-    }
-  }
+      for (int c = 0; c < 3; ++c)
+      {
+        double& y = cloud.XYZ[3 * i + c];
+        y = before[3 * j + c] + t * (y - before[3 * j + c]);
+      }
+    });
 }
 
 } // namespace detail
