@@ -223,30 +223,28 @@ def main():
     # error and an empty output, and nothing hangs.
     if size > 1:
         from vtkmodules.vtkCommonCore import vtkCommand
+
+        def refused(f, what):
+            """One error and an empty output on this rank; 1 when not."""
+            errors = []
+            f.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
+            f.SetInputData(mine)
+            f.Update()
+            ok = len(errors) == 1 and f.GetOutput().GetNumberOfPoints() == 0
+            print(f"{size} rank(s), rank {rank}, {what} refused: {len(errors)} error(s), "
+                  f"{f.GetOutput().GetNumberOfPoints()} points: {'ok' if ok else 'FAILED'}",
+                  flush=True)
+            return 0 if ok else 1
+
         f = vtkRBFKNNSmoothFilter()
         f.SetComputeNormals(1)
         f.SetNormalOrientationModeToConsistent()
-        errors = []
-        f.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
-        f.SetInputData(mine)
-        f.Update()
-        ok = len(errors) == 1 and f.GetOutput().GetNumberOfPoints() == 0
-        failures += 0 if ok else 1
-        print(f"{size} rank(s), rank {rank}, CONSISTENT refused: {len(errors)} error(s), "
-              f"{f.GetOutput().GetNumberOfPoints()} points: {'ok' if ok else 'FAILED'}",
-              flush=True)
+        failures += refused(f, "CONSISTENT")
         # So is the target search, before any collective call.
         f = vtkGridDecimatePoints()
         f.SetGridSizingToTargetCount()
         f.SetTargetNumberOfPoints(500)
-        errors = []
-        f.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(1))
-        f.SetInputData(mine)
-        f.Update()
-        ok = len(errors) == 1 and f.GetOutput().GetNumberOfPoints() == 0
-        failures += 0 if ok else 1
-        print(f"{size} rank(s), rank {rank}, TargetCount refused: {len(errors)} error(s): "
-              f"{'ok' if ok else 'FAILED'}", flush=True)
+        failures += refused(f, "TargetCount")
     if spread:
         finish(controller, rank, mine, failures)
         return
